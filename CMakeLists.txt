@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(povcodec VERSION 0.1.0 DESCRIPTION "Converter and analyser for POV-Ray photon maps"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POVCODEC_BUILD_TESTS "Build the test suite" ON)
+option(POVCODEC_BUILD_CLI "Build the povcodec executable" ON)
+
+# Every dependency comes from a Debian package (tools/dev.sh installs them); nothing is downloaded.
+find_package(ZLIB REQUIRED)  # crc32 for the converted-map trailer
+find_package(Threads REQUIRED)
+if(POVCODEC_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(OpenEXR 3 REQUIRED)
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(src/core)
+if(POVCODEC_BUILD_CLI)
+  add_subdirectory(src/exr)
+  add_subdirectory(src/cli)
+endif()
+
+if(POVCODEC_BUILD_TESTS AND POVCODEC_BUILD_CLI)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,137 @@
+// povcodec convert: re-encode the directions of one map (IN OUT) or many (IN... -o DIR).
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "commands.h"
+#include "options.h"
+#include "povcodec/convert.h"
+
+namespace povcodec::cli {
+
+namespace {
+
+struct ConvertFlags {
+  std::vector<std::string> files;
+  std::string outDir;
+  std::string to;
+  ReadFlags read;
+  LegacyDecode legacyDecode = LegacyDecode::centre;
+  Fs264Encoder encoder = Fs264Encoder::nearest;
+  unsigned jobs = 0;
+  bool quiet = false;
+};
+
+std::string describe(const std::string& in, const std::string& out, const ConvertReport& r) {
+  std::string s = in + " -> " + out + ": " + std::string(schemeName(r.from)) + " -> " +
+                  std::string(schemeName(r.to)) + ", " + std::to_string(r.surface) + " surface + " +
+                  std::to_string(r.media) + " media photons";
+  if (r.undefinedSourceCodes)
+    s += ", " + std::to_string(r.undefinedSourceCodes) +
+         " legacy codes POV-Ray never writes (decoded as documented)";
+  return s;
+}
+
+int run(const ConvertFlags& f) {
+  ConvertOptions options;
+  options.to = kSchemeNames.at(f.to);
+  options.read = f.read.options();
+  options.legacyDecode = f.legacyDecode;
+  options.encoder = f.encoder;
+
+  // Pairs of (input, output).
+  std::vector<std::pair<std::string, std::string>> work;
+  if (f.outDir.empty()) {
+    if (f.files.size() != 2) {
+      std::cerr
+          << "povcodec: convert takes IN OUT, or IN... -o DIR (see povcodec convert --help)\n";
+      return kUsage;
+    }
+    work.emplace_back(f.files[0], f.files[1]);
+  } else {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(f.outDir, ec)) {
+      std::cerr << "povcodec: " << f.outDir << ": output folder does not exist\n";
+      return kBadInput;
+    }
+    for (const auto& in : f.files) {
+      if (in == "-") {
+        std::cerr << "povcodec: -: standard input cannot be converted into a folder\n";
+        return kUsage;
+      }
+      work.emplace_back(
+          in, (std::filesystem::path(f.outDir) / std::filesystem::path(in).filename()).string());
+    }
+  }
+
+  // Batch conversions run on every core; each file succeeds or fails on its own.
+  const unsigned threads = std::max(
+      1u, std::min<unsigned>(f.jobs ? f.jobs : std::thread::hardware_concurrency(), work.size()));
+  const bool progress = work.size() > 1 && !f.quiet && ::isatty(STDERR_FILENO);
+  std::atomic<size_t> nextJob{0};
+  std::atomic<size_t> done{0};
+  std::atomic<bool> anyFailed{false};
+  std::vector<std::string> lines(work.size());
+  std::mutex io;
+  auto worker = [&] {
+    for (size_t j; (j = nextJob++) < work.size();) {
+      const auto& [in, out] = work[j];
+      auto r = convertMap(in, out, options);
+      std::lock_guard lock(io);
+      if (r) {
+        lines[j] = describe(in, out, *r);
+      } else {
+        anyFailed = true;
+        lines[j] = "error: " + r.error().describe();
+      }
+      ++done;
+      if (progress) {
+        const int width = 40;
+        const int filled = static_cast<int>(width * done / work.size());
+        std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
+                  << done << "/" << work.size() << std::flush;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (progress) std::cerr << "\r\033[K";
+  // Reports in the order the files were given, whatever order the threads finished in.
+  for (const auto& line : lines) {
+    if (line.rfind("error: ", 0) == 0)
+      std::cerr << "povcodec: " << line.substr(7) << "\n";
+    else if (!f.quiet)
+      std::cerr << "povcodec: " << line << "\n";
+  }
+  return anyFailed ? kBadInput : kOk;
+}
+
+}  // namespace
+
+Command setupConvert(CLI::App& root) {
+  auto f = std::make_shared<ConvertFlags>();
+  CLI::App* app = root.add_subcommand(
+      "convert",
+      "Re-encode photon directions (legacy <-> FS264), keeping record order, locations, colours "
+      "and info bytes bit for bit. IN OUT, or IN... -o DIR. '-' is standard input or output.");
+  app->add_option("files", f->files, "IN OUT, or the inputs when -o DIR is given")->required();
+  app->add_option("-o,--output-dir", f->outDir, "Write each IN to DIR/basename(IN)");
+  app->add_option("--to", f->to, "Direction scheme to write")
+      ->required()
+      ->check(CLI::IsMember({"legacy", "fs264"}));
+  f->read.add(app);
+  addLegacyDecode(app, f->legacyDecode);
+  addEncoder(app, f->encoder);
+  app->add_option("-j,--jobs", f->jobs, "Parallel conversions (default: one per core)")
+      ->check(CLI::Range(1u, 1024u));
+  app->add_flag("-q,--quiet", f->quiet, "No per-file report on stderr (errors are still printed)");
+  return {app, [f] { return run(*f); }};
+}
+
+}  // namespace povcodec::cli

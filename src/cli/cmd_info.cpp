@@ -1,0 +1,129 @@
+// povcodec info: what a map holds (scheme, counts, size, bounds, flux, kd-tree, codes).
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "options.h"
+#include "povcodec/map_info.h"
+
+namespace povcodec::cli {
+
+namespace {
+
+struct InfoFlags {
+  std::vector<std::string> maps;
+  ReadFlags read;
+  bool json = false;
+};
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+uint64_t codesDefined(DirectionScheme s) {
+  return s == DirectionScheme::legacy ? kLegacyCodesDefined : 65536;
+}
+
+std::string kdSummary(const KdTreeReport& k) {
+  if (k.records == 0) return "empty";
+  if (k.ok()) return "ok (order and split axes as POV-Ray builds them)";
+  return "NOT a POV-Ray kd-tree: " + std::to_string(k.orderViolations) + " order violations, " +
+         std::to_string(k.axisMismatches) + " axis mismatches, " + std::to_string(k.infoAbove2) +
+         " bad info bytes, " + std::to_string(k.leafNonZero) + " non-zero leaves";
+}
+
+void printSection(std::ostream& out, const char* name, const SectionInfo& s) {
+  out << "  " << name << ": " << s.count << " photons\n";
+  if (s.count == 0) return;
+  out << "    bounds: x " << num(s.min[0]) << " .. " << num(s.max[0]) << ", y " << num(s.min[1])
+      << " .. " << num(s.max[1]) << ", z " << num(s.min[2]) << " .. " << num(s.max[2]) << "\n";
+  out << "    flux per channel: " << num(s.fluxMin) << " .. " << num(s.fluxMax);
+  if (s.zeroFlux) out << " (" << s.zeroFlux << " photons with none)";
+  out << "\n";
+  out << "    kd-tree: " << kdSummary(s.kdTree) << "\n";
+  out << "    distinct direction codes: " << s.distinctCodes << "\n";
+}
+
+nlohmann::ordered_json sectionJson(const SectionInfo& s) {
+  nlohmann::ordered_json j;
+  j["photons"] = s.count;
+  j["bounds_min"] = s.min;
+  j["bounds_max"] = s.max;
+  j["flux_min"] = s.fluxMin;
+  j["flux_max"] = s.fluxMax;
+  j["zero_flux"] = s.zeroFlux;
+  j["non_finite_locations"] = s.nonFiniteLocations;
+  j["zero_exponent_with_mantissa"] = s.zeroExponentWithMantissa;
+  j["distinct_codes"] = s.distinctCodes;
+  j["undefined_legacy_codes"] = s.undefinedLegacyCodes;
+  j["kd_tree"] = {{"ok", s.kdTree.ok()},
+                  {"info_above_2", s.kdTree.infoAbove2},
+                  {"leaf_non_zero", s.kdTree.leafNonZero},
+                  {"order_violations", s.kdTree.orderViolations},
+                  {"axis_mismatches", s.kdTree.axisMismatches}};
+  return j;
+}
+
+int run(const InfoFlags& f) {
+  int exit = kOk;
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (const auto& path : f.maps) {
+    auto info = mapInfo(path, f.read.options());
+    if (!info) {
+      std::cerr << "povcodec: " << info.error().describe() << "\n";
+      exit = kBadInput;
+      continue;
+    }
+    const MapLayout& l = info->layout;
+    const char* schemeSource = l.schemeFromTrailer     ? "from povcodec trailer"
+                               : f.read.from != "auto" ? "from --from"
+                                                       : "no trailer: POV-Ray's own format";
+    if (f.json) {
+      nlohmann::ordered_json j;
+      j["format_version"] = 1;
+      j["path"] = path;
+      j["scheme"] = schemeName(l.scheme);
+      j["scheme_source"] = schemeSource;
+      j["byte_order"] = endianName(l.endian);
+      j["file_size"] = info->fileSize;
+      j["trailer"] = l.trailer.has_value();
+      j["surface"] = sectionJson(info->surface);
+      j["media"] = sectionJson(info->media);
+      j["distinct_codes"] = info->distinctCodes;
+      j["codes_defined"] = codesDefined(l.scheme);
+      j["warnings"] = info->warnings;
+      all.push_back(j);
+    } else {
+      std::cout << path << "\n";
+      std::cout << "  scheme: " << schemeName(l.scheme) << " (" << schemeSource << ")\n";
+      std::cout << "  byte order: " << endianName(l.endian) << "-endian\n";
+      std::cout << "  file size: " << info->fileSize << " bytes\n";
+      printSection(std::cout, "surface", info->surface);
+      printSection(std::cout, "media", info->media);
+      const double pct = 100.0 * info->distinctCodes / codesDefined(l.scheme);
+      std::cout << "  distinct direction codes: " << info->distinctCodes << " of "
+                << codesDefined(l.scheme) << " defined (" << num(pct) << "%)\n";
+    }
+    for (const auto& w : info->warnings)
+      std::cerr << "povcodec: " << path << ": warning: " << w << "\n";
+  }
+  if (f.json) std::cout << all.dump(2) << "\n";
+  return exit;
+}
+
+}  // namespace
+
+Command setupInfo(CLI::App& root) {
+  auto f = std::make_shared<InfoFlags>();
+  CLI::App* app = root.add_subcommand(
+      "info", "Describe photon maps: scheme, counts, size, bounds, flux, kd-tree, direction codes");
+  app->add_option("maps", f->maps, "Photon maps ('-' for standard input)")->required();
+  f->read.add(app);
+  app->add_flag("--json", f->json, "JSON on stdout (an array, one object per map)");
+  return {app, [f] { return run(*f); }};
+}
+
+}  // namespace povcodec::cli

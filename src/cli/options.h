@@ -1,0 +1,64 @@
+// Option vocabularies shared by several subcommands, so each is spelled one way everywhere.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "povcodec/codecs/legacy.h"
+#include "povcodec/convert.h"
+#include "povcodec/map_reader.h"
+
+namespace povcodec::cli {
+
+inline const std::map<std::string, DirectionScheme> kSchemeNames = {
+    {"legacy", DirectionScheme::legacy}, {"fs264", DirectionScheme::fs264}};
+
+// --from auto|legacy|fs264 and --endian auto|little|big, filling ReadOptions.
+struct ReadFlags {
+  std::string from = "auto";
+  std::string endian = "auto";
+  void add(CLI::App* app) {
+    app->add_option("--from", from,
+                    "Direction scheme of the input: auto reads povcodec's trailer (a map without "
+                    "one is legacy); legacy or fs264 override it")
+        ->check(CLI::IsMember({"auto", "legacy", "fs264"}))
+        ->capture_default_str();
+    app->add_option("--endian", endian,
+                    "Byte order of the input: auto recognises a big-endian map by its counts")
+        ->check(CLI::IsMember({"auto", "little", "big"}))
+        ->capture_default_str();
+  }
+  ReadOptions options() const {
+    ReadOptions o;
+    if (from != "auto") o.scheme = kSchemeNames.at(from);
+    if (endian == "little") o.endian = Endian::little;
+    if (endian == "big") o.endian = Endian::big;
+    return o;
+  }
+};
+
+inline void addLegacyDecode(CLI::App* app, LegacyDecode& target) {
+  app->add_option("--legacy-decode", target,
+                  "How legacy codes are read: centre of the truncation cell (halves the error "
+                  "of a transcode) or edge (POV-Ray's own decode)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, LegacyDecode>{{"centre", LegacyDecode::centre},
+                                              {"edge", LegacyDecode::edge}},
+          CLI::ignore_case))
+      ->default_str("centre");
+}
+
+inline void addEncoder(CLI::App* app, Fs264Encoder& target) {
+  app->add_option("--encoder", target,
+                  "FS264 encoder: nearest (the closest code; default) or seed (FS264's formulas "
+                  "to the letter)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, Fs264Encoder>{{"nearest", Fs264Encoder::nearest},
+                                              {"seed", Fs264Encoder::seed}},
+          CLI::ignore_case))
+      ->default_str("nearest");
+}
+
+}  // namespace povcodec::cli

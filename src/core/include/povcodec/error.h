@@ -1,0 +1,31 @@
+// One error type for the whole library: what failed, in which file, at which byte.
+// The CLI prints it as "povcodec: FILE: byte OFFSET: message" and exits 3.
+#pragma once
+
+#include <cstdint>
+#include <expected>
+#include <optional>
+#include <string>
+
+namespace povcodec {
+
+struct Error {
+  std::string path;                // file concerned; empty when none
+  std::optional<uint64_t> offset;  // byte offset in that file, when the fault has one
+  std::string message;             // what is wrong, lower case, no trailing period
+
+  // "FILE: byte OFFSET: message", leaving out what is not known.
+  std::string describe() const;
+};
+
+template <class T>
+using Result = std::expected<T, Error>;
+
+inline std::unexpected<Error> fail(std::string path, std::string message) {
+  return std::unexpected(Error{std::move(path), std::nullopt, std::move(message)});
+}
+inline std::unexpected<Error> failAt(std::string path, uint64_t offset, std::string message) {
+  return std::unexpected(Error{std::move(path), offset, std::move(message)});
+}
+
+}  // namespace povcodec

@@ -1,0 +1,51 @@
+// The photon map file format (shared/FORMAT.md, from POV-Ray's PhotonSortingTask::save/load):
+//   int32 surfaceCount, surfaceCount x 20-byte records, int32 mediaCount, mediaCount x records,
+// native-endian, no header. povcodec appends a 32-byte trailer (trailer.h) to what it writes;
+// POV-Ray's loader ignores bytes after the media section.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace povcodec {
+
+// One record exactly as on disk (struct Photon in POV-Ray's photons.h). Kept as raw bytes so
+// that location, colour, info and padding survive a conversion bit for bit.
+struct PhotonRecord {
+  float loc[3];          // bytes 0-11: where the photon landed (file byte order)
+  uint8_t rgbe[4];       // bytes 12-15: flux, RGBE with exponent bias 250
+  uint8_t info;          // byte 16: kd-tree split axis 0 = X, 1 = Y, 2 = Z
+  uint8_t direction[3];  // bytes 17-19: scheme-dependent (see DirectionScheme)
+};
+static_assert(sizeof(PhotonRecord) == 20, "the on-disk record is 20 bytes");
+
+inline constexpr uint64_t kRecordBytes = 20;
+inline constexpr uint64_t kCountBytes = 4;
+
+enum class Section { surface, media };
+std::string_view sectionName(Section s);
+
+// How bytes 17-19 hold the direction.
+//  legacy: byte 17 = signed char theta (latitude), byte 18 = signed char phi (longitude),
+//          byte 19 = padding (POV-Ray leaves it uninitialised; povcodec writes 0).
+//          As a 16-bit code: (uint8 theta) << 8 | (uint8 phi).
+//  fs264:  byte 17 = 0, bytes 18-19 = the FS264 dirCode as little-endian uint16, where a POV-Ray
+//          built with FS264 would keep it in place of the two angle bytes.
+enum class DirectionScheme : uint32_t { legacy = 0, fs264 = 1 };
+std::string_view schemeName(DirectionScheme s);
+bool parseScheme(std::string_view name, DirectionScheme* out);
+
+uint16_t readDirectionCode(DirectionScheme s, const PhotonRecord& r);
+void writeDirectionCode(DirectionScheme s, uint16_t code, PhotonRecord& r);
+
+// The map's byte order. POV-Ray writes native order; a map from a big-endian machine has
+// byte-swapped counts and floats.
+enum class Endian { little, big };
+std::string_view endianName(Endian e);
+
+// Flux of one channel from RGBE (FORMAT.md: m * 2^(e - 258), 0 when e == 0).
+double rgbeChannel(uint8_t mantissa, uint8_t exponent);
+
+}  // namespace povcodec

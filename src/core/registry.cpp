@@ -1,0 +1,33 @@
+// The one list of codecs. bench, stats and the tests iterate it; add a codec here and it is
+// measured, compared and tested everywhere.
+#include <mutex>
+
+#include "povcodec/codec.h"
+#include "povcodec/codecs/legacy.h"
+
+namespace povcodec {
+
+namespace {
+
+std::vector<std::unique_ptr<DirectionCodec>> buildRegistry() {
+  std::vector<std::unique_ptr<DirectionCodec>> r;
+  // POV-Ray 3.7's two signed bytes (legacy.h).
+  r.push_back(std::make_unique<LegacyCodec>(LegacyDecode::edge));
+  r.push_back(std::make_unique<LegacyCodec>(LegacyDecode::centre));
+  return r;
+}
+
+}  // namespace
+
+const std::vector<std::unique_ptr<DirectionCodec>>& codecRegistry() {
+  static const std::vector<std::unique_ptr<DirectionCodec>> registry = buildRegistry();
+  return registry;
+}
+
+const DirectionCodec* findCodec(std::string_view name) {
+  for (const auto& c : codecRegistry())
+    if (c->name() == name) return c.get();
+  return nullptr;
+}
+
+}  // namespace povcodec

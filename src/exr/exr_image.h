@@ -1,0 +1,28 @@
+// Writes float images with named channels through OpenEXR's own library. The only file in the
+// project that includes OpenEXR; the core library stays free of image dependencies.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "povcodec/error.h"
+
+namespace povcodec {
+
+struct ExrChannel {
+  std::string name;           // e.g. "fs264-nearest.error_deg"
+  std::vector<float> pixels;  // width * height, row-major, top row first
+};
+
+struct ExrImage {
+  int width = 0;
+  int height = 0;
+  std::vector<ExrChannel> channels;
+  std::vector<std::pair<std::string, std::string>> attributes;  // string header attributes
+};
+
+// Writes atomically (temporary file beside `path`, then rename). Channels are FLOAT, ZIP
+// compressed, scanline.
+Result<void> writeExr(const std::string& path, const ExrImage& image);
+
+}  // namespace povcodec

@@ -1,0 +1,32 @@
+# Unit tests (GoogleTest) and tests that run the real binary (and the real POV-Ray).
+file(GLOB POVCODEC_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(povcodec_tests ${POVCODEC_UNIT_TESTS})
+target_link_libraries(povcodec_tests PRIVATE povcodec::core povcodec_exr GTest::gtest_main
+                                             nlohmann_json::nlohmann_json)
+target_compile_definitions(povcodec_tests PRIVATE
+  POVCODEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POVCODEC_BINARY="$<TARGET_FILE:povcodec>"
+  POVCODEC_SCENE_MAPS="${CMAKE_CURRENT_BINARY_DIR}/scene-maps")
+include(GoogleTest)
+
+# Renders every scene in scenes/ once with the real POV-Ray (tiny images, seconds) into
+# scene-maps/NAME.ph; the tests that read real maps require this fixture.
+add_test(NAME render_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_scenes.sh
+                                    ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/scene-maps)
+set_tests_properties(render_scenes PROPERTIES FIXTURES_SETUP scene_maps TIMEOUT 600)
+
+gtest_discover_tests(povcodec_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES FIXTURES_REQUIRED scene_maps)
+
+# Shell tests: each tests/cli/NAME.sh and tests/povray/NAME.sh is one CTest entry. They get the
+# binary and the source tree through the environment; tests/lib.sh holds their shared helpers.
+foreach(kind cli povray)
+  file(GLOB scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.sh)
+  foreach(script ${scripts})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME ${kind}.${name} COMMAND bash ${script})
+    set_tests_properties(${kind}.${name} PROPERTIES
+      ENVIRONMENT "POVCODEC=$<TARGET_FILE:povcodec>;SRC=${PROJECT_SOURCE_DIR};SCENE_MAPS=${CMAKE_CURRENT_BINARY_DIR}/scene-maps"
+      LABELS ${kind} TIMEOUT 300 FIXTURES_REQUIRED scene_maps)
+  endforeach()
+endforeach()

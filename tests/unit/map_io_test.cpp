@@ -1,0 +1,252 @@
+// The reader and writer: bit-exact round trips, the trailer, byte order, and hostile files.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstring>
+
+#include "povcodec/convert.h"
+#include "povcodec/map_reader.h"
+#include "povcodec/map_writer.h"
+#include "test_util.h"
+
+namespace povcodec {
+namespace {
+
+using test::TempDir;
+
+struct ReadBack {
+  std::vector<PhotonRecord> surface, media;
+  MapLayout layout;
+};
+
+Result<ReadBack> readAll(const std::string& path, ReadOptions o = {}) {
+  auto r = MapReader::open(path, o);
+  if (!r) return std::unexpected(r.error());
+  ReadBack out;
+  std::vector<PhotonRecord> buf(7);  // small chunks: exercises chunk boundaries
+  for (;;) {
+    auto c = r->next(buf);
+    if (!c) return std::unexpected(c.error());
+    if (c->count == 0) break;
+    auto& dst = c->section == Section::surface ? out.surface : out.media;
+    dst.insert(dst.end(), buf.begin(), buf.begin() + c->count);
+  }
+  out.layout = r->layout();
+  return out;
+}
+
+bool sameRecords(const std::vector<PhotonRecord>& a, const std::vector<PhotonRecord>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(PhotonRecord)) == 0);
+}
+
+std::string errorOf(const std::string& path) {
+  auto r = readAll(path);
+  return r ? std::string("no error") : r.error().describe();
+}
+
+TEST(MapReader, ReadsSyntheticPovRayLayoutBitExact) {
+  TempDir dir;
+  const auto s = test::syntheticRecords(100, 1), m = test::syntheticRecords(33, 2);
+  test::writeBytes(dir.file("a.ph"), test::syntheticMapBytes(s, m));
+  auto r = readAll(dir.file("a.ph"));
+  ASSERT_TRUE(r) << r.error().describe();
+  EXPECT_TRUE(sameRecords(r->surface, s));
+  EXPECT_TRUE(sameRecords(r->media, m));
+  EXPECT_EQ(r->layout.scheme, DirectionScheme::legacy);
+  EXPECT_FALSE(r->layout.trailer);
+  EXPECT_EQ(r->layout.endian, Endian::little);
+}
+
+TEST(MapWriter, RoundTripKeepsEveryByteAndAddsTrailer) {
+  TempDir dir;
+  const auto s = test::syntheticRecords(50, 3), m = test::syntheticRecords(0, 4);
+  {
+    auto w = MapWriter::create(dir.file("b.ph"), Endian::little);
+    ASSERT_TRUE(w);
+    ASSERT_TRUE(w->beginSection(Section::surface, s.size()));
+    ASSERT_TRUE(w->write(s));
+    ASSERT_TRUE(w->beginSection(Section::media, 0));
+    ASSERT_TRUE(w->finish(DirectionScheme::fs264));
+  }
+  const auto bytes = test::readBytes(dir.file("b.ph"));
+  auto plain = test::syntheticMapBytes(s, m);
+  ASSERT_EQ(bytes.size(), plain.size() + kTrailerBytes);
+  EXPECT_TRUE(std::equal(plain.begin(), plain.end(), bytes.begin()));
+  auto r = readAll(dir.file("b.ph"));
+  ASSERT_TRUE(r) << r.error().describe();
+  EXPECT_TRUE(sameRecords(r->surface, s));
+  EXPECT_EQ(r->layout.scheme, DirectionScheme::fs264);
+  EXPECT_TRUE(r->layout.schemeFromTrailer);
+  // --from overrides the trailer.
+  auto o = readAll(dir.file("b.ph"), ReadOptions{DirectionScheme::legacy, std::nullopt});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->layout.scheme, DirectionScheme::legacy);
+}
+
+TEST(MapWriter, UnfinishedOutputLeavesNothingBehind) {
+  TempDir dir;
+  {
+    auto w = MapWriter::create(dir.file("c.ph"), Endian::little);
+    ASSERT_TRUE(w);
+    ASSERT_TRUE(w->beginSection(Section::surface, 3));
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+TEST(MapWriter, MissingFolderIsAnError) {
+  TempDir dir;
+  auto w = MapWriter::create(dir.file("no/such/dir/x.ph"), Endian::little);
+  ASSERT_FALSE(w);
+  EXPECT_NE(w.error().describe().find("cannot create a file in"), std::string::npos);
+}
+
+TEST(MapReader, RecognisesBigEndianMap) {
+  TempDir dir;
+  auto s = test::syntheticRecords(10, 5);
+  std::vector<uint8_t> b;
+  test::appendCount(b, 10, true);
+  const uint8_t* p = reinterpret_cast<const uint8_t*>(s.data());
+  b.insert(b.end(), p, p + s.size() * 20);
+  test::appendCount(b, 0, true);
+  test::writeBytes(dir.file("be.ph"), b);
+  auto r = readAll(dir.file("be.ph"));
+  ASSERT_TRUE(r) << r.error().describe();
+  EXPECT_EQ(r->layout.endian, Endian::big);
+  EXPECT_EQ(r->surface.size(), 10u);
+  EXPECT_TRUE(sameRecords(r->surface, s));
+  // Location bytes are swapped to native order when read as floats.
+  float loc[3];
+  photonLocation(s[0], Endian::big, loc);
+  uint32_t raw, native;
+  std::memcpy(&raw, &s[0].loc[0], 4);
+  std::memcpy(&native, &loc[0], 4);
+  EXPECT_EQ(native, __builtin_bswap32(raw));
+}
+
+struct Hostile {
+  const char* name;
+  std::vector<uint8_t> bytes;
+  const char* expect;  // substring of the one-line error
+};
+
+TEST(MapReader, HostileFilesGetOneLineErrorsWithOffsets) {
+  TempDir dir;
+  const auto rec = test::syntheticRecords(3, 6);
+  auto good = test::syntheticMapBytes(rec, {});
+  std::vector<Hostile> cases;
+  cases.push_back({"empty", {}, "byte 0: empty file"});
+  for (int n = 1; n <= 7; ++n) {
+    std::vector<uint8_t> b(good.begin(), good.begin() + n);
+    cases.push_back({"short", b, n < 4 ? "truncated surface photon count" : "needs"});
+  }
+  {
+    std::vector<uint8_t> b;
+    test::appendCount(b, -5);
+    test::appendCount(b, 0);
+    cases.push_back({"negative", b, "byte 0: negative surface photon count -5"});
+  }
+  {
+    auto b = good;
+    b[0] = 200;  // count larger than the file
+    cases.push_back({"large", b, "byte 0: surface photon count 200 needs"});
+  }
+  {
+    auto b = good;
+    b.resize(b.size() - 10);  // truncated record (and the media count gone)
+    cases.push_back({"truncated", b, "byte 0: surface photon count 3 needs"});
+  }
+  {
+    auto b = good;
+    b.insert(b.end(), {1, 2, 3, 4, 5});  // junk where a trailer would be
+    cases.push_back(
+        {"junk", b, "byte 68: 5 bytes after the media section are not a povcodec trailer"});
+  }
+  {
+    std::vector<uint8_t> b;
+    test::appendCount(b, 0);
+    test::appendCount(b, -1);
+    cases.push_back({"negmedia", b, "byte 4: negative media photon count -1"});
+  }
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = dir.file("h" + std::to_string(i) + ".ph");
+    test::writeBytes(path, cases[i].bytes);
+    const std::string e = errorOf(path);
+    EXPECT_NE(e.find(cases[i].expect), std::string::npos) << cases[i].name << ": " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos);
+    EXPECT_EQ(e.rfind(path + ": ", 0), 0u) << e;
+  }
+}
+
+TEST(MapReader, DamagedTrailerIsDetected) {
+  TempDir dir;
+  const auto s = test::syntheticRecords(4, 7);
+  ConvertOptions o;
+  test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, {}));
+  ASSERT_TRUE(convertMap(dir.file("in.ph"), dir.file("out.ph"), o));
+  const auto good = test::readBytes(dir.file("out.ph"));
+  const uint64_t t = good.size() - kTrailerBytes;
+  struct Damage {
+    uint64_t at;
+    const char* expect;
+  };
+  for (Damage d : {Damage{t + 28, "trailer CRC mismatch"}, Damage{t + 2, "not a povcodec trailer"},
+                   Damage{10, "body CRC mismatch"}}) {
+    auto b = good;
+    b[d.at] ^= 0x40;
+    test::writeBytes(dir.file("bad.ph"), b);
+    const std::string e = errorOf(dir.file("bad.ph"));
+    EXPECT_NE(e.find(d.expect), std::string::npos) << e;
+  }
+  // A valid trailer CRC over an unknown version or a foreign table checksum.
+  for (auto [field, expect] : {std::pair{8, "unknown trailer version 2"},
+                               std::pair{16, "table checksum does not match"}}) {
+    auto b = good;
+    b[t + field] += 1;
+    const uint32_t crc = crc32Update(0, &b[t], 28);
+    for (int i = 0; i < 4; ++i) b[t + 28 + i] = static_cast<uint8_t>(crc >> (8 * i));
+    test::writeBytes(dir.file("bad.ph"), b);
+    const std::string e = errorOf(dir.file("bad.ph"));
+    EXPECT_NE(e.find(expect), std::string::npos) << e;
+  }
+}
+
+TEST(Convert, RefusesToWriteOverItsInput) {
+  TempDir dir;
+  test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(test::syntheticRecords(2, 8), {}));
+  const auto before = test::readBytes(dir.file("in.ph"));
+  auto r = convertMap(dir.file("in.ph"), dir.file("in.ph"), {});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().describe().find("is the input file"), std::string::npos);
+  std::filesystem::create_hard_link(dir.file("in.ph"), dir.file("link.ph"));
+  EXPECT_FALSE(convertMap(dir.file("in.ph"), dir.file("link.ph"), {}));
+  EXPECT_EQ(test::readBytes(dir.file("in.ph")), before);
+}
+
+TEST(Convert, KeepsEverythingButDirectionBytes) {
+  TempDir dir;
+  // Synthetic legacy map with codes POV-Ray writes (theta -63..63), random otherwise.
+  auto s = test::syntheticRecords(500, 9), m = test::syntheticRecords(200, 10);
+  for (auto* v : {&s, &m})
+    for (auto& r : *v)
+      r.direction[0] = static_cast<uint8_t>(static_cast<int8_t>(r.direction[0] % 64));
+  test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, m));
+  ConvertOptions to;
+  ASSERT_TRUE(convertMap(dir.file("in.ph"), dir.file("fs.ph"), to));
+  to.to = DirectionScheme::legacy;
+  auto back = convertMap(dir.file("fs.ph"), dir.file("back.ph"), to);
+  ASSERT_TRUE(back) << back.error().describe();
+  EXPECT_EQ(back->from, DirectionScheme::fs264);
+  auto a = readAll(dir.file("in.ph")), b = readAll(dir.file("fs.ph")),
+       c = readAll(dir.file("back.ph"));
+  ASSERT_TRUE(a && b && c);
+  for (auto [x, y] : {std::pair{&a->surface, &b->surface}, std::pair{&a->media, &b->media},
+                      std::pair{&a->surface, &c->surface}, std::pair{&a->media, &c->media}}) {
+    ASSERT_EQ(x->size(), y->size());
+    for (size_t i = 0; i < x->size(); ++i)
+      ASSERT_EQ(std::memcmp(&(*x)[i], &(*y)[i], 17), 0) << "record " << i;
+  }
+}
+
+}  // namespace
+}  // namespace povcodec

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The project's own setup, build and test entry point (README, "Quick start").
+#   tools/dev.sh deps    install the Debian packages povcodec needs (as root; apt-get update first)
+#   tools/dev.sh build   deps, then configure and build into build/
+#   tools/dev.sh demo    build, render scenes/glass_caustic.pov with POV-Ray, convert the map to
+#                        FS264 and print its info
+#   tools/dev.sh test    build, then run the whole test suite (CTest)
+# Each step is idempotent and quick when everything is already in place.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev nlohmann-json3-dev
+          libgtest-dev zlib1g-dev python3 python3-matplotlib clang-format)
+BUILD=${BUILD_DIR:-build}
+
+deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "dev.sh: installing ${missing[*]}" >&2
+  if [ "$(id -u)" -ne 0 ]; then echo "dev.sh: run as root to install packages" >&2; exit 1; fi
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+build() {
+  deps
+  cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$BUILD" -j"$(nproc)"
+}
+
+demo() {
+  build
+  mkdir -p out
+  bash tests/render_scenes.sh scenes out glass_caustic
+  "$BUILD/povcodec" convert out/glass_caustic.ph out/glass_caustic.fs264.ph --to fs264
+  "$BUILD/povcodec" info out/glass_caustic.fs264.ph
+}
+
+run_tests() {
+  build
+  ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)"
+}
+
+case "${1:-}" in
+  deps) deps ;;
+  build) build ;;
+  demo) demo ;;
+  test) run_tests ;;
+  *) echo "usage: tools/dev.sh deps|build|demo|test" >&2; exit 2 ;;
+esac
