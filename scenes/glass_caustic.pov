@@ -1,0 +1,23 @@
+// glass_caustic.pov: a glass sphere focusing a point light into a caustic on a diffuse floor
+// (refraction photons: light -> glass -> glass -> floor, plus a few reflected off the glass or
+// inside it). The glass collects no photons itself, so all land on the floor.
+// No exact truth: the directions come from two refractions; this map is for realistic
+// statistics and for load_file renders.
+// Render: povray +Iglass_caustic.pov +W64 +H48 -D (writes glass_caustic.ph in the current directory).
+#version 3.7;
+#ifndef (MapFile) #declare MapFile = "glass_caustic.ph"; #end
+
+global_settings {
+  assumed_gamma 1.0
+  photons { count 30000 save_file MapFile }
+}
+camera { location <0, 3, -4> look_at <0, 0.6, 0> }
+light_source { <2.5, 5, -1.5> color rgb 1 photons { reflection on refraction on } }
+sphere {
+  <0, 1.3, 0>, 0.8
+  pigment { rgbf <1, 1, 1, 0.95> }
+  finish { ambient 0 diffuse 0 specular 0.6 roughness 0.005 reflection { 0.05 } }
+  interior { ior 1.5 }
+  photons { target refraction on reflection on collect off }
+}
+plane { y, 0 pigment { rgb 0.8 } finish { ambient 0 diffuse 1 } }

@@ -1,0 +1,30 @@
+// media.pov: photons through scattering media, so BOTH sections of the map are filled. A glass
+// sphere (the photon target) sits inside a hollow box of scattering media that lets photons
+// pass through; refracted photons are stored along their path in the media (media photons,
+// at most `media 10` per path) and where they land on the floor (surface photons).
+// No exact truth; this map is for the media section and for load_file renders.
+// Render: povray +Imedia.pov +W64 +H48 -D (writes media.ph in the current directory).
+#version 3.7;
+#ifndef (MapFile) #declare MapFile = "media.ph"; #end
+
+global_settings {
+  assumed_gamma 1.0
+  photons { count 2000 media 10 save_file MapFile }
+}
+camera { location <0, 3, -4.5> look_at <0, 0.8, 0> }
+light_source { <2, 5, -1> color rgb 1 photons { reflection on refraction on } }
+sphere {
+  <0, 1, 0>, 0.8
+  pigment { rgbf <1, 1, 1, 0.95> }
+  finish { ambient 0 diffuse 0.05 specular 0.6 roughness 0.005 }
+  interior { ior 1.5 }
+  photons { target refraction on reflection off }
+}
+box {
+  <-2, 0.01, -2>, <2, 3, 2>
+  pigment { rgbt 1 }
+  hollow
+  interior { media { scattering { 1, 0.3 } } }
+  photons { pass_through }
+}
+plane { y, 0 pigment { rgb 0.8 } finish { ambient 0 diffuse 1 } }

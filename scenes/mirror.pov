@@ -1,0 +1,26 @@
+// mirror.pov: a point light and ONE flat mirror (a disc, so no edges or side faces), photons
+// caught by a diffuse floor. Only the mirror is a photon target and the floor stores no direct
+// photons, so every stored photon came light -> mirror -> floor.
+// Truth (mirror.truth.json): the stored direction of the photon at p is normalize(L' - p),
+// L' being the light mirrored in the mirror's plane. Keep the numbers here and there in step.
+// Render: povray +Imirror.pov +W64 +H48 -D (writes mirror.ph in the current directory).
+#version 3.7;
+#ifndef (MapFile) #declare MapFile = "mirror.ph"; #end
+
+#declare Light = <2.1, 1.4, -1.3>;
+#declare MirrorPoint = <-0.2, 3.0, 0.4>;
+#declare MirrorNormal = <0.35, -1.0, 0.25>;  // normalised by the disc; the truth file holds it as is
+
+global_settings {
+  assumed_gamma 1.0
+  photons { count 12000 save_file MapFile }
+}
+camera { location <3, 7, -4> look_at <-1.5, 0, 4> }
+light_source { Light color rgb 1 photons { reflection on refraction off } }
+disc {
+  MirrorPoint, MirrorNormal, 1.0
+  pigment { rgb 1 }
+  finish { ambient 0 diffuse 0 reflection 1 }
+  photons { target reflection on refraction off collect off }
+}
+plane { y, 0 pigment { rgb 0.8 } finish { ambient 0 diffuse 1 } }
