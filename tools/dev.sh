@@ -2,7 +2,7 @@
 # The project's own setup, build and test entry point (README, "Quick start").
 #   tools/dev.sh deps    install the Debian packages povcodec needs (as root; apt-get update first)
 #   tools/dev.sh build   deps, then configure and build into build/
-#   tools/dev.sh demo    build, render scenes/glass_caustic.pov with POV-Ray, convert the map to
+#   tools/dev.sh demo    build, render scenes/ with POV-Ray into out/, convert the glass caustic map to
 #                        FS264 and print its info
 #   tools/dev.sh test    build, then run the whole test suite (CTest)
 # Each step is idempotent and quick when everything is already in place.
@@ -34,7 +34,7 @@ build() {
 demo() {
   build
   mkdir -p out
-  bash tests/render_scenes.sh scenes out glass_caustic
+  bash tests/render_scenes.sh scenes out  # every bundled scene: seconds at their tiny sizes
   "$BUILD/povcodec" convert out/glass_caustic.ph out/glass_caustic.fs264.ph --to fs264
   "$BUILD/povcodec" info out/glass_caustic.fs264.ph
 }
