@@ -30,3 +30,17 @@ foreach(kind cli povray)
       LABELS ${kind} TIMEOUT 300 FIXTURES_REQUIRED scene_maps)
   endforeach()
 endforeach()
+
+# libFuzzer target for the reader and the trailer parser (clang only: the asan preset).
+option(POVCODEC_FUZZ "Build the libFuzzer target and run it briefly under CTest" OFF)
+if(POVCODEC_FUZZ)
+  add_executable(map_reader_fuzz fuzz/map_reader_fuzz.cpp)
+  target_link_libraries(map_reader_fuzz PRIVATE povcodec::core)
+  target_compile_options(map_reader_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_options(map_reader_fuzz PRIVATE -fsanitize=fuzzer)
+  # New inputs go to a corpus in the build tree; the committed seeds are only read.
+  add_test(NAME fuzz.map_reader
+           COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+                   sh -c "mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus' && exec '$<TARGET_FILE:map_reader_fuzz>' -max_total_time=20 -rss_limit_mb=512 -malloc_limit_mb=64 -print_final_stats=1 '${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus' '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus'")
+  set_tests_properties(fuzz.map_reader PROPERTIES TIMEOUT 120 LABELS fuzz)
+endif()

@@ -5,13 +5,15 @@
 #   tools/dev.sh demo    build, render scenes/ with POV-Ray into out/, convert the glass caustic map to
 #                        FS264 and print its info
 #   tools/dev.sh test    build, then run the whole test suite (CTest)
+#   tools/dev.sh test-all  test, then the suite again under AddressSanitizer + UBSan (clang,
+#                        build-asan/) with a short libFuzzer run of the map reader: what CI runs
 # Each step is idempotent and quick when everything is already in place.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev nlohmann-json3-dev
-          libgtest-dev zlib1g-dev python3 python3-matplotlib clang-format)
-BUILD=${BUILD_DIR:-build}
+          libgtest-dev zlib1g-dev python3 python3-matplotlib clang-format clang libclang-rt-14-dev)
+BUILD=build  # the release preset's binaryDir (CMakePresets.json)
 
 deps() {
   local missing=()
@@ -27,8 +29,8 @@ deps() {
 
 build() {
   deps
-  cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$BUILD" -j"$(nproc)"
+  cmake --preset release >/dev/null
+  cmake --build --preset release -j"$(nproc)"
 }
 
 demo() {
@@ -41,7 +43,14 @@ demo() {
 
 run_tests() {
   build
-  ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)"
+  ctest --preset release -j"$(nproc)"
+}
+
+run_all_tests() {
+  run_tests
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan -j"$(nproc)"
+  ctest --preset asan -j"$(nproc)"
 }
 
 case "${1:-}" in
@@ -49,5 +58,6 @@ case "${1:-}" in
   build) build ;;
   demo) demo ;;
   test) run_tests ;;
-  *) echo "usage: tools/dev.sh deps|build|demo|test" >&2; exit 2 ;;
+  test-all) run_all_tests ;;
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all" >&2; exit 2 ;;
 esac

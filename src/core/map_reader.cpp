@@ -117,24 +117,35 @@ MapReader::~MapReader() {
 }
 
 Result<MapReader> MapReader::open(const std::string& path, const ReadOptions& options) {
-  MapReader r;
-  r.path_ = path;
-  r.options_ = options;
-  if (path == "-") {
-    r.file_ = stdin;
-    r.path_ = "(standard input)";
-  } else {
-    struct stat st;
-    if (::stat(path.c_str(), &st) != 0) return fail(path, "cannot open: " + systemError());
-    if (S_ISDIR(st.st_mode)) return fail(path, "is a directory, not a photon map");
-    r.file_ = std::fopen(path.c_str(), "rb");
-    if (!r.file_) return fail(path, "cannot open: " + systemError());
-    r.ownsFile_ = true;
-    r.seekable_ = S_ISREG(st.st_mode);
-    if (r.seekable_) r.layout_.fileSize = static_cast<uint64_t>(st.st_size);
+  if (path == "-") return open(stdin, "(standard input)", std::nullopt, options);
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return fail(path, "cannot open: " + systemError());
+  if (S_ISDIR(st.st_mode)) return fail(path, "is a directory, not a photon map");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return fail(path, "cannot open: " + systemError());
+  std::unique_ptr<char[]> buffer(new char[kStdioBuffer]);  // large reads: fewer system calls
+  std::setvbuf(f, buffer.get(), _IOFBF, kStdioBuffer);
+  std::optional<uint64_t> size;
+  if (S_ISREG(st.st_mode)) size = static_cast<uint64_t>(st.st_size);
+  auto r = open(f, path, size, options);
+  if (!r) {
+    std::fclose(f);
+    return r;
   }
-  r.buffer_.reset(new char[kStdioBuffer]);
-  std::setvbuf(r.file_, r.buffer_.get(), _IOFBF, kStdioBuffer);
+  r->ownsFile_ = true;
+  r->buffer_ = std::move(buffer);
+  return r;
+}
+
+Result<MapReader> MapReader::open(std::FILE* stream, const std::string& name,
+                                  std::optional<uint64_t> size, const ReadOptions& options) {
+  MapReader r;
+  const std::string& path = name;
+  r.path_ = name;
+  r.options_ = options;
+  r.file_ = stream;
+  r.seekable_ = size.has_value();
+  r.layout_.fileSize = size;
 
   if (r.seekable_) {
     const uint64_t size = *r.layout_.fileSize;

@@ -48,6 +48,12 @@ class MapReader {
   // map be legacy; a trailer found at the end that contradicts the assumption is an error).
   static Result<MapReader> open(const std::string& path, const ReadOptions& options = {});
 
+  // Reads an already open stream named `name` in messages: seekable with a known size, or
+  // (size unset) read once front to back like a pipe. The reader does not close it. For tests
+  // and the fuzzer (fmemopen).
+  static Result<MapReader> open(std::FILE* stream, const std::string& name,
+                                std::optional<uint64_t> size, const ReadOptions& options = {});
+
   MapReader(MapReader&&) noexcept;
   MapReader& operator=(MapReader&&) noexcept;
   ~MapReader();
