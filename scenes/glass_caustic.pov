@@ -5,11 +5,13 @@
 // statistics and for load_file renders.
 // Render: povray +Iglass_caustic.pov +W64 +H48 -D (writes glass_caustic.ph in the current directory).
 #version 3.7;
+// Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.
 #ifndef (MapFile) #declare MapFile = "glass_caustic.ph"; #end
+#ifndef (LoadMap) #declare LoadMap = 0; #end
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 30000 save_file MapFile }
+  photons { count 30000 #if (LoadMap) load_file #else save_file #end MapFile }
 }
 camera { location <0, 3, -4> look_at <0, 0.6, 0> }
 light_source { <2.5, 5, -1.5> color rgb 1 photons { reflection on refraction on } }

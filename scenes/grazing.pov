@@ -6,11 +6,13 @@
 // mirror's plane. Only the mirror is a photon target; direct photons are not stored.
 // Render: povray +Igrazing.pov +W64 +H48 -D (writes grazing.ph in the current directory).
 #version 3.7;
+// Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.
 #ifndef (MapFile) #declare MapFile = "grazing.ph"; #end
+#ifndef (LoadMap) #declare LoadMap = 0; #end
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 45000 save_file MapFile }
+  photons { count 45000 #if (LoadMap) load_file #else save_file #end MapFile }
 }
 camera { location <6, 2, -3> look_at <0, 0.5, 0> }
 light_source { <0.5, 0.25, 0.2> color rgb 1 photons { reflection on refraction off } }

@@ -5,11 +5,13 @@
 // No exact truth; this map is for the media section and for load_file renders.
 // Render: povray +Imedia.pov +W64 +H48 -D (writes media.ph in the current directory).
 #version 3.7;
+// Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.
 #ifndef (MapFile) #declare MapFile = "media.ph"; #end
+#ifndef (LoadMap) #declare LoadMap = 0; #end
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 2000 media 10 save_file MapFile }
+  photons { count 2000 media 10 #if (LoadMap) load_file #else save_file #end MapFile }
 }
 camera { location <0, 3, -4.5> look_at <0, 0.8, 0> }
 light_source { <2, 5, -1> color rgb 1 photons { reflection on refraction on } }

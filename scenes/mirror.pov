@@ -5,7 +5,9 @@
 // L' being the light mirrored in the mirror's plane. Keep the numbers here and there in step.
 // Render: povray +Imirror.pov +W64 +H48 -D (writes mirror.ph in the current directory).
 #version 3.7;
+// Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.
 #ifndef (MapFile) #declare MapFile = "mirror.ph"; #end
+#ifndef (LoadMap) #declare LoadMap = 0; #end
 
 #declare Light = <2.1, 1.4, -1.3>;
 #declare MirrorPoint = <-0.2, 3.0, 0.4>;
@@ -13,7 +15,7 @@
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 12000 save_file MapFile }
+  photons { count 12000 #if (LoadMap) load_file #else save_file #end MapFile }
 }
 camera { location <3, 7, -4> look_at <-1.5, 0, 4> }
 light_source { Light color rgb 1 photons { reflection on refraction off } }

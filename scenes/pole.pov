@@ -7,11 +7,13 @@
 // POV-Ray's phi is undefined). Only the mirror is a photon target; direct photons are not stored.
 // Render: povray +Ipole.pov +W64 +H48 -D (writes pole.ph in the current directory).
 #version 3.7;
+// Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.
 #ifndef (MapFile) #declare MapFile = "pole.ph"; #end
+#ifndef (LoadMap) #declare LoadMap = 0; #end
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 12000 save_file MapFile }
+  photons { count 12000 #if (LoadMap) load_file #else save_file #end MapFile }
 }
 camera { location <4, 3, -6> look_at <0, 12, 0> }
 light_source { <0.13, 8, -0.07> color rgb 1 photons { reflection on refraction off } }
