@@ -1,0 +1,19 @@
+// Reads a scene's truth file (scenes/NAME.truth.json) into the core's SceneModel:
+//   {"light": [x, y, z], "mirror": {"point": [x, y, z], "normal": [x, y, z]}}
+// "mirror" is optional; the normal may have any non-zero length. The format belongs to the
+// scenes (scenes/*.pov say which numbers they share with their truth file); the core stays free
+// of JSON, so the parsing lives here.
+#pragma once
+
+#include <string>
+
+#include "povcodec/error.h"
+#include "povcodec/scene_model.h"
+
+namespace povcodec::cli {
+
+// Every fault is one line naming the file: unreadable, not JSON (with the byte offset),
+// a missing or unknown key, a value that is not three finite numbers, a zero mirror normal.
+Result<SceneModel> readTruthFile(const std::string& path);
+
+}  // namespace povcodec::cli
