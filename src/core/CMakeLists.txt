@@ -7,3 +7,20 @@ target_include_directories(povcodec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
                                                 $<INSTALL_INTERFACE:include>)
 target_link_libraries(povcodec_core PRIVATE ZLIB::ZLIB PUBLIC Threads::Threads)
 set_target_properties(povcodec_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Installable for renderers: `find_package(povcodec)` then link `povcodec::core`.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(povcodec_core PROPERTIES EXPORT_NAME core)
+install(TARGETS povcodec_core EXPORT povcodecTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/povcodec DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT povcodecTargets NAMESPACE povcodec:: FILE povcodecTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/povcodec)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/povcodecConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/povcodecConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/povcodec)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/povcodecConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/povcodecConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/povcodecConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/povcodec)

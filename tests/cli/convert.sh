@@ -1,0 +1,121 @@
+# povcodec convert on real POV-Ray maps: round trips, streams, batches, and every way it can fail
+# without losing data.
+source "$SRC/tests/lib.sh"
+MAP=$SCENE_MAPS/mirror.ph
+MEDIA=$SCENE_MAPS/media.ph
+cp "$MAP" "$TMP/in.ph"
+cp "$MAP" "$TMP/pristine.ph"
+
+# Bytes 0-16 of every record (location, colour, info) and both counts are kept; the direction
+# bytes change; a trailer names the scheme.
+same_but_directions() {
+  "$PY" - "$1" "$2" <<'PYEOF'
+import struct, sys
+a, b = (open(p, "rb").read() for p in sys.argv[1:3])
+def records(d):
+    s = struct.unpack_from("<i", d, 0)[0]
+    m = struct.unpack_from("<i", d, 4 + 20 * s)[0]
+    recs = [d[4 + 20 * i:4 + 20 * i + 17] for i in range(s)]
+    base = 8 + 20 * s
+    recs += [d[base + 20 * i:base + 20 * i + 17] for i in range(m)]
+    return s, m, recs
+sa, ma, ra = records(a)
+sb, mb, rb = records(b)
+sys.exit(0 if (sa, ma) == (sb, mb) and ra == rb else 1)
+PYEOF
+}
+
+expect 0 "$POVCODEC" convert "$TMP/in.ph" "$TMP/fs.ph" --to fs264
+contains "in.ph -> .*fs.ph: legacy -> fs264, [0-9]+ surface \+ 0 media photons" "$TMP/err"
+cmp -s "$TMP/in.ph" "$TMP/pristine.ph" || fail "convert modified its input"
+same_but_directions "$TMP/in.ph" "$TMP/fs.ph" || fail "legacy -> fs264 changed more than directions"
+expect 0 "$POVCODEC" info "$TMP/fs.ph"
+contains "scheme: fs264 \(from povcodec trailer\)" "$TMP/out"
+expect 0 "$POVCODEC" convert "$TMP/fs.ph" "$TMP/back.ph" --to legacy -q
+[[ ! -s "$TMP/err" ]] || fail "-q still printed: $(cat "$TMP/err")"
+same_but_directions "$TMP/in.ph" "$TMP/back.ph" || fail "fs264 -> legacy changed more than directions"
+# Both sections survive (media map).
+expect 0 "$POVCODEC" convert "$MEDIA" "$TMP/media.fs.ph" --to fs264
+same_but_directions "$MEDIA" "$TMP/media.fs.ph" || fail "media map: more than directions changed"
+# The output is reproducible: the same conversion twice gives the same bytes.
+expect 0 "$POVCODEC" convert "$TMP/in.ph" "$TMP/fs2.ph" --to fs264
+cmp -s "$TMP/fs.ph" "$TMP/fs2.ph" || fail "two conversions of one map differ"
+
+# Standard input and output: the same bytes as file to file.
+"$POVCODEC" convert - - --to fs264 <"$TMP/in.ph" >"$TMP/piped.ph" 2>"$TMP/err" || fail "convert - - failed: $(cat "$TMP/err")"
+cmp -s "$TMP/fs.ph" "$TMP/piped.ph" || fail "convert through pipes differs from file conversion"
+# An FS264 map on a pipe needs --from (the trailer comes last); with it, it converts.
+expect_error 3 "^povcodec: \(standard input\): byte [0-9]+: the trailer says this is a fs264 map.*--from fs264" \
+  sh -c "\"$POVCODEC\" convert - '$TMP/x.ph' --to legacy < '$TMP/fs.ph'"
+[[ ! -e "$TMP/x.ph" ]] || fail "a failed conversion left its output"
+expect 0 sh -c "\"$POVCODEC\" convert - '$TMP/x.ph' --to legacy --from fs264 < '$TMP/fs.ph'"
+cmp -s "$TMP/x.ph" "$TMP/back.ph" || fail "pipe fs264 -> legacy differs from file conversion"
+
+# A FIFO as OUT is written into, not renamed over.
+mkfifo "$TMP/fifo"
+cat "$TMP/fifo" >"$TMP/from-fifo.ph" &
+expect 0 "$POVCODEC" convert "$TMP/in.ph" "$TMP/fifo" --to fs264
+wait
+[[ -p "$TMP/fifo" ]] || fail "the FIFO was replaced"
+cmp -s "$TMP/fs.ph" "$TMP/from-fifo.ph" || fail "map written through a FIFO differs"
+
+# Usage errors: exit 2, one line.
+expect_error 2 "^povcodec: " "$POVCODEC" convert
+expect_error 2 "^povcodec: .*--to" "$POVCODEC" convert "$TMP/in.ph" "$TMP/o.ph" --to bogus
+expect_error 2 "^povcodec: convert takes IN OUT" "$POVCODEC" convert "$TMP/in.ph" --to fs264
+expect_error 2 "^povcodec: " "$POVCODEC" convert "$TMP/in.ph" "$TMP/o.ph" --to fs264 --legacy-decode middle
+
+# Bad input and failed output: exit 3, one line naming the file, nothing left behind.
+expect_error 3 "^povcodec: $TMP/nope.ph: cannot open: No such file or directory$" \
+  "$POVCODEC" convert "$TMP/nope.ph" "$TMP/o.ph" --to fs264
+expect_error 3 "^povcodec: $TMP: is a directory" "$POVCODEC" convert "$TMP" "$TMP/o.ph" --to fs264
+expect_error 3 "is the input file" "$POVCODEC" convert "$TMP/in.ph" "$TMP/in.ph" --to fs264
+expect_error 3 "is the input file" "$POVCODEC" convert "$TMP/in.ph" "$TMP/../$(basename "$TMP")/in.ph" --to fs264
+cmp -s "$TMP/in.ph" "$TMP/pristine.ph" || fail "refused conversion modified the input"
+expect_error 3 "^povcodec: $TMP/missing/o.ph: cannot create a file in $TMP/missing: No such file or directory" \
+  "$POVCODEC" convert "$TMP/in.ph" "$TMP/missing/o.ph" --to fs264
+[[ ! -e "$TMP/o.ph" ]] || fail "a failed conversion left $TMP/o.ph"
+
+# An existing OUT is replaced only by a complete conversion: a failing one leaves it as it was.
+printf 'keep me' >"$TMP/keep.ph"
+head -c 30 "$TMP/in.ph" >"$TMP/short.ph"
+expect_error 3 "^povcodec: $TMP/short.ph: byte 0: surface photon count" \
+  "$POVCODEC" convert "$TMP/short.ph" "$TMP/keep.ph" --to fs264
+[[ "$(cat "$TMP/keep.ph")" == "keep me" ]] || fail "failed conversion damaged the existing OUT"
+ls -A "$TMP" | grep -q povcodec- && fail "temporary file left behind: $(ls -A "$TMP")"
+
+# An unreadable input (permissions hold for an unprivileged user, not for root).
+if command -v setpriv >/dev/null && [[ $(id -u) -eq 0 ]]; then
+  mkdir "$TMP/priv" && chmod 777 "$TMP/priv" && chmod 755 "$TMP"
+  cp "$TMP/in.ph" "$TMP/priv/secret.ph" && chmod 000 "$TMP/priv/secret.ph"
+  expect_error 3 "^povcodec: $TMP/priv/secret.ph: cannot open: Permission denied$" \
+    setpriv --reuid=nobody --regid=nogroup --clear-groups "$POVCODEC" convert "$TMP/priv/secret.ph" "$TMP/priv/o.ph" --to fs264
+fi
+
+# A full disk: a 64 KiB tmpfs cannot hold the converted map; the error names OUT, nothing stays.
+size=$(stat -c %s "$TMP/in.ph")
+if [[ $(id -u) -eq 0 ]] && mkdir "$TMP/full" && mount -t tmpfs -o size=64k tmpfs "$TMP/full" 2>/dev/null; then
+  if [[ $size -gt 65536 ]]; then
+    expect_error 3 "^povcodec: $TMP/full/o.ph: cannot write: No space left on device$" \
+      "$POVCODEC" convert "$TMP/in.ph" "$TMP/full/o.ph" --to fs264
+    [[ -z "$(ls -A "$TMP/full")" ]] || fail "full disk: files left behind: $(ls -A "$TMP/full")"
+  else
+    fail "mirror.ph is only $size bytes: too small to fill the 64 KiB tmpfs"
+  fi
+  umount "$TMP/full"
+else
+  echo "note: not root or no tmpfs: full-disk case not run" >&2
+fi
+
+# Batch: many inputs into a folder; one bad file does not stop the others, and makes the exit 3.
+mkdir "$TMP/batch"
+cp "$MAP" "$TMP/a.ph"
+cp "$MEDIA" "$TMP/b.ph"
+expect 3 "$POVCODEC" convert "$TMP/a.ph" "$TMP/short.ph" "$TMP/b.ph" -o "$TMP/batch" --to fs264
+[[ -s "$TMP/batch/a.ph" && -s "$TMP/batch/b.ph" && ! -e "$TMP/batch/short.ph" ]] ||
+  fail "batch: good files not all converted, or the bad one left output: $(ls "$TMP/batch")"
+contains "^povcodec: $TMP/short.ph: byte 0: " "$TMP/err"
+cmp -s "$TMP/batch/a.ph" "$TMP/fs.ph" || fail "batch output differs from single conversion"
+expect_error 3 "output folder does not exist" "$POVCODEC" convert "$TMP/a.ph" -o "$TMP/nodir" --to fs264
+
+finish
