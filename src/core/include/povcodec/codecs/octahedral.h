@@ -1,0 +1,124 @@
+// Octahedral directions (Cigolle, Donow, Evangelakos, Mara, McGuire, Meyer, "A Survey of
+// Efficient Representations for Independent Unit Vectors", JCGT 3(2), 2014, section 3.2 and
+// listings 1 to 6).
+//
+// Map: project d onto the octahedron |x| + |y| + |z| = 1 and look at it along the pole. With
+// povcodec's Y pole the paper's (x, y, z) is our (x, z, y):
+//   p = (x, z) / (|x| + |y| + |z|)                                    upper hemisphere, y > 0
+//   p = ((1 - |p.z|) * signNotZero(p.x), (1 - |p.x|) * signNotZero(p.y))   y <= 0: fold the
+//       lower half over the diagonals, so the whole sphere fills the square [-1, 1]^2
+// with signNotZero(a) = a >= 0 ? +1 : -1 (so -0.0 counts as positive, as in the paper).
+// Inverse: v = (p.x, 1 - |p.x| - |p.y|, p.y), unfolded the same way when v.y < 0, normalised.
+//
+// Quantisation, the paper's snorm convention with B bits per axis: M = 2^(B-1) - 1 levels on each
+// side of 0, so 2^B - 1 levels per axis (255 for B = 8; the bit pattern -2^(B-1) is never
+// used). Axis value a in [-1, 1] becomes the integer k = round(a * M) in [-M, M]; the code is
+//   code = (k_x + M) * (2M + 1) + (k_z + M),       in [0, (2M + 1)^2)
+// (a mixed-radix index, so every code below codeCount() is a valid direction).
+//  - rtn: k = round half up of a * M (floor(a * M + 0.5); ties are a measure-zero set).
+//  - precise: the paper's listing 6: try the four codes floor/ceil(a * M) on each axis and keep
+//    the one whose decoded direction is nearest d (largest cosine). Never worse than rtn, which is
+//    one of the four.
+//
+// Valid range: any finite non-zero vector (the projection is scale-free; vectors whose
+// |x|+|y|+|z| would overflow or underflow are normalised first). Failure points, handled:
+//  - NaN, infinite or zero input: invalidInputCode(), the code of +X (like legacy's code 0).
+//  - exact -Y: p = (0, 0) folds to (1, 1), a corner; the four corners all decode to -Y.
+//  - the equator (y = 0) and the fold: both formulas agree there, so no seam in the code.
+//  - codes >= codeCount() decode as invalidInputCode() does (+X).
+// Error bound (rtn): exact, from the cell geometry: on each of the eight triangles of the square
+// the map is projective, so a cell's image is a spherical polygon with great-circle edges and its
+// farthest point from the decoded centre is a vertex (a cell corner or where a cell edge crosses
+// u = 0, v = 0 or |u| + |v| = 1). octahedralRoundedMaxErrorDeg() visits every cell.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+
+#include "povcodec/codec.h"
+
+namespace povcodec {
+
+enum class OctahedralEncode { rtn, precise };
+
+// The square point of d (|p.x|, |p.y| <= 1). d finite and non-zero.
+struct OctPoint {
+  double u = 0, v = 0;
+};
+OctPoint octahedralProject(Vec3 d);
+// The unit direction of a square point (the map's inverse; any point of [-1, 1]^2).
+Vec3 octahedralUnproject(OctPoint p);
+
+// Exact largest angular error of the rtn encoder with bitsPerAxis bits per axis, in degrees
+// (every cell's vertices; about 4^bitsPerAxis / 4 cells, 0.1 s for 12 bits).
+double octahedralRoundedMaxErrorDeg(int bitsPerAxis);
+
+class OctahedralCodec final : public CodecBase<OctahedralCodec> {
+ public:
+  OctahedralCodec(int bitsPerAxis, OctahedralEncode how);
+
+  std::string name() const override;
+  std::string summary() const override;
+  int bits() const override { return 2 * bitsPerAxis_; }
+  int bitsPerAxis() const { return bitsPerAxis_; }
+  uint64_t codeCount() const override { return uint64_t(levels_) * uint64_t(levels_); }
+  uint32_t invalidInputCode() const override { return invalidCode_; }
+  ErrorBound maxError() const override;
+
+  uint32_t encodeOne(Vec3 d) const {
+    if (!isEncodable(d)) return invalidCode_;
+    const OctPoint p = octahedralProject(d);
+    return how_ == OctahedralEncode::rtn ? encodeRounded(p) : encodePrecise(d, p);
+  }
+  Vec3 decodeOne(uint32_t code) const {
+    if (code >= codeCount()) code = invalidCode_;
+    const uint32_t i = code / levels_, j = code - i * levels_;
+    return octahedralUnproject({(double(i) - m_) * invM_, (double(j) - m_) * invM_});
+  }
+
+ private:
+  uint32_t encodeRounded(OctPoint p) const {
+    // a * M + M + 0.5 lies in [0.5, 2M + 0.5]: truncation is floor, so this rounds half up.
+    const uint32_t i = uint32_t(p.u * m_ + (m_ + 0.5));
+    const uint32_t j = uint32_t(p.v * m_ + (m_ + 0.5));
+    return i * levels_ + j;
+  }
+  uint32_t encodePrecise(Vec3 d, OctPoint p) const;
+
+  int bitsPerAxis_;
+  OctahedralEncode how_;
+  uint32_t levels_;  // 2M + 1
+  double m_;         // M = 2^(bits-1) - 1
+  double invM_;
+  uint32_t invalidCode_;
+  mutable std::once_flag boundOnce_;
+  mutable double roundedBoundDeg_ = 0;
+};
+
+inline OctPoint octahedralProject(Vec3 d) {
+  double s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
+  if (!(s > 1e-300 && s < 1e300)) {  // 1/s would overflow, or s did
+    d = normalized(d);
+    s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
+  }
+  const double inv = 1.0 / s;
+  const double u = d.x * inv, v = d.z * inv;
+  if (d.y > 0) return {u, v};
+  return {(1.0 - std::fabs(v)) * (u >= 0 ? 1.0 : -1.0),
+          (1.0 - std::fabs(u)) * (v >= 0 ? 1.0 : -1.0)};
+}
+
+inline Vec3 octahedralUnproject(OctPoint p) {
+  double x = p.u, z = p.v;
+  const double y = 1.0 - std::fabs(x) - std::fabs(z);
+  if (y < 0) {
+    const double fx = (1.0 - std::fabs(z)) * (x >= 0 ? 1.0 : -1.0);
+    z = (1.0 - std::fabs(x)) * (z >= 0 ? 1.0 : -1.0);
+    x = fx;
+  }
+  const double inv = 1.0 / std::sqrt(x * x + y * y + z * z);
+  return {x * inv, y * inv, z * inv};
+}
+
+}  // namespace povcodec
