@@ -4,3 +4,6 @@ add_executable(povcodec ${POVCODEC_CLI_SOURCES})
 target_link_libraries(povcodec PRIVATE povcodec::core povcodec_exr CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(povcodec PRIVATE POVCODEC_VERSION="${PROJECT_VERSION}")
+# build/povcodec, where the README and the scripts look for it.
+set_target_properties(povcodec PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS povcodec RUNTIME DESTINATION bin)
