@@ -29,9 +29,11 @@ uint64_t codesDefined(DirectionScheme s) {
 
 std::string kdSummary(const KdTreeReport& k) {
   if (k.records == 0) return "empty";
-  if (k.ok()) return "ok (order and split axes as POV-Ray builds them)";
-  return "NOT a POV-Ray kd-tree: " + std::to_string(k.orderViolations) + " order violations, " +
-         std::to_string(k.axisMismatches) + " axis mismatches, " + std::to_string(k.infoAbove2) +
+  if (k.ok())
+    return "ok (every split on its range's widest axis, as POV-Ray builds it; " +
+           std::to_string(k.inexactNodes) + " nodes with a record on the wrong side, as " +
+           "POV-Ray's inexact median selection leaves them)";
+  return "NOT as POV-Ray builds it: " + std::to_string(k.axisMismatches) + " axis mismatches, " + std::to_string(k.infoAbove2) +
          " bad info bytes, " + std::to_string(k.leafNonZero) + " non-zero leaves";
 }
 
@@ -62,7 +64,7 @@ nlohmann::ordered_json sectionJson(const SectionInfo& s) {
   j["kd_tree"] = {{"ok", s.kdTree.ok()},
                   {"info_above_2", s.kdTree.infoAbove2},
                   {"leaf_non_zero", s.kdTree.leafNonZero},
-                  {"order_violations", s.kdTree.orderViolations},
+                  {"inexact_nodes", s.kdTree.inexactNodes},
                   {"axis_mismatches", s.kdTree.axisMismatches}};
   return j;
 }

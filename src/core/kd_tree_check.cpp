@@ -43,7 +43,7 @@ void KdTreeCheck::add(const float loc[3], uint8_t info) {
   if (info <= 2) {
     node.pivot = loc[info];
     // The left half's extent is complete: everything in it must lie at or below the node.
-    if (node.lo < node.mid && node.mx[info] > node.pivot) ++report_.orderViolations;
+    if (node.lo < node.mid && node.mx[info] > node.pivot) ++report_.inexactNodes;
   }
   for (int a = 0; a < 3; ++a) {
     node.mn[a] = std::min(node.mn[a], loc[a]);
@@ -62,7 +62,7 @@ void KdTreeCheck::add(const float loc[3], uint8_t info) {
     if (stack_.empty()) break;
     Frame& parent = stack_.back();
     if (parent.nodeSeen && parent.axis <= 2 && done.mn[parent.axis] < parent.pivot)
-      ++report_.orderViolations;  // right half below the node
+      ++report_.inexactNodes;  // right half below the node
     for (int a = 0; a < 3; ++a) {
       parent.mn[a] = std::min(parent.mn[a], done.mn[a]);
       parent.mx[a] = std::max(parent.mx[a], done.mx[a]);

@@ -61,7 +61,6 @@ void warnSection(const SectionInfo& s, Section which, std::vector<std::string>& 
   say(s.zeroExponentWithMantissa, "photons with RGBE exponent 0 but non-zero mantissas");
   say(s.kdTree.infoAbove2, "info bytes above 2 (not a kd-tree axis)");
   say(s.kdTree.leafNonZero, "kd-tree leaves with a non-zero info byte");
-  say(s.kdTree.orderViolations, "records out of kd-tree order");
   say(s.kdTree.axisMismatches, "kd-tree nodes not split on their widest axis");
   say(s.undefinedLegacyCodes, "legacy direction codes that POV-Ray never writes");
 }

@@ -18,7 +18,7 @@ struct SectionInfo {
   uint64_t nonFiniteLocations = 0;        // NaN or infinite coordinates (read, but warned about)
   double fluxMin = 0, fluxMax = 0;        // over the r, g, b channels of the photons with flux
   uint64_t zeroFlux = 0;                  // exponent 0: no flux
-  uint64_t zeroExponentWithMantissa = 0;  // exponent 0 but mantissas set: not what POV-Ray writes
+  uint64_t zeroExponentWithMantissa = 0;  // exponent 0 but mantissas set: decodes as no flux
   uint64_t distinctCodes = 0;             // distinct 16-bit direction codes
   uint64_t undefinedLegacyCodes = 0;      // legacy codes POV-Ray never writes
   KdTreeReport kdTree;

@@ -1,0 +1,124 @@
+// The streaming kd-tree check against real POV-Ray maps, a tree built here with an exact median,
+// and the same records shuffled.
+#include "povcodec/kd_tree_check.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+#include <random>
+
+#include "povcodec/map_reader.h"
+
+namespace povcodec {
+namespace {
+
+struct Point {
+  float p[3];
+  uint8_t info = 0;
+};
+
+// POV-Ray's layout (PhotonMap::sortAndSubdivide) with an exact median: every record on its side.
+void buildExact(std::vector<Point>& v, int lo, int hi) {
+  if (lo > hi) return;
+  if (lo == hi) {
+    v[lo].info = 0;
+    return;
+  }
+  float mn[3], mx[3];
+  for (int a = 0; a < 3; ++a) {
+    mn[a] = mx[a] = v[lo].p[a];
+    for (int i = lo; i <= hi; ++i)
+      mn[a] = std::min(mn[a], v[i].p[a]), mx[a] = std::max(mx[a], v[i].p[a]);
+  }
+  int axis = 0;
+  if (mx[1] - mn[1] > mx[axis] - mn[axis]) axis = 1;
+  if (mx[2] - mn[2] > mx[axis] - mn[axis]) axis = 2;
+  const int mid = (lo + hi) >> 1;
+  std::nth_element(v.begin() + lo, v.begin() + mid, v.begin() + hi + 1,
+                   [axis](const Point& a, const Point& b) { return a.p[axis] < b.p[axis]; });
+  v[mid].info = static_cast<uint8_t>(axis);
+  buildExact(v, lo, mid - 1);
+  buildExact(v, mid + 1, hi);
+}
+
+KdTreeReport check(const std::vector<Point>& v) {
+  KdTreeCheck c(v.size());
+  for (const auto& x : v) c.add(x.p, x.info);
+  return c.finish();
+}
+
+std::vector<Point> randomPoints(size_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-10, 10);
+  std::vector<Point> v(n);
+  for (auto& x : v) x.p[0] = u(rng), x.p[1] = 0.3f * u(rng), x.p[2] = 2 * u(rng);
+  return v;
+}
+
+TEST(KdTreeCheck, ExactTreePassesWithNoInexactNodes) {
+  for (size_t n : {0, 1, 2, 3, 7, 100, 1023, 1024, 5000}) {
+    auto v = randomPoints(n, static_cast<uint32_t>(n));
+    buildExact(v, 0, static_cast<int>(n) - 1);
+    const auto r = check(v);
+    EXPECT_TRUE(r.ok()) << n;
+    EXPECT_EQ(r.records, n);
+    EXPECT_EQ(r.inexactNodes, 0u) << n;
+  }
+}
+
+TEST(KdTreeCheck, ShuffledOrMarkedTreeFails) {
+  auto v = randomPoints(2000, 7);
+  buildExact(v, 0, 1999);
+  auto shuffled = v;
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(1));
+  EXPECT_GT(check(shuffled).axisMismatches, 0u);
+  auto badInfo = v;
+  badInfo[999].info = 7;
+  EXPECT_EQ(check(badInfo).infoAbove2, 1u);
+  auto badLeaf = v;
+  badLeaf[0].info = 2;  // range [0, 0] is a leaf
+  EXPECT_EQ(check(badLeaf).leafNonZero, 1u);
+  // Moving one record across its node is an inexact node, not a failure: POV-Ray does it too.
+  auto swapped = v;
+  std::swap(swapped[998].p, swapped[1000].p);
+  EXPECT_GT(check(swapped).inexactNodes + check(swapped).axisMismatches, 0u);
+}
+
+TEST(KdTreeCheck, RealPovRayMapsAreTreesAsPovRayBuildsThem) {
+  int maps = 0;
+  for (const auto& e : std::filesystem::directory_iterator(POVCODEC_SCENE_MAPS)) {
+    if (e.path().extension() != ".ph") continue;
+    auto r = MapReader::open(e.path().string());
+    ASSERT_TRUE(r) << r.error().describe();
+    std::vector<PhotonRecord> buf(4096);
+    std::optional<KdTreeCheck> kd;
+    std::vector<KdTreeReport> reports;
+    for (;;) {
+      auto c = r->next(buf);
+      ASSERT_TRUE(c) << c.error().describe();
+      if (c->count == 0) break;
+      if (c->first == 0) {
+        if (kd) reports.push_back(kd->finish());
+        kd.emplace(c->section == Section::surface ? r->layout().surfaceCount
+                                                  : *r->layout().mediaCount);
+      }
+      for (size_t i = 0; i < c->count; ++i) {
+        float loc[3];
+        photonLocation(buf[i], r->layout().endian, loc);
+        kd->add(loc, buf[i].info);
+      }
+    }
+    if (kd) reports.push_back(kd->finish());
+    for (const auto& k : reports) {
+      EXPECT_TRUE(k.ok()) << e.path() << ": " << k.axisMismatches << " axis mismatches";
+      EXPECT_GT(k.records, 0u);
+    }
+    ++maps;
+  }
+  EXPECT_GE(maps, 5);
+}
+
+}  // namespace
+}  // namespace povcodec
