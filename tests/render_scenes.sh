@@ -52,7 +52,48 @@ map_counts() {
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { print b - a }'; }
 
 start=$(date +%s.%N)
-rendered=0 kept=0
+
+# render_one NAME POV: renders one scene into OUT; prints its summary line, or the reason it
+# failed on stderr and returns 1.
+render_one() {
+  local name=$1 pov=$2 stage="$out/.render-$1" t0 t1 counts surface media
+  rm -rf "$stage"
+  mkdir -p "$stage/.povray/3.7"
+  : >"$stage/.povray/3.7/povray.conf"
+  printf '%s\n' Width=64 Height=48 Quality=9 Antialias=Off Display=Off Verbose=Off \
+    Pause_When_Done=Off Output_to_File=On Output_File_Type=N >"$stage/render.ini"
+  t0=$(date +%s.%N)
+  if ! (cd "$stage" && HOME="$stage" POVINI="$stage/render.ini" \
+          "$povray" "+I$pov" "+O$name.png" +W64 +H48 +Q9 -A -D +FN >"$out/$name.log" 2>&1); then
+    echo "render_scenes: $name: POV-Ray failed; last lines of $out/$name.log:" >&2
+    tail -n 20 "$out/$name.log" >&2
+    rm -rf "$stage"
+    return 1
+  fi
+  if [[ ! -s $stage/$name.ph ]]; then
+    echo "render_scenes: $name: POV-Ray wrote no map $name.ph (no photons stored, or the" \
+         "scene's save_file is not \"$name.ph\"); see $out/$name.log" >&2
+    rm -rf "$stage"
+    return 1
+  fi
+  if ! counts=$(map_counts "$stage/$name.ph"); then
+    echo "render_scenes: $name: $name.ph is not a well-formed photon map (counts and size disagree)" >&2
+    rm -rf "$stage"
+    return 1
+  fi
+  mv -f "$stage/$name.png" "$out/$name.png" 2>/dev/null || true
+  mv -f "$stage/$name.ph" "$out/$name.ph"
+  rm -rf "$stage"
+  t1=$(date +%s.%N)
+  read -r surface media <<<"$counts"
+  printf 'render_scenes: %-14s %6d surface %6d media photons  %.1f s\n' \
+    "$name" "$surface" "$media" "$(elapsed "$t0" "$t1")"
+}
+
+# A tiny render spends most of its wall time waiting, not computing (about 0.9 s wall for 0.1 s
+# of CPU with 3.7.0.10), so the scenes render side by side.
+names=() pids=()
+kept=0
 for pov in "${povs[@]}"; do
   name=$(basename "$pov" .pov)
   map="$out/$name.ph"
@@ -60,50 +101,23 @@ for pov in "${povs[@]}"; do
     kept=$((kept + 1))
     continue
   fi
-
-  stage="$out/.render-$name"
-  rm -rf "$stage"
-  mkdir -p "$stage/.povray/3.7"
-  : >"$stage/.povray/3.7/povray.conf"
-  cat >"$stage/render.ini" <<'EOF'
-Width=64
-Height=48
-Quality=9
-Antialias=Off
-Display=Off
-Verbose=Off
-Pause_When_Done=Off
-Output_to_File=On
-Output_File_Type=N
-EOF
-  t0=$(date +%s.%N)
-  if ! (cd "$stage" && HOME="$stage" POVINI="$stage/render.ini" \
-          "$povray" "+I$pov" "+O$name.png" +W64 +H48 +Q9 -A -D +FN >"$out/$name.log" 2>&1); then
-    echo "render_scenes: $name: POV-Ray failed; last lines of $out/$name.log:" >&2
-    tail -n 20 "$out/$name.log" >&2
-    rm -rf "$stage"
-    exit 1
+  render_one "$name" "$pov" >"$out/.$name.summary" 2>"$out/.$name.errors" &
+  names+=("$name")
+  pids+=($!)
+done
+failed=0 ok=0
+for i in "${!names[@]}"; do
+  name=${names[$i]}
+  if wait "${pids[$i]}"; then
+    cat "$out/.$name.summary"
+    ok=$((ok + 1))
+  else
+    cat "$out/.$name.errors" >&2
+    failed=$((failed + 1))
   fi
-  if [[ ! -s $stage/$name.ph ]]; then
-    echo "render_scenes: $name: POV-Ray wrote no map $name.ph (no photons stored, or the" \
-         "scene's save_file is not \"$name.ph\"); see $out/$name.log" >&2
-    rm -rf "$stage"
-    exit 1
-  fi
-  if ! counts=$(map_counts "$stage/$name.ph"); then
-    echo "render_scenes: $name: $name.ph is not a well-formed photon map (counts and size disagree)" >&2
-    rm -rf "$stage"
-    exit 1
-  fi
-  mv -f "$stage/$name.png" "$out/$name.png" 2>/dev/null || true
-  mv -f "$stage/$name.ph" "$map"
-  rm -rf "$stage"
-  t1=$(date +%s.%N)
-  read -r surface media <<<"$counts"
-  printf 'render_scenes: %-14s %6d surface %6d media photons  %.1f s\n' \
-    "$name" "$surface" "$media" "$(elapsed "$t0" "$t1")"
-  rendered=$((rendered + 1))
+  rm -f "$out/.$name.summary" "$out/.$name.errors"
 done
 end=$(date +%s.%N)
-printf 'render_scenes: %d rendered, %d up to date, %.1f s in all\n' \
-  "$rendered" "$kept" "$(elapsed "$start" "$end")"
+printf 'render_scenes: %d rendered, %d failed, %d up to date, %.1f s in all\n' \
+  "$ok" "$failed" "$kept" "$(elapsed "$start" "$end")"
+[[ $failed -eq 0 ]]

@@ -16,25 +16,35 @@ PIXEL_BYTES=$((64 * 48 * 3))
 # changes 31 to 255 levels on these scenes). Measured with 3.7.0.10: see the test's output.
 MAX_ROUNDTRIP_LEVELS=8
 
-# render_from MAP NAME OUT.ppm: renders scenes/NAME.pov from MAP (load_file) into OUT.ppm, with
-# no user or system POV-Ray configuration (as render_scenes.sh does). Fails the check when
-# POV-Ray fails, which it does when it cannot load the map.
-render_from() {
+# render_job MAP NAME OUT: renders scenes/NAME.pov from MAP (load_file) and writes the pixels
+# (the last W x H x 3 bytes of the PPM: its header holds the render date) to OUT, or the reason
+# to OUT.err. No user or system POV-Ray configuration is used (as in render_scenes.sh). POV-Ray
+# exits non-zero when it cannot load the map. Runs as a background job: tiny renders mostly wait.
+render_job() {
   local map=$1 name=$2 out=$3 stage
   stage=$(mktemp -d "$TMP/render.XXXX")
   mkdir -p "$stage/.povray/3.7"
   : >"$stage/.povray/3.7/povray.conf"
-  printf 'Display=Off\nVerbose=Off\nPause_When_Done=Off\n' >"$stage/render.ini"
+  printf '%s\n' Display=Off Verbose=Off Pause_When_Done=Off >"$stage/render.ini"
   cp "$map" "$stage/$name.ph"
-  checks=$((checks + 1))
   if ! (cd "$stage" && HOME="$stage" POVINI="$stage/render.ini" "$POVRAY" "+I$SRC/scenes/$name.pov" \
           "+O$name.ppm" +W64 +H48 +Q9 -A -D +FP Declare=LoadMap=1 >"$stage/log" 2>&1); then
-    fail "$name: POV-Ray could not render from $(basename "$map"): $(grep -i error "$stage/log" | head -3)"
+    echo "POV-Ray could not render from $(basename "$map"): $(grep -i error "$stage/log" | head -3)" >"$out.err"
+  elif ! cmp -s "$map" "$stage/$name.ph"; then
+    echo "POV-Ray modified the map it loaded" >"$out.err"
+  else
+    tail -c "$PIXEL_BYTES" "$stage/$name.ppm" >"$out"
+  fi
+  rm -rf "$stage"
+}
+
+# rendered NAME OUT: the render job for OUT succeeded (a check; fails with its reason if not).
+rendered() {
+  checks=$((checks + 1))
+  if [[ -s $2.err || ! -s $2 ]]; then
+    fail "$1: $(cat "$2.err" 2>/dev/null || echo "no pixels from $(basename "$2")")"
     return 1
   fi
-  cmp -s "$map" "$stage/$name.ph" || fail "$name: POV-Ray modified the map it loaded"
-  # The PPM header holds the render date: compare the pixels only (the last W x H x 3 bytes).
-  tail -c "$PIXEL_BYTES" "$stage/$name.ppm" >"$out"
 }
 
 # pixel_diff A B: "DIFFERING_BYTES MAX_ABS_DIFF MEAN_ABS_DIFF" over the 8-bit channels.
@@ -92,51 +102,72 @@ for map in "$SCENE_MAPS"/*.ph; do
 done
 [[ ${#scenes[@]} -ge 6 ]] || fail "expected the fixture's six scene maps in $SCENE_MAPS, found ${#scenes[@]}"
 
+# Maps to render, per scene: orig (the fixture's), back (legacy -> FS264 -> legacy), trailer
+# (legacy -> legacy: the original plus povcodec's trailer) and zero (the control).
 for name in "${scenes[@]}"; do
   orig=$SCENE_MAPS/$name.ph
   d=$TMP/$name
   mkdir -p "$d"
-  render_from "$orig" "$name" "$d/orig.pix" || continue
-
-  # legacy -> FS264 -> legacy: only directions change, and POV-Ray renders from it.
+  cp "$orig" "$d/orig.ph"
   expect 0 "$POVCODEC" convert "$orig" "$d/fs264.ph" --to fs264 -q
   expect 0 "$POVCODEC" convert "$d/fs264.ph" "$d/back.ph" --to legacy -q
   checks=$((checks + 1))
-  if ! changed=$(same_but_directions "$orig" "$d/back.ph"); then
+  if changed=$(same_but_directions "$orig" "$d/back.ph"); then
+    echo "$changed" >"$d/changed"
+  else
     fail "$name: legacy -> fs264 -> legacy: $changed"
-    continue
+    rm -f "$d/back.ph"
   fi
-  if render_from "$d/back.ph" "$name" "$d/back.pix"; then
+  expect 0 "$POVCODEC" convert "$orig" "$d/trailer.ph" --to legacy -q
+  checks=$((checks + 1))
+  if ! cmp -s "$orig" <(head -c "$(stat -c %s "$orig")" "$d/trailer.ph") ||
+     [[ $(stat -c %s "$d/trailer.ph") -ne $(($(stat -c %s "$orig") + 32)) ]]; then
+    fail "$name: legacy -> legacy is not the original map plus a 32-byte trailer"
+    rm -f "$d/trailer.ph"
+  fi
+  zero_directions "$orig" "$d/zero.ph"
+done
+
+# All renders side by side (each is about 0.9 s of mostly waiting), then the comparisons.
+jobs_started=0
+for name in "${scenes[@]}"; do
+  for kind in orig back trailer zero; do
+    [[ -f $TMP/$name/$kind.ph ]] || continue
+    render_job "$TMP/$name/$kind.ph" "$name" "$TMP/$name/$kind.pix" &
+    jobs_started=$((jobs_started + 1))
+    if ((jobs_started % 8 == 0)); then wait; fi
+  done
+done
+wait
+
+for name in "${scenes[@]}"; do
+  d=$TMP/$name
+  rendered "$name" "$d/orig.pix" || continue
+
+  if [[ -f $d/back.ph ]] && rendered "$name" "$d/back.pix"; then
     read -r ndiff maxdiff meandiff <<<"$(pixel_diff "$d/orig.pix" "$d/back.pix")"
-    echo "$name: round trip changed the direction of $changed photons;" \
+    echo "$name: legacy -> fs264 -> legacy changed the direction bytes of $(cat "$d/changed") photons;" \
          "render from it: $ndiff of $PIXEL_BYTES channel bytes differ, max $maxdiff, mean $meandiff"
     checks=$((checks + 1))
     [[ $maxdiff -le $MAX_ROUNDTRIP_LEVELS ]] ||
       fail "$name: round-trip render differs by up to $maxdiff levels (limit $MAX_ROUNDTRIP_LEVELS)"
   fi
 
-  # legacy -> legacy: the same bytes plus the trailer, and the same pixels.
-  expect 0 "$POVCODEC" convert "$orig" "$d/trailer.ph" --to legacy -q
-  checks=$((checks + 1))
-  if cmp -s "$orig" <(head -c "$(stat -c %s "$orig")" "$d/trailer.ph") &&
-     [[ $(stat -c %s "$d/trailer.ph") -eq $(($(stat -c %s "$orig") + 32)) ]]; then
-    if render_from "$d/trailer.ph" "$name" "$d/trailer.pix"; then
-      checks=$((checks + 1))
-      cmp -s "$d/orig.pix" "$d/trailer.pix" ||
-        fail "$name: the map with povcodec's trailer renders differently: $(pixel_diff "$d/orig.pix" "$d/trailer.pix")"
+  if [[ -f $d/trailer.ph ]] && rendered "$name" "$d/trailer.pix"; then
+    checks=$((checks + 1))
+    if cmp -s "$d/orig.pix" "$d/trailer.pix"; then
+      echo "$name: the map with povcodec's trailer renders pixel-identical"
+    else
+      fail "$name: the map with povcodec's trailer renders differently: $(pixel_diff "$d/orig.pix" "$d/trailer.pix")"
     fi
-  else
-    fail "$name: legacy -> legacy is not the original map plus a 32-byte trailer"
   fi
 
-  # Control: zeroed directions must show in the pixels.
-  zero_directions "$orig" "$d/zero.ph"
-  if render_from "$d/zero.ph" "$name" "$d/zero.pix"; then
+  if rendered "$name" "$d/zero.pix"; then
     read -r zdiff zmax zmean <<<"$(pixel_diff "$d/orig.pix" "$d/zero.pix")"
+    echo "$name: control with zeroed directions: $zdiff channel bytes differ, max $zmax, mean $zmean"
     checks=$((checks + 1))
     [[ $zmax -gt $MAX_ROUNDTRIP_LEVELS ]] ||
       fail "$name: zeroing every direction changed pixels by only $zmax levels: the limit is blind"
-    echo "$name: control with zeroed directions: $zdiff channel bytes differ, max $zmax, mean $zmean"
   fi
 done
 
