@@ -78,7 +78,7 @@ TEST(KdTreeCheck, ShuffledOrMarkedTreeFails) {
   badInfo[999].info = 7;
   EXPECT_EQ(check(badInfo).infoAbove2, 1u);
   auto badLeaf = v;
-  badLeaf[0].info = 2;  // range [0, 0] is a leaf
+  badLeaf[1].info = 2;  // ranges [0,999] .. [0,1] have nodes at 0; [1,1] is a leaf
   EXPECT_EQ(check(badLeaf).leafNonZero, 1u);
   // Moving one record across its node is an inexact node, not a failure: POV-Ray does it too.
   auto swapped = v;
