@@ -44,3 +44,7 @@ if(POVCODEC_FUZZ)
                    sh -c "mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus' && exec '$<TARGET_FILE:map_reader_fuzz>' -max_total_time=20 -rss_limit_mb=512 -malloc_limit_mb=64 -print_final_stats=1 '${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus' '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus'")
   set_tests_properties(fuzz.map_reader PROPERTIES TIMEOUT 120 LABELS fuzz)
 endif()
+
+# A consumer project builds and links against the installed package (find_package(povcodec)).
+add_test(NAME install.consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 LABELS install)

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs the core library from the build tree BUILD into a temporary prefix, then configures,
+# builds and runs the consumer project against it. Usage: run.sh BUILD_DIR
+set -euo pipefail
+build=$1
+here=$(cd "$(dirname "$0")" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+[[ -f "$tmp/prefix/lib/cmake/povcodec/povcodecConfig.cmake" ]] || { echo "no package config installed"; exit 1; }
+cmake -S "$here" -B "$tmp/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$tmp/build" >/dev/null
+"$tmp/build/consumer"
