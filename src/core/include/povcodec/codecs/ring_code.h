@@ -1,0 +1,239 @@
+// Ring codes: a direction is quantised to one of a set of latitude rows ("rings"), each row
+// holding a number of equally spaced longitudes. FS264 (bugs.povray.org task 264), the FS family
+// at other sizes and Smith, Petrova & Schaefer 2012 (smith.h) are all tables for this one
+// structure; this file holds the machinery they share.
+//
+// Conventions (POV-Ray's, shared/FORMAT.md): Y is the pole; for a unit vector u
+//   latitude  = atan2(u.y, sqrt(u.x^2 + u.z^2))   -pi/2 .. pi/2 (stable at the poles, unlike asin)
+//   longitude = atan2(u.z, u.x)                    -pi .. pi, from +X toward +Z
+//
+// The table (RingTable): rows r = 0 .. L-1 from the south pole up, at strictly increasing
+// latitudes lat[r]; row r holds n[r] = lngCount[r] codes. Codes are numbered row by row:
+//   code = latBase[r] + j,  latBase[r] = n[0] + ... + n[r-1],  0 <= j < n[r]
+// Code j of row r is the direction at latitude lat[r] and longitude (the seed's formula, with an
+// optional per-row offset o[r] in cells, 0 unless a table asks for it):
+//   lng(r, j) = ((j + o[r]) / n[r] - 0.5) * 2 pi      (j = 0, o = 0 is -pi, the -X seam)
+// A row at latitude +-pi/2 is a pole: it must hold exactly one code, decoded to exactly (0,+-1,0).
+//
+// Encoders (every one returns kRingInvalidInputCode = 0 for NaN, infinite or zero input, and
+// normalises any other input with povcodec::normalized first, so scale does not matter):
+//  - rounding: the seed's encoder. Nearest row in latitude, then nearest longitude in that row:
+//      latCode = (int)((L-1) * (lat/pi + 0.5) + 0.5)           (rows uniform from pole to pole)
+//      lngCode = (int)(n * (lng/(2 pi) + 0.5) - o + 0.5) mod n
+//    Its cell is a latitude/longitude rectangle; the worst case is a corner of one.
+//  - nearest: the code whose decoded direction c (the trig decoder's, in double) is closest to u,
+//    i.e. the largest score(u, c) = (u.x*c.x + u.y*c.y) + u.z*c.z, evaluated in double exactly
+//    in that order; ties (equal scores) go to the lowest code. This definition over all codes IS
+//    the specification; encodeNearestReference() and encodeNearest() are proven equal to it
+//    (see below) and checked against a search over all codes in tests/unit/ring_code_test.cpp.
+//
+// Why two rows suffice (encodeNearestReference): let Eseed be the rounding encoder's exact worst
+// case, so every point has a code within Eseed and the nearest code is within E <= Eseed. The
+// angle between two directions is at least the difference of their latitudes. For a point at
+// latitude lat[r] <= phi <= lat[r+1], every code of rows r-1 and below or r+2 and above is at
+// least min(lat[k+1] - lat[k]) away, so when Eseed < that minimum row gap (the constructor
+// checks it; FS264: 0.563 < 0.8 degrees) only rows r and r+1 can hold the nearest code. Within
+// a row, the distance to code j grows with the longitude difference (for |dlng| <= pi), so only
+// the two codes on either side of the point's longitude, floor(t) and floor(t)+1 with
+// t = n (lng/(2 pi) + 0.5) - o, can be nearest. Both bracket choices tolerate rounding: if the
+// computed bracket is off by one, the point lies within rounding of a row (or longitude) of the
+// bracket, and the row (longitude) left out is a full gap away, far beyond double rounding.
+//
+// encodeNearest() (the fast one) returns the same code without atan2 and, for three points in
+// four, without looking at any centre:
+//  1. u = d / sqrt(d.d) (within 1e-15 of normalized(d)); the row r below u from a bucket on y
+//     (on h = sqrt(x^2 + z^2) within 11.5 degrees of a pole) and one branch-free step.
+//  2. Which of rows r, r+1 can win: a point at latitude phi is at least lat[r+1] - phi from
+//     every code of row r+1 and at most D_r(phi) = angle((phi, pi/n_r), (lat[r], 0)) from the
+//     nearest of row r, so below the root of D_r(phi) = lat[r+1] - phi (less 1e-9 rad) only row
+//     r can, above the mirror-image root only row r+1 (FS264: outside ~24% of each gap).
+//  3. The longitude from a polynomial arctangent (error < 2.4e-10 rad, measured in the test),
+//     t = lng n/(2 pi) + n/2 - o, and the code round(t); both neighbours only when t is within
+//     kLngMargin = 1/1024 cell of half-way (the arctangent moves t by < 3e-7 cells at 7300
+//     codes a row; the constructor checks the row length).
+//  4. One candidate left: that is the code. Else approximate scores
+//     y sin(lat_q) + h cos(lat_q) cos(dlng), dlng = (t - j) 2 pi / n, within 3e-10 of the
+//     definition's (the arctangent's error; the rest is ~1e-15): a lead of more than 1e-9
+//     decides, and only closer calls compute the definition's scores (double table or cos/sin).
+// What a step leaves out is farther by a margin (1e-9 rad, 1/1024 cell, 1e-9 in score) far
+// beyond double rounding (~1e-16): the 1/1024-cell margin is worth >= 7e-8 in score on FS264
+// and >= 3e-10 at 2^24 codes, for every point whose nearest code is not a pole (those points
+// are at least 0.4 row gaps from the pole). Tests check
+// fast == reference == all-codes search on every code centre, every cell edge and one ulp either
+// side, Voronoi vertices and millions of random directions.
+//
+// Decoders: trig (the reference: cos/sin per call, double) and tables of the decoded directions
+// for one hemisphere (the seed's 2^15-entry list for FS264), the other hemisphere by mirroring y:
+// in double (bit-identical to trig), float, int16 scaled by 32767 and int8 scaled by 127, the
+// last with or without renormalisation. A mirrored code is not at a fixed offset (rows are
+// numbered from the south pole, so row r maps to row L-1-r with the same j); its row comes from
+// a coarse table of code >> k plus a few steps. Codes >= codeCount() decode like code 0 (the
+// south pole, which is also what all-zero bytes hold). No decoder reads out of bounds.
+//
+// Exact worst cases (exactMaxError): rounding encoder: the farthest corner of any cell from its
+// decoded direction (pole cells: the rim of the cap). Nearest encoder: the farthest Voronoi
+// vertex of any cell from its decoded direction. A Voronoi vertex is the circumcentre of a
+// Delaunay triangle; when Eseed < the row gap, every Delaunay triangle has two codes adjacent in
+// one row and the third in the next row within 2 Eseed of them (three codes in one row lie on
+// that row's circle, whose radius is a full row gap; two codes of a row that are not adjacent
+// have a code of the row between them strictly inside their circle). So the circumcentres of
+// those triples, kept when no code is closer than the triple, are all the vertices.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "povcodec/vec3.h"
+
+namespace povcodec {
+
+class DirectionCodec;
+
+inline constexpr uint32_t kRingInvalidInputCode = 0;
+
+struct RingTable {
+  std::vector<double> latitude;    // radians, strictly increasing, south to north
+  std::vector<uint32_t> lngCount;  // codes per row, >= 1; exactly 1 on a pole row
+  std::vector<double> lngOffset;   // per row, in cells of that row; empty means all 0
+};
+
+enum class RingEncoder { rounding, nearestReference, nearest };
+enum class RingDecoder { trig, tableF64, tableF32, tableI16, tableI8, tableI8Renormalised };
+
+// Where the worst case of an encoder/decoder pair is, and how large it is.
+struct RingWorstCase {
+  double maxDeg = 0;  // supremum of the angle between an input and its decoded code
+  Vec3 where;         // a point where it is reached (a cell corner or Voronoi vertex)
+  uint32_t code = 0;  // the code that point encodes to (one of them, on a tie)
+};
+
+class RingCode {
+ public:
+  // Validates the table (throws std::invalid_argument: rows not increasing, a pole row with
+  // more than one code, more than 2^32 codes, or Eseed not below the smallest row gap).
+  explicit RingCode(RingTable table);
+  ~RingCode();
+  RingCode(const RingCode&) = delete;
+  RingCode& operator=(const RingCode&) = delete;
+
+  int rowCount() const { return static_cast<int>(lat_.size()); }
+  uint32_t codeCount() const { return codeCount_; }
+  std::span<const double> latitude() const { return lat_; }
+  std::span<const uint32_t> lngCount() const { return count_; }
+  std::span<const uint32_t> latBase() const { return base_; }
+  std::span<const double> lngOffset() const { return offset_; }
+  // Mirror-symmetric between hemispheres (row r and row L-1-r alike but for the sign of lat).
+  bool symmetric() const { return symmetric_; }
+  // Rows equally spaced from pole to pole (lat[r] = (r/(L-1) - 0.5) pi): the seed's formula.
+  bool uniform() const { return uniform_; }
+
+  // Row of a code, code < codeCount(): a coarse table of code >> k, then a few steps.
+  int rowOf(uint32_t code) const;
+
+  uint32_t encode(RingEncoder e, Vec3 d) const;
+  uint32_t encodeRounding(Vec3 d) const;
+  uint32_t encodeNearestReference(Vec3 d) const;
+  uint32_t encodeNearest(Vec3 d) const;
+  // The nearest-encoder definition itself: every code scored. O(codeCount()); for tests.
+  uint32_t encodeBruteForce(Vec3 d) const;
+
+  // score(u, c) of the header comment, the one the nearest encoders maximise.
+  static double score(Vec3 u, Vec3 c) { return (u.x * c.x + u.y * c.y) + u.z * c.z; }
+
+  Vec3 decode(RingDecoder dec, uint32_t code) const;
+  Vec3 decodeTrig(uint32_t code) const;  // the reference decoder
+  Vec3 decodeF64(uint32_t code) const;
+  Vec3 decodeF32(uint32_t code) const;
+  Vec3 decodeI16(uint32_t code) const;
+  Vec3 decodeI8(uint32_t code) const;
+  Vec3 decodeI8Renormalised(uint32_t code) const;
+
+  // Exact supremum of the error of encoder `e` followed by decoder `dec` (rounding, or either
+  // nearest encoder), computed from the cell geometry as the header comment says, and cached.
+  // The nearest encoder's takes about 0.2 s per 65536 codes (all six decoders at once up to
+  // 2^16 codes; fs24 74 s), the rounding encoder's a fifth of that.
+  RingWorstCase exactMaxError(RingEncoder e, RingDecoder dec) const;
+  // Eseed with the trig decoder: cheap, computed by the constructor.
+  double roundingMaxErrorRad() const { return eseed_; }
+  // Smallest latitude gap between adjacent rows, radians.
+  double minRowGapRad() const { return minGap_; }
+
+  // The polynomial arctangent the fast encoder uses, exposed for its test: |error| < 2.4e-10 rad.
+  static double fastAtan2(double z, double x);
+  static constexpr double kLngMargin = 1.0 / 1024;  // cells, see the header comment
+
+ private:
+  struct HemisphereTables;  // lazily built decode tables
+  template <class T>
+  struct Hemisphere;
+
+  Vec3 centreOf(int row, uint32_t j) const;  // trig, the definition of every decoder
+  uint32_t lngRound(int row, double lng) const;
+  int rowBelow(Vec3 u) const;
+  uint32_t hemisphereIndex(uint32_t code, bool* south) const;
+  HemisphereTables& tables() const;
+  template <class T, class Convert>
+  const T* storedTable(Hemisphere<T>& h, Convert convert) const;
+  const double* f64Table() const;
+  const float* f32Table() const;
+  const int16_t* i16Table() const;
+  const int8_t* i8Table() const;
+  template <class Centre>
+  uint32_t nearestFast(Vec3 d, Vec3 u, const Centre& centre) const;
+  double computeRoundingMaxError() const;
+
+  std::vector<double> lat_, sinLat_, cosLat_, offset_;
+  std::vector<uint32_t> count_, base_;
+  uint32_t codeCount_ = 0;
+  bool symmetric_ = false, uniform_ = false;
+  int northRow_ = 0;        // first row of the stored hemisphere (symmetric tables)
+  uint32_t northBase_ = 0;  // latBase[northRow_]
+  double eseed_ = 0, minGap_ = 0;
+
+  // Fast encoder: per row n/(2 pi) and n/2 - o, and a coarse table on y.
+  std::vector<double> lngScale_, lngShift_;
+  std::vector<double> yOnlyLower_, yOnlyUpper_;  // per gap r: below, only row r; above, only r+1
+  static constexpr double kPolarY = 0.98;
+  std::vector<int32_t> yBucketRow_, hBucketNorth_, hBucketSouth_;
+  std::vector<double> sinLatPadded_, cosLatPadded_;
+  double yBucketScale_ = 0, hBucketScale_ = 0;
+  int rowSteps_ = 0;
+  // rowOf: first row of each bucket of 2^codeShift_ codes.
+  std::vector<int32_t> codeBucketRow_;
+  int codeShift_ = 0;
+  // Full-sphere centres in double for the brute-force search (built on first use).
+  mutable std::once_flag allOnce_;
+  mutable std::vector<double> allX_, allY_, allZ_;
+
+  mutable std::mutex worstMutex_;
+  mutable std::array<std::optional<RingWorstCase>, 12> worstCache_;  // [nearest][decoder]
+
+  std::unique_ptr<HemisphereTables> tables_;
+  bool centreTableForEncoder_ = false;  // small enough to keep the f64 table for encodeNearest
+};
+
+// A DirectionCodec over a ring code (the registry's ring codecs are all made here).
+struct RingCodecSpec {
+  std::string name;
+  std::string summary;
+  int bits = 16;
+  RingEncoder encoder = RingEncoder::nearest;
+  RingDecoder decoder = RingDecoder::trig;
+  // When set, maxError() returns this (tabulated from exactMaxError, see the codec's file)
+  // instead of computing the exact case on first call.
+  std::optional<double> tabulatedMaxDeg;
+  std::string tabulatedHow;
+};
+std::unique_ptr<DirectionCodec> makeRingCodec(std::shared_ptr<const RingCode> code,
+                                              RingCodecSpec spec);
+
+std::string ringEncoderName(RingEncoder e);
+std::string ringDecoderName(RingDecoder d);
+
+}  // namespace povcodec
