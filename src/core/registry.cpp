@@ -3,7 +3,9 @@
 #include <mutex>
 
 #include "povcodec/codec.h"
+#include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
+#include "povcodec/codecs/smith.h"
 
 namespace povcodec {
 
@@ -14,6 +16,10 @@ std::vector<std::unique_ptr<DirectionCodec>> buildRegistry() {
   // POV-Ray 3.7's two signed bytes (legacy.h).
   r.push_back(std::make_unique<LegacyCodec>(LegacyDecode::edge));
   r.push_back(std::make_unique<LegacyCodec>(LegacyDecode::centre));
+  // FS264 and its decoder variants, the FS family at other sizes (fs264.h), Smith et al. 2012.
+  for (auto& c : makeFs264Codecs()) r.push_back(std::move(c));
+  for (auto& c : makeFsFamilyCodecs()) r.push_back(std::move(c));
+  r.push_back(makeSmith16Codec());
   return r;
 }
 
