@@ -60,12 +60,12 @@ Result<SceneModel> readTruthFile(const std::string& path) {
     return failAt(path, e.byte, "not valid JSON: " + parseMessage(e.what()));
   }
   if (!j.is_object()) return fail(path, "a truth file is a JSON object with \"light\"");
-  if (auto ok = onlyKeys(path, j, "", {"light", "mirror"}); !ok) return std::unexpected(ok.error());
+  if (auto ok = onlyKeys(path, j, "", {"light", "mirror"}); !ok) return povcodec::unexpected(ok.error());
   if (!j.contains("light")) return fail(path, "missing \"light\"");
 
   SceneModel model;
   auto light = readVector(path, j["light"], "light");
-  if (!light) return std::unexpected(light.error());
+  if (!light) return povcodec::unexpected(light.error());
   model.light = *light;
 
   if (j.contains("mirror")) {
@@ -73,13 +73,13 @@ Result<SceneModel> readTruthFile(const std::string& path) {
     if (!m.is_object())
       return fail(path, "\"mirror\" must be an object with \"point\" and \"normal\"");
     if (auto ok = onlyKeys(path, m, " in \"mirror\"", {"point", "normal"}); !ok)
-      return std::unexpected(ok.error());
+      return povcodec::unexpected(ok.error());
     if (!m.contains("point") || !m.contains("normal"))
       return fail(path, "\"mirror\" must have \"point\" and \"normal\"");
     auto point = readVector(path, m["point"], "mirror.point");
-    if (!point) return std::unexpected(point.error());
+    if (!point) return povcodec::unexpected(point.error());
     auto normal = readVector(path, m["normal"], "mirror.normal");
-    if (!normal) return std::unexpected(normal.error());
+    if (!normal) return povcodec::unexpected(normal.error());
     if (normal->x == 0 && normal->y == 0 && normal->z == 0)
       return fail(path, "\"mirror.normal\" is zero");
     model.mirror = Plane{*point, *normal};

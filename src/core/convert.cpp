@@ -42,7 +42,7 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   if (in != "-" && out != "-" && (in == out || sameFile(in, out)))
     return fail(out, "is the input file; povcodec never writes over its input");
   auto reader = MapReader::open(in, options.read);
-  if (!reader) return std::unexpected(reader.error());
+  if (!reader) return povcodec::unexpected(reader.error());
   const MapLayout& layout = reader->layout();
 
   ConvertReport report;
@@ -53,19 +53,19 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
       buildTranslation(report.from, report.to, options.legacyDecode, options.encoder);
 
   auto writer = MapWriter::create(out, layout.endian);
-  if (!writer) return std::unexpected(writer.error());
+  if (!writer) return povcodec::unexpected(writer.error());
   if (auto ok = writer->beginSection(Section::surface, layout.surfaceCount); !ok)
-    return std::unexpected(ok.error());
+    return povcodec::unexpected(ok.error());
 
   std::vector<PhotonRecord> buffer(kChunkRecords);
   const bool countUndefined = report.from == DirectionScheme::legacy;
   for (;;) {
     auto chunk = reader->next(buffer);
-    if (!chunk) return std::unexpected(chunk.error());
+    if (!chunk) return povcodec::unexpected(chunk.error());
     if (chunk->count == 0) break;
     if (chunk->section == Section::media && chunk->first == 0) {
       if (auto ok = writer->beginSection(Section::media, *layout.mediaCount); !ok)
-        return std::unexpected(ok.error());
+        return povcodec::unexpected(ok.error());
     }
     for (size_t i = 0; i < chunk->count; ++i) {
       PhotonRecord& r = buffer[i];
@@ -75,12 +75,12 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     }
     (chunk->section == Section::surface ? report.surface : report.media) += chunk->count;
     if (auto ok = writer->write(std::span(buffer.data(), chunk->count)); !ok)
-      return std::unexpected(ok.error());
+      return povcodec::unexpected(ok.error());
   }
   // An empty media section produced no chunk: its count still has to be written.
   if (report.media == 0)
-    if (auto ok = writer->beginSection(Section::media, 0); !ok) return std::unexpected(ok.error());
-  if (auto ok = writer->finish(report.to); !ok) return std::unexpected(ok.error());
+    if (auto ok = writer->beginSection(Section::media, 0); !ok) return povcodec::unexpected(ok.error());
+  if (auto ok = writer->finish(report.to); !ok) return povcodec::unexpected(ok.error());
   return report;
 }
 

@@ -69,7 +69,7 @@ void warnSection(const SectionInfo& s, Section which, std::vector<std::string>& 
 
 Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
   auto reader = MapReader::open(path, options);
-  if (!reader) return std::unexpected(reader.error());
+  if (!reader) return povcodec::unexpected(reader.error());
   MapInfo info;
   info.path = path;
   const MapLayout& layout = reader->layout();
@@ -78,7 +78,7 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
   std::vector<PhotonRecord> buffer(kChunkRecords);
   for (;;) {
     auto chunk = reader->next(buffer);
-    if (!chunk) return std::unexpected(chunk.error());
+    if (!chunk) return povcodec::unexpected(chunk.error());
     if (chunk->count == 0) break;
     SectionScan& scan = scans[chunk->section == Section::surface ? 0 : 1];
     if (!scan.kd) scan.kd.emplace(*layout.mediaCount);

@@ -78,7 +78,7 @@ Result<Plan> planFile(std::FILE* f, const std::string& path, uint64_t size, Endi
   const size_t got = static_cast<size_t>(std::min<uint64_t>(rest, kTrailerBytes));
   if (!readAt(f, bodyEnd, t, got)) return failAt(path, bodyEnd, "cannot read: " + systemError());
   auto trailer = parseTrailer(t, rest, path, bodyEnd);
-  if (!trailer) return std::unexpected(trailer.error());
+  if (!trailer) return povcodec::unexpected(trailer.error());
   if (trailer->endian != e)
     return failAt(path, bodyEnd + 24,
                   "trailer says the map is " + std::string(endianName(trailer->endian)) +
@@ -167,7 +167,7 @@ Result<MapReader> MapReader::open(std::FILE* stream, const std::string& name,
         }
       }
     }
-    if (!plan) return std::unexpected(plan.error());
+    if (!plan) return povcodec::unexpected(plan.error());
     r.layout_.surfaceCount = plan->surface;
     r.layout_.mediaCount = plan->media;
     r.layout_.trailer = plan->trailer;
@@ -185,7 +185,7 @@ Result<MapReader> MapReader::open(std::FILE* stream, const std::string& name,
   }
 
   auto count = r.readCount(Section::surface);
-  if (!count) return std::unexpected(count.error());
+  if (!count) return povcodec::unexpected(count.error());
   r.layout_.surfaceCount = *count;
   return r;
 }
@@ -212,7 +212,7 @@ Result<uint64_t> MapReader::readCount(Section s) {
   }
   auto ok = readExact(
       raw, 4, s == Section::surface ? "the surface photon count" : "the media photon count");
-  if (!ok) return std::unexpected(ok.error());
+  if (!ok) return povcodec::unexpected(ok.error());
   const int32_t v = decodeCount(raw, layout_.endian);
   if (v < 0)
     return failAt(path_, at,
@@ -224,7 +224,7 @@ Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
   if (finished_) return Chunk{Section::media, 0, 0};
   if (section_ == Section::surface && doneInSection_ == layout_.surfaceCount) {
     auto count = readCount(Section::media);
-    if (!count) return std::unexpected(count.error());
+    if (!count) return povcodec::unexpected(count.error());
     layout_.mediaCount = *count;
     section_ = Section::media;
     doneInSection_ = 0;
@@ -232,7 +232,7 @@ Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
   const uint64_t total = section_ == Section::surface ? layout_.surfaceCount : *layout_.mediaCount;
   if (section_ == Section::media && doneInSection_ == total) {
     auto done = finish();
-    if (!done) return std::unexpected(done.error());
+    if (!done) return povcodec::unexpected(done.error());
     return Chunk{Section::media, doneInSection_, 0};
   }
   const size_t n = static_cast<size_t>(std::min<uint64_t>(out.size(), total - doneInSection_));
@@ -263,7 +263,7 @@ Result<void> MapReader::finish() {
     if (std::ferror(file_)) return failAt(path_, bodyEnd, "cannot read: " + systemError());
     if (got > 0) {
       auto trailer = parseTrailer(t, got, path_, bodyEnd);
-      if (!trailer) return std::unexpected(trailer.error());
+      if (!trailer) return povcodec::unexpected(trailer.error());
       layout_.trailer = *trailer;
       if (!options_.scheme && trailer->scheme != layout_.scheme)
         return failAt(path_, bodyEnd + 12,

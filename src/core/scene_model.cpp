@@ -35,28 +35,28 @@ std::string_view unexplainedName(Unexplained why) {
   return "unknown";
 }
 
-std::expected<Vec3, Unexplained> trueDirection(const SceneModel& model, Vec3 p) {
-  if (!finite(model.light) || !finite(p)) return std::unexpected(Unexplained::nonFinite);
+povcodec::Expected<Vec3, Unexplained> trueDirection(const SceneModel& model, Vec3 p) {
+  if (!finite(model.light) || !finite(p)) return povcodec::unexpected(Unexplained::nonFinite);
   Vec3 source = model.light;
   double scale = magnitude(model.light) + magnitude(p);
   if (model.mirror) {
     const Plane& m = *model.mirror;
-    if (!finite(m.point) || !finite(m.normal)) return std::unexpected(Unexplained::nonFinite);
-    if (!isEncodable(m.normal)) return std::unexpected(Unexplained::degenerateMirror);
+    if (!finite(m.point) || !finite(m.normal)) return povcodec::unexpected(Unexplained::nonFinite);
+    if (!isEncodable(m.normal)) return povcodec::unexpected(Unexplained::degenerateMirror);
     const Vec3 n = normalized(m.normal);
     scale += magnitude(m.point);
     const double tolerance = kSceneTolerance * scale;
     const double lightSide = dot(model.light - m.point, n);  // signed distances to the plane
     const double photonSide = dot(p - m.point, n);
-    if (std::fabs(lightSide) <= tolerance) return std::unexpected(Unexplained::lightOnMirror);
-    if (std::fabs(photonSide) <= tolerance) return std::unexpected(Unexplained::onMirror);
+    if (std::fabs(lightSide) <= tolerance) return povcodec::unexpected(Unexplained::lightOnMirror);
+    if (std::fabs(photonSide) <= tolerance) return povcodec::unexpected(Unexplained::onMirror);
     // A reflected photon stays on the light's side: the mirror sends light back, not through.
-    if ((lightSide > 0) != (photonSide > 0)) return std::unexpected(Unexplained::behindMirror);
+    if ((lightSide > 0) != (photonSide > 0)) return povcodec::unexpected(Unexplained::behindMirror);
     source = model.light - (2 * lightSide) * n;
   }
   const Vec3 d = source - p;
   // With a mirror, source and p lie on opposite sides of the plane, so d is never tiny here.
-  if (magnitude(d) <= kSceneTolerance * scale) return std::unexpected(Unexplained::atSource);
+  if (magnitude(d) <= kSceneTolerance * scale) return povcodec::unexpected(Unexplained::atSource);
   return normalized(d);
 }
 

@@ -21,12 +21,12 @@ struct ReadBack {
 
 Result<ReadBack> readAll(const std::string& path, ReadOptions o = {}) {
   auto r = MapReader::open(path, o);
-  if (!r) return std::unexpected(r.error());
+  if (!r) return povcodec::unexpected(r.error());
   ReadBack out;
   std::vector<PhotonRecord> buf(7);  // small chunks: exercises chunk boundaries
   for (;;) {
     auto c = r->next(buf);
-    if (!c) return std::unexpected(c.error());
+    if (!c) return povcodec::unexpected(c.error());
     if (c->count == 0) break;
     auto& dst = c->section == Section::surface ? out.surface : out.media;
     dst.insert(dst.end(), buf.begin(), buf.begin() + c->count);

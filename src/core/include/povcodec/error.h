@@ -3,9 +3,10 @@
 #pragma once
 
 #include <cstdint>
-#include <expected>
 #include <optional>
 #include <string>
+
+#include "povcodec/expected.h"
 
 namespace povcodec {
 
@@ -19,13 +20,13 @@ struct Error {
 };
 
 template <class T>
-using Result = std::expected<T, Error>;
+using Result = Expected<T, Error>;
 
-inline std::unexpected<Error> fail(std::string path, std::string message) {
-  return std::unexpected(Error{std::move(path), std::nullopt, std::move(message)});
+inline Unexpected<Error> fail(std::string path, std::string message) {
+  return unexpected(Error{std::move(path), std::nullopt, std::move(message)});
 }
-inline std::unexpected<Error> failAt(std::string path, uint64_t offset, std::string message) {
-  return std::unexpected(Error{std::move(path), offset, std::move(message)});
+inline Unexpected<Error> failAt(std::string path, uint64_t offset, std::string message) {
+  return unexpected(Error{std::move(path), offset, std::move(message)});
 }
 
 }  // namespace povcodec

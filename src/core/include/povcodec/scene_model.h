@@ -12,7 +12,7 @@
 // have come that way; trueDirection() then says why instead of returning a direction.
 #pragma once
 
-#include <expected>
+#include "povcodec/expected.h"
 #include <optional>
 #include <string_view>
 
@@ -49,6 +49,6 @@ inline constexpr double kSceneTolerance = 1e-9;
 // The unit direction the photon at p must have stored (pointing back toward the light or its
 // mirror image), or why the model cannot explain it. Used like an optional:
 // `if (auto d = trueDirection(m, p)) use(*d); else count(d.error());`
-std::expected<Vec3, Unexplained> trueDirection(const SceneModel& model, Vec3 p);
+povcodec::Expected<Vec3, Unexplained> trueDirection(const SceneModel& model, Vec3 p);
 
 }  // namespace povcodec
