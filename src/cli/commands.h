@@ -23,6 +23,9 @@ struct Command {
 
 Command setupConvert(CLI::App& root);
 Command setupInfo(CLI::App& root);
+Command setupCompare(CLI::App& root);
 Command setupScheme(CLI::App& root);
+Command setupStats(CLI::App& root);
+Command setupBench(CLI::App& root);
 
 }  // namespace povcodec::cli

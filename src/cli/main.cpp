@@ -16,7 +16,10 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       setupConvert(app),
       setupInfo(app),
+      setupCompare(app),
       setupScheme(app),
+      setupStats(app),
+      setupBench(app),
   };
 
   try {
