@@ -3,9 +3,12 @@
 #include <mutex>
 
 #include "povcodec/codec.h"
+#include "povcodec/codecs/fibonacci.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
+#include "povcodec/codecs/octahedral.h"
 #include "povcodec/codecs/smith.h"
+#include "povcodec/codecs/snorm.h"
 
 namespace povcodec {
 
@@ -20,6 +23,13 @@ std::vector<std::unique_ptr<DirectionCodec>> buildRegistry() {
   for (auto& c : makeFs264Codecs()) r.push_back(std::move(c));
   for (auto& c : makeFsFamilyCodecs()) r.push_back(std::move(c));
   r.push_back(makeSmith16Codec());
+  // The published alternatives bench compares against (octahedral.h, fibonacci.h, snorm.h).
+  for (int bitsPerAxis : {8, 10, 12})
+    for (auto how : {OctahedralEncode::rtn, OctahedralEncode::precise})
+      r.push_back(std::make_unique<OctahedralCodec>(bitsPerAxis, how));
+  r.push_back(std::make_unique<SphericalFibonacciCodec>(65536, FibonacciDecode::formula));
+  r.push_back(std::make_unique<SphericalFibonacciCodec>(65536, FibonacciDecode::table));
+  r.push_back(std::make_unique<SnormCodec>());
   return r;
 }
 
