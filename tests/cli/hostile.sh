@@ -1,0 +1,96 @@
+# Hostile and odd maps through the CLI: every bad file gets exit 3 and one line
+# "povcodec: FILE: byte OFFSET: what is wrong", no output file, the input untouched; odd but
+# valid maps are read and `info` warns. Maps here are synthetic (made by python below).
+source "$SRC/tests/lib.sh"
+cp "$SCENE_MAPS/mirror.ph" "$TMP/good.ph"
+"$POVCODEC" convert "$TMP/good.ph" "$TMP/good.fs.ph" --to fs264 -q
+
+"$PY" - "$TMP" <<'PYEOF'
+import os, struct, sys, zlib
+d = sys.argv[1]
+good = open(os.path.join(d, "good.ph"), "rb").read()
+fs = open(os.path.join(d, "good.fs.ph"), "rb").read()
+def w(name, data): open(os.path.join(d, name), "wb").write(data)
+w("empty.ph", b"")
+for n in range(1, 8): w(f"short{n}.ph", good[:n])
+w("negative.ph", struct.pack("<ii", -3, 0))
+w("toolarge.ph", struct.pack("<i", 1000000) + good[4:])
+w("junk.ph", good + b"not a trailer")
+w("truncrec.ph", good[:4 + 20 * 10 + 7])
+t = len(fs) - 32
+def retrailer(body, trailer):
+    trailer = bytearray(trailer)
+    trailer[28:32] = struct.pack("<I", zlib.crc32(bytes(trailer[:28])))
+    return body + bytes(trailer)
+bad = bytearray(fs); bad[t + 28] ^= 1; w("badcrc.ph", bytes(bad))
+tr = bytearray(fs[t:]); tr[8] = 9; w("badversion.ph", retrailer(fs[:t], tr))
+tr = bytearray(fs[t:]); tr[16] ^= 0xff; w("badtable.ph", retrailer(fs[:t], tr))
+body = bytearray(fs); body[100] ^= 1; w("badbody.ph", bytes(body))
+# Odd but valid: NaN and Inf locations, exponent 0 with mantissas, info byte 7, legacy theta 100
+# and phi -128 (codes POV-Ray never writes).
+odd = bytearray(good)
+def rec(i): return 4 + 20 * i
+odd[rec(0):rec(0) + 4] = struct.pack("<f", float("nan"))
+odd[rec(1) + 4:rec(1) + 8] = struct.pack("<f", float("inf"))
+odd[rec(2) + 12:rec(2) + 16] = bytes([10, 20, 30, 0])
+odd[rec(3) + 16] = 7
+odd[rec(4) + 17] = 100
+odd[rec(5) + 18] = 0x80
+w("odd.ph", bytes(odd))
+# A big-endian map: counts and floats byte-swapped.
+s = struct.unpack_from("<i", good, 0)[0]
+out = struct.pack(">i", s)
+for i in range(s):
+    r = good[rec(i):rec(i) + 20]
+    out += struct.pack(">3f", *struct.unpack("<3f", r[:12])) + r[12:]
+out += struct.pack(">i", 0)
+w("bigendian.ph", out)
+PYEOF
+
+bad() {  # bad FILE REGEX: info and convert both refuse it the same way
+  local f=$TMP/$1 pattern=$2
+  local before
+  before=$(md5sum "$f")
+  expect_error 3 "^povcodec: $f: $pattern" "$POVCODEC" info "$f"
+  expect_error 3 "^povcodec: $f: $pattern" "$POVCODEC" convert "$f" "$TMP/out.ph" --to fs264
+  [[ ! -e "$TMP/out.ph" ]] || { fail "$1: output left behind"; rm -f "$TMP/out.ph"; }
+  [[ "$(md5sum "$f")" == "$before" ]] || fail "$1: input modified"
+}
+bad empty.ph "byte 0: empty file"
+for n in 1 2 3; do bad short$n.ph "byte 0: file is $n bytes: truncated surface photon count"; done
+for n in 4 5 6 7; do bad short$n.ph "byte 0: surface photon count [0-9]+ needs"; done
+bad negative.ph "byte 0: negative surface photon count -3"
+bad toolarge.ph "byte 0: surface photon count 1000000 needs 20000004 bytes but the file has"
+bad junk.ph "byte [0-9]+: 13 bytes after the media section are not a povcodec trailer"
+bad truncrec.ph "byte 0: surface photon count [0-9]+ needs"
+bad badcrc.ph "byte [0-9]+: trailer CRC mismatch"
+bad badversion.ph "byte [0-9]+: unknown trailer version 9"
+bad badtable.ph "byte [0-9]+: table checksum does not match this build's fs264 table"
+bad badbody.ph "byte [0-9]+: body CRC mismatch"
+expect_error 3 "^povcodec: $TMP: is a directory" "$POVCODEC" info "$TMP"
+
+# Through a pipe the reader cannot look ahead: a truncated record is found where it ends.
+expect_error 3 "^povcodec: \(standard input\): byte 204: file ends inside surface photon 10 of [0-9]+ \(truncated record\)" \
+  sh -c "\"$POVCODEC\" info - < '$TMP/truncrec.ph'"
+expect_error 3 "^povcodec: \(standard input\): byte 0: empty input" sh -c "\"$POVCODEC\" info - < /dev/null"
+
+# Odd but valid: read, with a warning for each oddity.
+expect 0 "$POVCODEC" info "$TMP/odd.ph"
+contains "warning: surface: 2 photons with a NaN or infinite location" "$TMP/err"
+contains "warning: surface: 1 photons with RGBE exponent 0 but non-zero mantissas" "$TMP/err"
+contains "warning: surface: 1 info bytes above 2" "$TMP/err"
+contains "warning: surface: 2 legacy direction codes that POV-Ray never writes" "$TMP/err"
+expect 0 "$POVCODEC" convert "$TMP/odd.ph" "$TMP/odd.fs.ph" --to fs264
+contains "2 legacy codes POV-Ray never writes" "$TMP/err"
+
+# Big-endian: recognised from the counts, read right, written back in its own order.
+expect 0 "$POVCODEC" info "$TMP/bigendian.ph"
+contains "byte order: big-endian" "$TMP/out"
+"$POVCODEC" info "$TMP/good.ph" | grep -E "bounds|kd-tree|distinct" >"$TMP/le.txt"
+grep -E "bounds|kd-tree|distinct" "$TMP/out" >"$TMP/be.txt"
+cmp -s "$TMP/le.txt" "$TMP/be.txt" || fail "big-endian map reads differently: $(diff "$TMP/le.txt" "$TMP/be.txt")"
+expect 0 "$POVCODEC" convert "$TMP/bigendian.ph" "$TMP/be.fs.ph" --to fs264
+expect 0 "$POVCODEC" compare "$TMP/good.fs.ph" "$TMP/be.fs.ph"
+expect 0 "$POVCODEC" info "$TMP/bigendian.ph" --endian big
+expect_error 3 "^povcodec: $TMP/bigendian.ph: byte 0: " "$POVCODEC" info "$TMP/bigendian.ph" --endian little
+finish
