@@ -16,7 +16,8 @@
 //
 // Precision (why the naive form gives wrong points): frac(i * (PHI - 1)) in single precision
 // has i * 0.618 ~ 40503 for n = 65536, where a float keeps 2^-8 of fraction: longitude errors
-// of 1.4 degrees, more than the 0.8-degree point spacing, so the "points" are the wrong ones.
+// up to 0.7 degrees, points up to 0.8 degrees off, as much as the point spacing: 7.6% of the
+// float "points" lie nearer another point than their own.
 // Here everything is double, frac() is the paper's madfrac, fma(a, b, -floor(a * b)) (the
 // product kept exact before the subtraction), and near the poles s_i is computed from exact
 // integers, sqrt((2i + 1)(2n - 2i - 1)) / n, not from 1 - y^2 (which cancels); the latitude
@@ -30,7 +31,9 @@
 //  - codes >= n decode as code % n (the low 16 bits for n = 65536).
 // Error bound: exact: the largest Voronoi-cell radius over all n points
 // (sphericalFibonacciCoveringRadiusDeg). It holds because the encoder returns the nearest point;
-// fibonacci_test checks that against brute force.
+// fibonacci_test checks that against brute force. For n = 65536 it is 0.6106 degrees, at the
+// corners of the cells next to the poles (points 1, 2, 4 and their mirrors); all other cells
+// are below 0.575, so uniform samples seldom see the maximum.
 #pragma once
 
 #include <array>
