@@ -153,9 +153,7 @@ RingCode::RingCode(RingTable t) {
         std::upper_bound(base_.begin(), base_.end() - 1, first) - base_.begin() - 1);
   }
 
-  // Fast encoder: t = lng * n/(2 pi) + (n/2 - o), and 16 buckets per row on y. A bucket's row is
-  // the highest row whose sin(lat) is below the bucket's lower edge (less a rounding allowance),
-  // so the search only ever steps up from it.
+  // Fast encoder: t = lng * n/(2 pi) + (n/2 - o) per row.
   lngScale_.resize(L);
   lngShift_.resize(L);
   uint32_t maxCount = 1;
@@ -167,8 +165,9 @@ RingCode::RingCode(RingTable t) {
   // The polynomial arctangent's 3e-10 rad must stay far inside the margin (ring_code.h).
   if (maxCount * 3e-10 / kTwoPi > kLngMargin / 64)
     throw std::invalid_argument("ring code: rows too long for the fast encoder's margin");
-  // Row search buckets (rowBelow). Equatorial zone: the smallest gap in y between rows that
-  // meet |y| < kPolarY; polar zones: the smallest gap in h = cos(lat) between rows beyond it.
+  // Row search buckets (rowBelow), each narrower than the smallest row gap in its variable:
+  // y where |y| < kPolarY, h = cos(lat) beyond. A bucket's row is the highest row below the
+  // bucket's lower end (less a rounding allowance), so the search only ever steps up from it.
   const double polarH = std::sqrt(1 - kPolarY * kPolarY);
   double gapY = 2, gapH = 1;
   for (int r = 0; r + 1 < L; ++r) {

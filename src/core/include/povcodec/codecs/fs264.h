@@ -14,10 +14,10 @@
 // is 2^16. Each hemisphere's 112 interior rows share (65536 - 2) / 2 = 32767 codes by
 // largest-remainder (Hamilton) apportionment of c * cos(lat_r): every row gets floor(ideal),
 // the remaining codes go one each to the rows with the largest fractional parts, ties to the
-// lower row. (Fractional parts are at least 6e-4 from each other where it matters and from an
-// integer, so no libm can change the result; the table is nevertheless fixed below as
-// constants, and a test rebuilds it.) Result: 458 codes at the rows next to the equator down
-// to 6 next to each pole.
+// lower row. (The rows rounded up and those rounded down differ by more than 5e-3 in fractional
+// part, and no ideal is within 6e-4 of an integer, so no libm can change the result; the table
+// is nevertheless fixed in fs264.cpp as constants, and a test rebuilds it.) Result: 458 codes
+// in the rows next to the equator down to 6 in the rows next to each pole.
 //
 // The FS family: the same construction at other sizes: 2^bits codes, LatCount =
 // 2^(bits/2) * sqrt(pi)/2 rounded to the nearest even number (fs12 .. fs24 in the registry).
