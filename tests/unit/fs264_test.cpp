@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <span>
 #include <vector>
 
 #include "povcodec/codec.h"
@@ -397,9 +398,9 @@ TEST(Fs264Bounds, ConfirmedFromBelowBySampling) {
       EXPECT_LE(near, w.maxDeg + 1e-9) << ringEncoderName(e) << " " << ringDecoderName(d);
       EXPECT_GE(near, w.maxDeg - 1e-4) << ringEncoderName(e) << " " << ringDecoderName(d);
     }
-  // Uniform directions never exceed the bounds either; they rarely come near the worst
-  // vertex (a small region next to a pole): on 10^6 directions the nearest encoder's sampled
-  // maximum is about 0.561, the often-quoted "0.563" being a sampled figure too.
+  // Uniform directions never exceed the bounds either, but rarely come near the worst vertex
+  // (in row 1, the 6-code ring around each pole; every other row stays below ~0.561): the
+  // sampled maximum is 0.5606 to 0.5669 depending on the sample, so sampling underestimates.
   const double nearest = c.exactMaxError(RingEncoder::nearest, RingDecoder::trig).maxDeg;
   const double seed = c.exactMaxError(RingEncoder::rounding, RingDecoder::trig).maxDeg;
   Rng rng(8);
@@ -467,37 +468,53 @@ TEST(Fs264Registry, DISABLED_TabulatedFamilyBounds) {
   }
 }
 
+// Nanoseconds per call of f over 2^16 cache-resident items: the best of 20 passes.
+template <class F>
+double bestNs(F f) {
+  double best = 1e30;
+  for (int pass = 0; pass < 20; ++pass) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    const auto t1 = std::chrono::steady_clock::now();
+    best = std::min(best, std::chrono::duration<double>(t1 - t0).count() / 65536 * 1e9);
+  }
+  return best;
+}
+
 TEST(Fs264Registry, DISABLED_Report) {
-  // Mean and max error on 4 million uniform directions, and encode/decode speed, for every
-  // ring codec in the registry (run with --gtest_also_run_disabled_tests
+  // Mean and max error on 4 million uniform directions, and encode/decode speed on 2^16 of
+  // them, for every ring codec in the registry (run with --gtest_also_run_disabled_tests
   // --gtest_filter=Fs264Registry.DISABLED_Report).
   Rng rng(2024);
   std::vector<Vec3> in(1 << 22);
   for (Vec3& v : in) v = rng.direction();
   std::vector<uint32_t> codes(in.size());
   std::vector<Vec3> out(in.size());
+  const std::span<const Vec3> few(in.data(), 65536);
+  std::vector<uint32_t> fewCodes(65536);
+  std::vector<Vec3> fewOut(65536);
   for (const auto& codec : codecRegistry()) {
     const std::string name = codec->name();
     if (name.rfind("fs", 0) != 0 && name != "smith16") continue;
-    codec->encodeMany(in, codes);  // warm up (builds lazy tables)
-    const auto t0 = std::chrono::steady_clock::now();
     codec->encodeMany(in, codes);
-    const auto t1 = std::chrono::steady_clock::now();
     codec->decodeMany(codes, out);
-    const auto t2 = std::chrono::steady_clock::now();
     double sum = 0, worst = 0;
     for (size_t i = 0; i < in.size(); ++i) {
       const double e = angleDeg(in[i], out[i]);
       sum += e;
       worst = std::max(worst, e);
     }
-    const ErrorBound b = codec->maxError();
+    const double enc = bestNs([&] { codec->encodeMany(few, fewCodes); });
+    const double dec = bestNs([&] { codec->decodeMany(fewCodes, fewOut); });
     std::printf(
-        "%-16s mean %.4f  sampled max %.4f  exact max %.6f  encode %.1f ns  decode %.1f ns\n",
-        name.c_str(), sum / in.size(), worst, b.maxDeg,
-        std::chrono::duration<double>(t1 - t0).count() / in.size() * 1e9,
-        std::chrono::duration<double>(t2 - t1).count() / in.size() * 1e9);
+        "%-16s mean %.4f  sampled max %.4f  exact max %.6f  encode %5.1f ns  decode %5.1f ns\n",
+        name.c_str(), sum / in.size(), worst, codec->maxError().maxDeg, enc, dec);
   }
+  const RingCode& c = fs264RingCode();
+  for (RingEncoder e : {RingEncoder::nearest, RingEncoder::nearestReference, RingEncoder::rounding})
+    std::printf("FS264 encoder %-18s %5.1f ns\n", ringEncoderName(e).c_str(), bestNs([&] {
+                  for (size_t i = 0; i < 65536; ++i) fewCodes[i] = c.encode(e, few[i]);
+                }));
 }
 
 }  // namespace

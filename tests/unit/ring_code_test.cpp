@@ -161,34 +161,108 @@ TEST(RingCode, NearestSearchesAgreeWithOffsetsAndWithoutSymmetry) {
     ASSERT_EQ(lopsided.encodeNearest(lopsided.decodeF64(k)), k);
 }
 
-TEST(RingCode, PrunedAllCodesSearch) {
-  // 300k directions against every code of every row within 3 row gaps of the input's latitude:
-  // a superset of the candidates that needs only "angle >= latitude difference" (ring_code.h),
-  // not the two-row argument.
-  const RingCode& c = fs264RingCode();
-  const std::vector<Vec3> centres = allCentres(c);
+// The nearest code among every code of every row within 1.5 row gaps of u's latitude: a
+// superset of the candidates that needs only "angle >= latitude difference" and "the nearest
+// code is within Eseed < one row gap" (ring_code.h), not the two-row argument.
+uint32_t prunedAllCodes(const RingCode& c, const std::vector<Vec3>& centres, Vec3 d) {
+  const Vec3 u = normalized(d);
+  const double phi = std::atan2(u.y, std::sqrt(u.x * u.x + u.z * u.z));
   const auto lat = c.latitude();
   const auto base = c.latBase();
-  Rng rng(7);
-  for (int i = 0; i < 300000; ++i) {
-    const Vec3 u = normalized(rng.direction());
-    const double phi = std::atan2(u.y, std::sqrt(u.x * u.x + u.z * u.z));
-    uint32_t best = 0;
-    double bestScore = -2;
-    for (int r = 0; r < c.rowCount(); ++r) {
-      if (std::fabs(lat[r] - phi) > 3 * c.minRowGapRad()) continue;
-      const uint32_t end = r + 1 < c.rowCount() ? base[r + 1] : c.codeCount();
-      for (uint32_t k = base[r]; k < end; ++k) {
-        const double s = RingCode::score(u, centres[k]);
-        if (s > bestScore) {
-          bestScore = s;
-          best = k;
-        }
+  uint32_t best = 0;
+  double bestScore = -2;
+  for (int r = 0; r < c.rowCount(); ++r) {
+    if (std::fabs(lat[r] - phi) > 1.5 * c.minRowGapRad()) continue;
+    const uint32_t end = r + 1 < c.rowCount() ? base[r + 1] : c.codeCount();
+    for (uint32_t k = base[r]; k < end; ++k) {
+      const double s = RingCode::score(u, centres[k]);
+      if (s > bestScore) {
+        bestScore = s;
+        best = k;
       }
     }
+  }
+  return best;
+}
+
+// v and its six one-ulp neighbours.
+std::vector<Vec3> withUlps(Vec3 v) {
+  std::vector<Vec3> out{v};
+  for (int i = 0; i < 6; ++i) {
+    Vec3 w = v;
+    double& x = i / 2 == 0 ? w.x : i / 2 == 1 ? w.y : w.z;
+    x = std::nextafter(x, (i % 2 ? 1 : -1) * std::numeric_limits<double>::infinity());
+    out.push_back(w);
+  }
+  return out;
+}
+
+TEST(RingCode, PrunedAllCodesSearch) {
+  // 200k random directions, and adversarial ones: for every fourth code its centre, the
+  // rounding cell's edges and corner, and the circumcentre of it, its row neighbour and the
+  // nearest code of the row above (a Voronoi vertex or close), each with its one-ulp
+  // neighbours.
+  const RingCode& c = fs264RingCode();
+  const std::vector<Vec3> centres = allCentres(c);
+  Rng rng(7);
+  for (int i = 0; i < 200000; ++i) {
+    const Vec3 u = rng.direction();
+    const uint32_t best = prunedAllCodes(c, centres, u);
     ASSERT_EQ(c.encodeNearestReference(u), best) << i;
     ASSERT_EQ(c.encodeNearest(u), best) << i;
   }
+  const auto lat = c.latitude();
+  const auto count = c.lngCount();
+  const auto base = c.latBase();
+  auto dir = [](double la, double lo) {
+    return Vec3{std::cos(la) * std::cos(lo), std::sin(la), std::cos(la) * std::sin(lo)};
+  };
+  for (uint32_t k = 0; k < c.codeCount(); k += 4) {
+    const int r = c.rowOf(k);
+    const uint32_t n = count[r], j = k - base[r];
+    const double lng = (static_cast<double>(j) / n - 0.5) * 2 * kPi, h = kPi / n;
+    const double g = c.minRowGapRad() / 2;
+    std::vector<Vec3> points = {centres[k], dir(lat[r], lng + h), dir(lat[r] + g, lng),
+                                dir(lat[r] + g, lng + h)};
+    if (r + 1 < c.rowCount() && n > 1) {
+      const Vec3 a = centres[k], b = centres[base[r] + (j + 1) % n];
+      const Vec3 apex = centres[c.encodeNearest(dir(lat[r + 1], lng))];
+      Vec3 v = normalized(cross(b - a, apex - a));
+      points.push_back(dot(v, a) < 0 ? -1.0 * v : v);
+    }
+    for (Vec3 p : points)
+      for (Vec3 q : withUlps(p)) {
+        const uint32_t best = prunedAllCodes(c, centres, q);
+        ASSERT_EQ(c.encodeNearestReference(q), best) << k;
+        ASSERT_EQ(c.encodeNearest(q), best) << k;
+      }
+  }
+}
+
+TEST(RingCode, FamilyBoundsConfirmedFromBelow) {
+  // Exact worst cases of the FS family's smaller sizes and Smith's, against dense sampling
+  // around the worst point (FS264's own are in fs264_test).
+  auto check = [](const RingCode& c, RingEncoder e) {
+    const RingWorstCase w = c.exactMaxError(e, RingDecoder::trig);
+    Rng rng(12);
+    double worst = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const double s = i % 2 ? 1e-4 : 1e-7;
+      const Vec3 p =
+          normalized({w.where.x + s * (2 * rng.unit() - 1), w.where.y + s * (2 * rng.unit() - 1),
+                      w.where.z + s * (2 * rng.unit() - 1)});
+      worst = std::max(worst, angleDeg(p, c.decodeTrig(c.encode(e, p))));
+    }
+    EXPECT_LE(worst, w.maxDeg + 1e-9);
+    EXPECT_GE(worst, w.maxDeg - 1e-4);
+  };
+  for (int bits : {12, 14}) {
+    const RingCode c(fsRingTable(fsLatCount(bits), uint64_t{1} << bits));
+    check(c, RingEncoder::nearest);
+    check(c, RingEncoder::rounding);
+  }
+  check(smith16RingCode(), RingEncoder::nearest);
+  check(smith16RingCode(), RingEncoder::rounding);
 }
 
 TEST(RingCode, DISABLED_ManyRandom) {
