@@ -137,12 +137,13 @@ SphericalFibonacciCodec::SphericalFibonacciCodec(uint32_t n, FibonacciDecode how
 }
 
 uint32_t SphericalFibonacciCodec::encodeOne(Vec3 d) const {
-  if (!isEncodable(d)) return invalidCode_;
   const double n2 = dot(d, d);
-  if (n2 > 0.25 && n2 < 4)
+  if (n2 > 0.25 && n2 < 4) [[likely]]  // also false for NaN and infinities
     d = (1 / std::sqrt(n2)) * d;
-  else
+  else if (isEncodable(d))
     d = normalized(d);
+  else
+    return invalidCode_;
   return index(d);
 }
 
@@ -165,7 +166,8 @@ uint32_t SphericalFibonacciCodec::index(Vec3 p) const {
     y = std::clamp(y, -1.0, 1.0) * 2 - y;  // reflect at the poles
     const double fi = std::floor(dn * 0.5 - y * dn * 0.5);
     const uint32_t i = uint32_t(std::clamp(fi, 0.0, dn - 1));
-    const Vec3 q = sphericalFibonacciPoint(i, n_);
+    // The table variant reads its four candidates from the table too (the same doubles).
+    const Vec3 q = table_.empty() ? sphericalFibonacciPoint(i, n_) : table_[i];
     const Vec3 e = q - p;
     const double d2 = dot(e, e);
     if (d2 < best) best = d2, bestIndex = i;
@@ -186,7 +188,8 @@ std::string SphericalFibonacciCodec::name() const {
 
 std::string SphericalFibonacciCodec::summary() const {
   return "spherical Fibonacci, " + std::to_string(n_) + " points, " +
-         (how_ == FibonacciDecode::table ? "table decode" : "decoded by formula") +
+         (how_ == FibonacciDecode::table ? "table decode (and encode candidates)"
+                                         : "decoded by formula") +
          " (Keinert et al., ACM TOG 2015)";
 }
 

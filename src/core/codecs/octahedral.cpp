@@ -59,12 +59,16 @@ double octahedralRoundedMaxErrorDeg(int bitsPerAxis) {
 
 OctahedralCodec::OctahedralCodec(int bitsPerAxis, OctahedralEncode how)
     : bitsPerAxis_(bitsPerAxis), how_(how) {
-  if (bitsPerAxis < 2 || bitsPerAxis > 16)
-    throw std::invalid_argument("octahedral: bits per axis must be 2..16");
+  if (bitsPerAxis < 2 || bitsPerAxis > 12)
+    throw std::invalid_argument("octahedral: bits per axis must be 2..12");
   const uint32_t m = (1u << (bitsPerAxis - 1)) - 1;
   levels_ = 2 * m + 1;
   m_ = m;
   invM_ = 1.0 / m;
+  // floor(code * magic / 2^40) = floor(code / L) for code < 2^24: magic = 2^40 / L + e, e < 1,
+  // adds less than 2^24 / 2^40 = 2^-16 to code / L, whose fraction is at most 1 - 1/L and
+  // 1/L >= 1/8191 > 2^-16.
+  divMagic_ = ((uint64_t(1) << 40) + levels_ - 1) / levels_;
   invalidCode_ = encodeRounded(octahedralProject({1, 0, 0}));
 }
 
@@ -74,9 +78,7 @@ uint32_t OctahedralCodec::encodePrecise(Vec3 d, OctPoint p) const {
   const uint32_t last = levels_ - 1;
   uint32_t best = 0;
   double bestCos = -2;
-  // d need not be unit length (cosines times |d| rank the same), only safely scaled.
-  const double s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
-  if (!(s > 1e-300 && s < 1e300)) d = normalized(d);
+  // d need not be unit length: cosines times |d| rank the same (encodeOne scaled it safely).
   for (uint32_t i = i0; i <= std::min(i0 + 1, last); ++i)
     for (uint32_t j = j0; j <= std::min(j0 + 1, last); ++j) {
       const Vec3 e = octahedralUnproject({(double(i) - m_) * invM_, (double(j) - m_) * invM_});

@@ -68,8 +68,8 @@ struct BenchOptions {
   std::vector<std::string> codecs;  // empty: every codec
   std::vector<DirectionSet> sets = {kDirectionSets.begin(), kDirectionSets.end()};
   size_t count = kBenchDefaultCount;  // directions per set for the error statistics
-  size_t timingBatch = 16384;         // directions per timed call (at most count)
-  int timingRounds = 7;               // best of these, after one warm-up round
+  size_t timingBatch = 8192;          // directions per timed call (at most count)
+  int timingRounds = 15;              // best of these, after one warm-up round
   uint64_t seed = 1;
   // Called with a short description before each step; may be empty.
   std::function<void(const std::string&)> progress;

@@ -93,7 +93,9 @@ class SphericalFibonacciCodec final : public CodecBase<SphericalFibonacciCodec> 
   FibonacciDecode how_;
   std::array<Level, kMaxLevel + 1> levels_;
   uint32_t invalidCode_;
-  std::vector<Vec3> table_;  // table decode: the formula's points, 1.5 MiB for n = 65536
+  // Table variant: the formula's points, 1.5 MiB for n = 65536, for decode and for the
+  // encoder's four candidates.
+  std::vector<Vec3> table_;
   mutable std::once_flag boundOnce_;
   mutable double boundDeg_ = 0;
 };

@@ -32,6 +32,7 @@
 // u = 0, v = 0 or |u| + |v| = 1). octahedralRoundedMaxErrorDeg() visits every cell.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <mutex>
@@ -42,20 +43,61 @@ namespace povcodec {
 
 enum class OctahedralEncode { rtn, precise };
 
-// The square point of d (|p.x|, |p.y| <= 1). d finite and non-zero.
+// A point of the square [-1, 1]^2.
 struct OctPoint {
   double u = 0, v = 0;
 };
-OctPoint octahedralProject(Vec3 d);
-// The unit direction of a square point (the map's inverse; any point of [-1, 1]^2).
-Vec3 octahedralUnproject(OctPoint p);
 
 // Exact largest angular error of the rtn encoder with bitsPerAxis bits per axis, in degrees
 // (every cell's vertices; about 4^bitsPerAxis / 4 cells, 0.1 s for 12 bits).
 double octahedralRoundedMaxErrorDeg(int bitsPerAxis);
 
+namespace octahedral_detail {
+// (1 - |b|) * signNotZero(a), without a branch: a + 0.0 turns -0.0 into +0.0.
+inline double folded(double a, double b) {
+  return std::copysign(1.0 - std::fabs(b), a + 0.0);
+}
+// when ? a : b, bit for bit and without a branch (the hemisphere is a coin toss: a branch
+// would mispredict half the time).
+inline double select(bool when, double a, double b) {
+  const uint64_t m = -uint64_t(when);
+  return std::bit_cast<double>((std::bit_cast<uint64_t>(a) & m) |
+                               (std::bit_cast<uint64_t>(b) & ~m));
+}
+}  // namespace octahedral_detail
+
+// The projection of d with s = |x| + |y| + |z| already known to be safe to invert.
+inline OctPoint octahedralProjectScaled(Vec3 d, double s) {
+  const double inv = 1.0 / s;
+  const double u = d.x * inv, v = d.z * inv;
+  const bool upper = d.y > 0;
+  return {octahedral_detail::select(upper, u, octahedral_detail::folded(u, v)),
+          octahedral_detail::select(upper, v, octahedral_detail::folded(v, u))};
+}
+
+// The square point of d; d finite and non-zero.
+inline OctPoint octahedralProject(Vec3 d) {
+  double s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
+  if (!(s > 1e-300 && s < 1e300)) {  // 1/s would overflow, or s did
+    d = normalized(d);
+    s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
+  }
+  return octahedralProjectScaled(d, s);
+}
+
+// The unit direction of a square point (the map's inverse; any point of [-1, 1]^2).
+inline Vec3 octahedralUnproject(OctPoint p) {
+  const double y = 1.0 - std::fabs(p.u) - std::fabs(p.v);
+  const bool lower = y < 0;
+  const double x = octahedral_detail::select(lower, octahedral_detail::folded(p.u, p.v), p.u);
+  const double z = octahedral_detail::select(lower, octahedral_detail::folded(p.v, p.u), p.v);
+  const double inv = 1.0 / std::sqrt(x * x + y * y + z * z);
+  return {x * inv, y * inv, z * inv};
+}
+
 class OctahedralCodec final : public CodecBase<OctahedralCodec> {
  public:
+  // bitsPerAxis 2 .. 12 (codes below 2^24).
   OctahedralCodec(int bitsPerAxis, OctahedralEncode how);
 
   std::string name() const override;
@@ -67,13 +109,19 @@ class OctahedralCodec final : public CodecBase<OctahedralCodec> {
   ErrorBound maxError() const override;
 
   uint32_t encodeOne(Vec3 d) const {
-    if (!isEncodable(d)) return invalidCode_;
-    const OctPoint p = octahedralProject(d);
+    double s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
+    if (!(s > 1e-300 && s < 1e300)) [[unlikely]] {  // NaN, infinite, zero or extreme
+      if (!isEncodable(d)) return invalidCode_;
+      d = normalized(d);
+      s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
+    }
+    const OctPoint p = octahedralProjectScaled(d, s);
     return how_ == OctahedralEncode::rtn ? encodeRounded(p) : encodePrecise(d, p);
   }
   Vec3 decodeOne(uint32_t code) const {
     if (code >= codeCount()) code = invalidCode_;
-    const uint32_t i = code / levels_, j = code - i * levels_;
+    // code / levels_ by multiplication: exact for every code below 2^24 (see the constructor).
+    const uint32_t i = uint32_t((uint64_t(code) * divMagic_) >> 40), j = code - i * levels_;
     return octahedralUnproject({(double(i) - m_) * invM_, (double(j) - m_) * invM_});
   }
 
@@ -92,33 +140,9 @@ class OctahedralCodec final : public CodecBase<OctahedralCodec> {
   double m_;         // M = 2^(bits-1) - 1
   double invM_;
   uint32_t invalidCode_;
+  uint64_t divMagic_;  // ceil(2^40 / levels_)
   mutable std::once_flag boundOnce_;
   mutable double roundedBoundDeg_ = 0;
 };
-
-inline OctPoint octahedralProject(Vec3 d) {
-  double s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
-  if (!(s > 1e-300 && s < 1e300)) {  // 1/s would overflow, or s did
-    d = normalized(d);
-    s = std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z);
-  }
-  const double inv = 1.0 / s;
-  const double u = d.x * inv, v = d.z * inv;
-  if (d.y > 0) return {u, v};
-  return {(1.0 - std::fabs(v)) * (u >= 0 ? 1.0 : -1.0),
-          (1.0 - std::fabs(u)) * (v >= 0 ? 1.0 : -1.0)};
-}
-
-inline Vec3 octahedralUnproject(OctPoint p) {
-  double x = p.u, z = p.v;
-  const double y = 1.0 - std::fabs(x) - std::fabs(z);
-  if (y < 0) {
-    const double fx = (1.0 - std::fabs(z)) * (x >= 0 ? 1.0 : -1.0);
-    z = (1.0 - std::fabs(x)) * (z >= 0 ? 1.0 : -1.0);
-    x = fx;
-  }
-  const double inv = 1.0 / std::sqrt(x * x + y * y + z * z);
-  return {x * inv, y * inv, z * inv};
-}
 
 }  // namespace povcodec

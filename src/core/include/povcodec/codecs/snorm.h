@@ -35,9 +35,13 @@ class SnormCodec final : public CodecBase<SnormCodec> {
   ErrorBound maxError() const override;
 
   uint32_t encodeOne(Vec3 d) const {
-    if (!isEncodable(d)) return invalidInputCode();
     const double n2 = dot(d, d);
-    d = (n2 > 0.25 && n2 < 4) ? (127 / std::sqrt(n2)) * d : 127 * normalized(d);
+    if (n2 > 0.25 && n2 < 4) [[likely]]  // also false for NaN and infinities
+      d = (127 / std::sqrt(n2)) * d;
+    else if (isEncodable(d))
+      d = 127 * normalized(d);
+    else
+      return invalidInputCode();
     return byte(d.x) | byte(d.y) << 8 | byte(d.z) << 16;
   }
   Vec3 decodeOne(uint32_t code) const {
@@ -50,7 +54,7 @@ class SnormCodec final : public CodecBase<SnormCodec> {
 
  private:
   // a in [-127, 127]: round half away from zero, as a two's complement byte.
-  static uint32_t byte(double a) { return uint8_t(int8_t(int(a + (a >= 0 ? 0.5 : -0.5)))); }
+  static uint32_t byte(double a) { return uint8_t(int8_t(int(a + std::copysign(0.5, a)))); }
   static double component(uint32_t bits) {
     const int c = int8_t(uint8_t(bits));
     return c < -127 ? -127 : c;
