@@ -129,11 +129,10 @@ SphericalFibonacciCodec::SphericalFibonacciCodec(uint32_t n, FibonacciDecode how
     const double det = b00 * b11 - b01 * b10;
     levels_[k] = {b10, b11, b11 / det, -b01 / det, -b10 / det, b00 / det};
   }
-  if (how == FibonacciDecode::table) {
-    table_.resize(n);
-    for (uint32_t i = 0; i < n; ++i) table_[i] = sphericalFibonacciPoint(i, n);
-  }
+  // By formula (the table's points are the same doubles), so that the table stays unbuilt.
+  how_ = FibonacciDecode::formula;
   invalidCode_ = index({1, 0, 0});
+  how_ = how;
 }
 
 uint32_t SphericalFibonacciCodec::encodeOne(Vec3 d) const {
@@ -167,12 +166,21 @@ uint32_t SphericalFibonacciCodec::index(Vec3 p) const {
     const double fi = std::floor(dn * 0.5 - y * dn * 0.5);
     const uint32_t i = uint32_t(std::clamp(fi, 0.0, dn - 1));
     // The table variant reads its four candidates from the table too (the same doubles).
-    const Vec3 q = table_.empty() ? sphericalFibonacciPoint(i, n_) : table_[i];
+    const Vec3 q = how_ == FibonacciDecode::formula ? sphericalFibonacciPoint(i, n_) : points()[i];
     const Vec3 e = q - p;
     const double d2 = dot(e, e);
     if (d2 < best) best = d2, bestIndex = i;
   }
   return bestIndex;
+}
+
+const Vec3* SphericalFibonacciCodec::buildPoints() const {
+  std::call_once(tableOnce_, [&] {
+    table_.resize(n_);
+    for (uint32_t i = 0; i < n_; ++i) table_[i] = sphericalFibonacciPoint(i, n_);
+    points_.store(table_.data(), std::memory_order_release);
+  });
+  return table_.data();
 }
 
 int SphericalFibonacciCodec::bits() const {

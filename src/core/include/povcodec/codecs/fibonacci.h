@@ -37,6 +37,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <mutex>
 #include <vector>
@@ -75,7 +76,7 @@ class SphericalFibonacciCodec final : public CodecBase<SphericalFibonacciCodec> 
   Vec3 decodeOne(uint32_t code) const {
     code %= n_;
     if (how_ == FibonacciDecode::formula) return sphericalFibonacciPoint(code, n_);
-    return table_[code];
+    return points()[code];
   }
 
  private:
@@ -94,8 +95,16 @@ class SphericalFibonacciCodec final : public CodecBase<SphericalFibonacciCodec> 
   std::array<Level, kMaxLevel + 1> levels_;
   uint32_t invalidCode_;
   // Table variant: the formula's points, 1.5 MiB for n = 65536, for decode and for the
-  // encoder's four candidates.
-  std::vector<Vec3> table_;
+  // encoder's four candidates. Built on first use, so that commands which never use this codec
+  // (convert, info) do not pay for it.
+  const Vec3* points() const {
+    const Vec3* t = points_.load(std::memory_order_acquire);
+    return t ? t : buildPoints();
+  }
+  const Vec3* buildPoints() const;
+  mutable std::once_flag tableOnce_;
+  mutable std::vector<Vec3> table_;
+  mutable std::atomic<const Vec3*> points_{nullptr};
   mutable std::once_flag boundOnce_;
   mutable double boundDeg_ = 0;
 };
