@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace povcodec {
@@ -97,6 +99,11 @@ double startRadius(uint32_t n) {
 }  // namespace
 
 double sphericalFibonacciCoveringRadiusDeg(uint32_t n) {
+  // Remembered per n: the formula and table codecs share it.
+  static std::mutex mutex;
+  static std::map<uint32_t, double> known;
+  std::lock_guard lock(mutex);
+  if (auto it = known.find(n); it != known.end()) return it->second;
   std::vector<Vec3> pts(n);
   for (uint32_t i = 0; i < n; ++i) pts[i] = sphericalFibonacciPoint(i, n);
   CellClipper clipper;
@@ -106,7 +113,7 @@ double sphericalFibonacciCoveringRadiusDeg(uint32_t n) {
       clipper.clip(i, n, radius, [&](uint32_t j) { return pts[j]; });
       worst = std::max(worst, clipper.cellRadius());
     }
-    if (2 * worst < radius) return worst * kDegPerRad;
+    if (2 * worst < radius) return known[n] = worst * kDegPerRad;
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace povcodec {
@@ -16,6 +18,11 @@ double chord2(Vec3 a, Vec3 b) {
 }  // namespace
 
 double octahedralRoundedMaxErrorDeg(int bitsPerAxis) {
+  // Remembered per size: the rtn and precise codecs of one size share it.
+  static std::mutex mutex;
+  static std::map<int, double> known;
+  std::lock_guard lock(mutex);
+  if (auto it = known.find(bitsPerAxis); it != known.end()) return it->second;
   const int m = (1 << (bitsPerAxis - 1)) - 1;
   const double invM = 1.0 / m;
   // The map, the grid and the rounding are symmetric under u -> -u and v -> -v, so the cells
@@ -54,7 +61,7 @@ double octahedralRoundedMaxErrorDeg(int bitsPerAxis) {
         worst = std::max(worst, chord2(centre, octahedralUnproject(pts[i])));
     }
   }
-  return 2 * std::asin(std::sqrt(worst) / 2) * kDegPerRad;
+  return known[bitsPerAxis] = 2 * std::asin(std::sqrt(worst) / 2) * kDegPerRad;
 }
 
 OctahedralCodec::OctahedralCodec(int bitsPerAxis, OctahedralEncode how)
