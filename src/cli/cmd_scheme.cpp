@@ -1,10 +1,13 @@
-// povcodec scheme: the row table of a direction scheme (legacy or FS264).
+// povcodec scheme: a direction scheme's row table (legacy or FS264) with each row's exact
+// worst case, mean error and cell area, and how much of the 16-bit code space it uses.
 #include <cstdio>
 #include <iostream>
 
 #include "commands.h"
-#include "povcodec/codecs/legacy.h"
-#include "povcodec/vec3.h"
+#include "exr_image.h"
+#include "povcodec/codec.h"
+#include "povcodec/stats.h"
+#include "povcodec/utilisation.h"
 
 namespace povcodec::cli {
 
@@ -13,44 +16,131 @@ namespace {
 struct SchemeFlags {
   std::string scheme;
   bool csv = false;
+  std::string exr;
+  int exrHeight = 900;
 };
 
-// Legacy: one row per theta code -63..63, each with the 253 phi codes POV-Ray writes
-// (-126..126; +-127 only exactly on the -X seam, FORMAT.md).
-int runLegacy(const SchemeFlags& f, std::ostream& out) {
-  if (f.csv)
-    out << "row,lat_deg,lng_count,lat_base\n";
-  else
-    out << "  row  lat_deg  lng_count  lat_base\n";
-  int base = 0;
-  for (int t = -63; t <= 63; ++t) {
-    const int row = t + 63;
-    const double lat = t * 180.0 / 127.0;  // POV-Ray's own (edge) decode of the code
-    char b[96];
-    std::snprintf(b, sizeof b, f.csv ? "%d,%.6f,%d,%d\n" : "%5d %8.3f %10d %9d\n", row, lat, 253,
-                  base);
-    out << b;
-    base += 253;
+// The scheme's coders, in column order: legacy's two decoders (POV-Ray's edge first), FS264's
+// two encoders (the default, nearest, first).
+std::vector<std::string> codersOf(const std::string& scheme) {
+  if (scheme == "legacy") return {"legacy-edge", "legacy-centre"};
+  return {"fs264-nearest", "fs264-seed"};
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+constexpr double kDeg2PerSr = kDegPerRad * kDegPerRad;
+
+void printTable(const std::vector<const CoderGeometry*>& g, const SchemeFlags& f,
+                std::ostream& out) {
+  const CoderGeometry& first = *g[0];
+  if (f.csv) {
+    out << "row,row_code,lat_deg,lat_lo_deg,lat_hi_deg,lng_count,lat_base,cell_area_deg2";
+    for (const CoderGeometry* c : g)
+      out << "," << c->codec << "_max_deg," << c->codec << "_mean_deg";
+    out << "\n";
+  } else {
+    const uint64_t defined = first.codesDefined;
+    out << f.scheme << ": " << first.rows.size() << " rows, " << defined << " of " << kCodeSpace
+        << " codes defined (" << fmt("%.1f", 100.0 * first.utilisation())
+        << "% of the 16-bit code space)\n";
+    for (const CoderGeometry* c : g) {
+      const DirectionCodec* codec = findCodec(c->codec);
+      const ErrorBound bound = codec->maxError();
+      out << "  " << c->codec << ": max " << fmt("%.6f", c->maxErrorDeg) << " deg ("
+          << (bound.exact ? "exact: " : "estimate: ") << bound.how << "), mean "
+          << fmt("%.6f", c->meanErrorDeg) << " deg over the sphere\n";
+    }
+    out << "  cell area: square degrees (the sphere is " << fmt("%.0f", 4 * kPi * kDeg2PerSr)
+        << ", " << fmt("%.4f", 4 * kPi * kDeg2PerSr / kCodeSpace) << " per code of 65536)\n";
+    if (f.scheme == "legacy")
+      out << "  lat_deg: POV-Ray's decode of the theta byte (code * 180/127); row_code is the "
+             "byte\n";
+    out << "\n";
+    out << std::string(66, ' ');
+    for (const CoderGeometry* c : g) {
+      std::string name = c->codec;
+      name.resize(20, ' ');
+      out << name;
+    }
+    out << "\n  row  code   lat_deg    lat_lo    lat_hi  lng_count  lat_base  cell_deg2";
+    for (size_t i = 0; i < g.size(); ++i) out << "   max_deg  mean_deg";
+    out << "\n";
   }
-  return kOk;
+  for (size_t r = 0; r < first.rows.size(); ++r) {
+    const RowGeometry& row = first.rows[r];
+    char b[160];
+    std::snprintf(
+        b, sizeof b,
+        f.csv ? "%d,%d,%.6f,%.6f,%.6f,%u,%u,%.6f" : "%5d %5d %9.4f %9.4f %9.4f %10u %9u %10.5f",
+        row.row, row.rowCode, row.latDeg, row.latLoDeg, row.latHiDeg, row.lngCount, row.latBase,
+        row.cellAreaSr * kDeg2PerSr);
+    out << b;
+    for (const CoderGeometry* c : g) {
+      const RowGeometry& cr = c->rows[r];
+      std::snprintf(b, sizeof b, f.csv ? ",%.6f,%.6f" : " %9.5f %9.5f", cr.maxErrorDeg,
+                    cr.meanErrorDeg);
+      out << b;
+    }
+    out << "\n";
+  }
 }
 
 int run(const SchemeFlags& f) {
-  if (f.scheme == "legacy") return runLegacy(f, std::cout);
-  std::cerr << "povcodec: scheme fs264: the FS264 table is not in this build yet\n";
-  return kUsage;
+  std::vector<const CoderGeometry*> geometry;
+  std::vector<const DirectionCodec*> codecs;
+  for (const std::string& name : codersOf(f.scheme)) {
+    const CoderGeometry* g = coderGeometry(name);
+    const DirectionCodec* c = findCodec(name);
+    if (!g || !c) {
+      std::cerr << "povcodec: scheme " << f.scheme << ": codec " << name
+                << " is not in this build\n";
+      return kBadInput;
+    }
+    geometry.push_back(g);
+    codecs.push_back(c);
+  }
+  printTable(geometry, f, std::cout);
+  if (!f.exr.empty()) {
+    const ErrorImage img = intrinsicErrorImage(codecs, f.exrHeight);
+    ExrImage exr{img.width, img.height, {}, {}};
+    for (const ImageChannel& c : img.channels) exr.channels.push_back({c.name, c.pixels});
+    exr.attributes = {{"povcodec.scheme", f.scheme},
+                      {"povcodec.content",
+                       "intrinsic angular error in degrees at each pixel's "
+                       "centre direction: angle to decode(encode(d))"},
+                      {"povcodec.projection", kEquirectangularNote}};
+    if (auto ok = writeExr(f.exr, exr); !ok) {
+      std::cerr << "povcodec: " << ok.error().describe() << "\n";
+      return kBadInput;
+    }
+  }
+  return kOk;
 }
 
 }  // namespace
 
 Command setupScheme(CLI::App& root) {
   auto f = std::make_shared<SchemeFlags>();
-  CLI::App* app =
-      root.add_subcommand("scheme", "Print a direction scheme's row table (legacy or fs264)");
+  CLI::App* app = root.add_subcommand(
+      "scheme",
+      "Print a direction scheme's rows: latitude, LngCount, LatBase, each row's exact worst-case "
+      "and mean error and cell area, and how much of the 16-bit code space the scheme uses");
   app->add_option("scheme", f->scheme, "legacy or fs264")
       ->required()
       ->check(CLI::IsMember({"legacy", "fs264"}));
-  app->add_flag("--csv", f->csv, "CSV on stdout instead of a table");
+  app->add_flag("--csv", f->csv, "CSV on stdout (one line per row) instead of the table");
+  app->add_option("--exr", f->exr,
+                  std::string("Also write the intrinsic error over the sphere as an OpenEXR "
+                              "image, one float channel per coder (CODER.error_deg). ") +
+                      kEquirectangularNote);
+  app->add_option("--exr-height", f->exrHeight, "Image height in pixels (width is twice it)")
+      ->check(CLI::Range(2, 8192))
+      ->capture_default_str();
   return {app, [f] { return run(*f); }};
 }
 

@@ -27,5 +27,6 @@ Command setupCompare(CLI::App& root);
 Command setupScheme(CLI::App& root);
 Command setupStats(CLI::App& root);
 Command setupBench(CLI::App& root);
+Command setupRender(CLI::App& root);
 
 }  // namespace povcodec::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       setupScheme(app),
       setupStats(app),
       setupBench(app),
+      setupRender(app),
   };
 
   try {

@@ -60,7 +60,8 @@ Result<SceneModel> readTruthFile(const std::string& path) {
     return failAt(path, e.byte, "not valid JSON: " + parseMessage(e.what()));
   }
   if (!j.is_object()) return fail(path, "a truth file is a JSON object with \"light\"");
-  if (auto ok = onlyKeys(path, j, "", {"light", "mirror"}); !ok) return povcodec::unexpected(ok.error());
+  if (auto ok = onlyKeys(path, j, "", {"light", "mirror"}); !ok)
+    return povcodec::unexpected(ok.error());
   if (!j.contains("light")) return fail(path, "missing \"light\"");
 
   SceneModel model;

@@ -42,7 +42,8 @@ LatitudeBands LatitudeBands::fs264Rows() {
 size_t LatitudeBands::bandOf(double latDeg) const {
   // The first edge above latDeg, among the inner edges: [lo, hi) bands, the last closed at 90.
   const auto inner = std::span(edges_).subspan(1, edges_.size() - 2);
-  return static_cast<size_t>(std::upper_bound(inner.begin(), inner.end(), latDeg) - inner.begin());
+  const double lat = latDeg + kBandEdgeToleranceDeg;
+  return static_cast<size_t>(std::upper_bound(inner.begin(), inner.end(), lat) - inner.begin());
 }
 
 double latitudeDeg(Vec3 unit) {

@@ -82,7 +82,7 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
   auto add = [&](Measure m, const std::string& scheme, const std::string& source,
                  DirectionScheme measuredScheme) -> Result<Plan*> {
     auto c = codec(scheme);
-    if (!c) return std::unexpected(c.error());
+    if (!c) return povcodec::unexpected(c.error());
     Plan& p = plans.emplace_back();
     p.comparison = {m, scheme, source};
     p.measured = *c;
@@ -94,19 +94,19 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
     const std::string source = coderName(stored, o.legacyDecode, o.encoder);
     for (DirectionScheme t : against) {
       auto p = add(Measure::conversion, coderName(t, o.legacyDecode, o.encoder), source, t);
-      if (!p) return std::unexpected(p.error());
+      if (!p) return povcodec::unexpected(p.error());
       (*p)->table = buildTranslation(stored, t, o.legacyDecode, o.encoder);
     }
     return plans;
   }
   for (const std::string& d : truthCoders(stored, o.encoder))
-    if (auto p = add(Measure::stored, d, "", stored); !p) return std::unexpected(p.error());
+    if (auto p = add(Measure::stored, d, "", stored); !p) return povcodec::unexpected(p.error());
   for (DirectionScheme t : against) {
     if (t == stored) continue;
     for (const std::string& src : truthCoders(stored, o.encoder))
       for (const std::string& dst : truthCoders(t, o.encoder)) {
         auto p = add(Measure::transcoded, dst, src, t);
-        if (!p) return std::unexpected(p.error());
+        if (!p) return povcodec::unexpected(p.error());
         const LegacyDecode how = stored == DirectionScheme::legacy ? decodeOf(src) : o.legacyDecode;
         (*p)->table = buildTranslation(stored, t, how, o.encoder);
       }
@@ -114,7 +114,7 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
   for (DirectionScheme t : against) {
     if (t == stored) continue;
     for (const std::string& dst : truthCoders(t, o.encoder))
-      if (auto p = add(Measure::fresh, dst, "", t); !p) return std::unexpected(p.error());
+      if (auto p = add(Measure::fresh, dst, "", t); !p) return povcodec::unexpected(p.error());
   }
   return plans;
 }
@@ -183,9 +183,42 @@ double pixelSolidAngle(int row, int height) {
   return bandArea(bottom, top) / (2 * height);
 }
 
+std::string errorChannelName(const Comparison& c) {
+  std::string name = c.label();
+  std::replace(name.begin(), name.end(), ' ', '.');
+  return name + ".error_deg";
+}
+
+ErrorImage intrinsicErrorImage(const std::vector<const DirectionCodec*>& codecs, int height) {
+  ErrorImage img;
+  img.height = height;
+  img.width = 2 * height;
+  const size_t pixels = size_t{2} * height * height;
+  // Pixel centre directions, shared by every codec.
+  std::vector<Vec3> centre(pixels);
+  for (int row = 0; row < height; ++row) {
+    const double lat = (90 - (row + 0.5) * 180.0 / height) / kDegPerRad;
+    for (int col = 0; col < img.width; ++col) {
+      const double lng = (-180 + (col + 0.5) * 360.0 / img.width) / kDegPerRad;
+      centre[static_cast<size_t>(row) * img.width + col] = directionAt(lat, lng);
+    }
+  }
+  std::vector<uint32_t> codes(pixels);
+  std::vector<Vec3> decoded(pixels);
+  for (const DirectionCodec* c : codecs) {
+    c->encodeMany(centre, codes);
+    c->decodeMany(codes, decoded);
+    ImageChannel ch{c->name() + ".error_deg", std::vector<float>(pixels)};
+    for (size_t i = 0; i < pixels; ++i)
+      ch.pixels[i] = static_cast<float>(angleDeg(centre[i], decoded[i]));
+    img.channels.push_back(std::move(ch));
+  }
+  return img;
+}
+
 Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   auto reader = MapReader::open(path, o.read);
-  if (!reader) return std::unexpected(reader.error());
+  if (!reader) return povcodec::unexpected(reader.error());
   StatsReport report;
   report.path = path;
   report.bands = o.bands;
@@ -216,7 +249,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
 
   for (;;) {
     auto chunk = reader->next(buffer);
-    if (!chunk) return std::unexpected(chunk.error());
+    if (!chunk) return povcodec::unexpected(chunk.error());
     if (chunk->count == 0) break;
     const bool surface = chunk->section == Section::surface;
     if (!(surface ? o.surface : o.media)) continue;
@@ -327,17 +360,17 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     ErrorImage img;
     img.height = o.imageHeight;
     img.width = 2 * o.imageHeight;
-    img.density.resize(pixels);
-    for (size_t i = 0; i < pixels; ++i)
-      img.density[i] = static_cast<float>(
-          imageCount[i] / pixelSolidAngle(static_cast<int>(i / img.width), img.height));
     for (const Plan& p : plans) {
-      img.labels.push_back(p.comparison.label());
-      std::vector<float> mean(pixels, 0.0f);
+      ImageChannel c{errorChannelName(p.comparison), std::vector<float>(pixels, 0.0f)};
       for (size_t i = 0; i < pixels; ++i)
-        if (imageCount[i] > 0) mean[i] = static_cast<float>(p.imageSum[i] / imageCount[i]);
-      img.meanErrorDeg.push_back(std::move(mean));
+        if (imageCount[i] > 0) c.pixels[i] = static_cast<float>(p.imageSum[i] / imageCount[i]);
+      img.channels.push_back(std::move(c));
     }
+    ImageChannel density{kDensityChannel, std::vector<float>(pixels)};
+    for (size_t i = 0; i < pixels; ++i)
+      density.pixels[i] = static_cast<float>(
+          imageCount[i] / pixelSolidAngle(static_cast<int>(i / img.width), img.height));
+    img.channels.push_back(std::move(density));
     report.image = std::move(img);
   }
   return report;

@@ -16,6 +16,8 @@ struct LatitudeBand {
   double hiDeg = 90;
 };
 
+inline constexpr double kBandEdgeToleranceDeg = 1e-9;
+
 class LatitudeBands {
  public:
   // Equal bands of widthDeg from -90 up; widthDeg must divide 180 (10 and 5 are `stats`' own).
@@ -31,7 +33,9 @@ class LatitudeBands {
   const LatitudeBand& operator[](size_t i) const { return bands_[i]; }
   std::span<const LatitudeBand> bands() const { return bands_; }
 
-  // The band holding latDeg (values beyond +-90 go to the first or last band).
+  // The band holding latDeg (values beyond +-90 go to the first or last band). A latitude within
+  // kBandEdgeToleranceDeg below an edge counts as on it: whole FS264 rows decode to exactly
+  // +-10, 30, 50, 70 degrees in exact arithmetic, and rounding must not scatter them.
   size_t bandOf(double latDeg) const;
 
  private:

@@ -27,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "povcodec/codec.h"
 #include "povcodec/convert.h"
 #include "povcodec/error.h"
 #include "povcodec/latitude_bands.h"
@@ -84,16 +85,27 @@ struct ComparisonStats {
   bool intrinsicKnown = false;  // utilisation.h knows the scheme's cells
 };
 
-// An equirectangular picture of the errors: width = 2 x height, row 0 at the +Y pole
-// (latitude 90) down to -90, column 0 at longitude -180 (the -X seam) increasing to the right
-// through 0 (+X) and 90 (+Z). Pixels are equal steps of latitude and longitude.
+// An equirectangular picture over the sphere: width = 2 x height, row 0 at the +Y pole
+// (latitude 90) down to -90 at the bottom, column 0 at longitude -180 (the -X seam) increasing
+// to the right through 0 (+X) and 90 (+Z). Pixels are equal steps of latitude and longitude.
+inline constexpr const char* kEquirectangularNote =
+    "Equirectangular, width = 2 x height: the +Y pole (latitude 90) along the top edge, -90 along "
+    "the bottom; longitude -180 (-X) at the left edge increasing to the right (0 = +X, 90 = +Z).";
+struct ImageChannel {
+  std::string name;           // e.g. "fs264-nearest.error_deg", "photon_density"
+  std::vector<float> pixels;  // width * height, row-major, top row first
+};
 struct ErrorImage {
   int width = 0;
   int height = 0;
-  std::vector<std::string> labels;               // Comparison::label(), one per channel
-  std::vector<std::vector<float>> meanErrorDeg;  // per comparison; 0 where no photon landed
-  std::vector<float> density;                    // photons per steradian
+  std::vector<ImageChannel> channels;
 };
+// The channel name of a comparison's mean error: its label with '.' for spaces, then
+// ".error_deg" ("stored.legacy-edge.error_deg"). Pixels where no photon landed hold 0.
+std::string errorChannelName(const Comparison& c);
+// Photons per steradian.
+inline constexpr const char* kDensityChannel = "photon_density";
+
 // The pixel (row * width + column) of a unit direction, for an image of that height.
 size_t imagePixel(Vec3 unit, int height);
 // Solid angle of one pixel of image row `row`, steradians.
@@ -108,7 +120,7 @@ struct StatsOptions {
   std::optional<SceneModel> truth;
   bool surface = true;  // sections to include
   bool media = true;
-  int imageHeight = 0;  // > 0: also fill StatsReport::image
+  int imageHeight = 0;  // > 0: also fill StatsReport::image (each comparison, then density)
 };
 
 struct StatsReport {
@@ -130,6 +142,10 @@ struct StatsReport {
   std::vector<ComparisonStats> comparisons;
   std::optional<ErrorImage> image;
 };
+
+// Each codec's intrinsic error (degrees) at every pixel's centre direction: the angle to
+// decode(encode(direction)). Channels "<codec name>.error_deg".
+ErrorImage intrinsicErrorImage(const std::vector<const DirectionCodec*>& codecs, int height);
 
 // Reads the map once. Errors: the reader's, or a compared codec missing from the registry.
 Result<StatsReport> mapStats(const std::string& path, const StatsOptions& options);

@@ -1,0 +1,327 @@
+// povcodec stats: per-latitude angular error and code-space use of a photon map, against its
+// own decoded directions (what converting costs) or against a scene's exact truth.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "exr_image.h"
+#include "options.h"
+#include "povcodec/stats.h"
+#include "truth_file.h"
+
+namespace povcodec::cli {
+
+namespace {
+
+struct StatsFlags {
+  std::string map;
+  std::vector<std::string> against = {"fs264", "legacy"};
+  std::string bands = "10";
+  std::string truth;
+  std::string format = "table";
+  std::string exr;
+  int exrHeight = 180;
+  std::string section = "all";
+  ReadFlags read;
+  LegacyDecode legacyDecode = LegacyDecode::centre;
+  Fs264Encoder encoder = Fs264Encoder::nearest;
+};
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+const char* schemeSource(const MapLayout& l, const StatsFlags& f) {
+  return l.schemeFromTrailer     ? "from povcodec trailer"
+         : f.read.from != "auto" ? "from --from"
+                                 : "no trailer: POV-Ray's own format";
+}
+
+std::string excludedText(const StatsReport& r) {
+  if (r.excluded.empty()) return "none";
+  std::string s;
+  for (const auto& [why, n] : r.excluded) {
+    if (!s.empty()) s += ", ";
+    s += std::to_string(n) + " " + std::string(unexplainedName(why));
+  }
+  return s;
+}
+
+// --- table ----------------------------------------------------------------------------------
+
+void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
+  const MapLayout& l = r.layout;
+  out << r.path << ": " << schemeName(l.scheme) << " map (" << schemeSource(l, f) << "), "
+      << r.surface << " surface + " << r.media << " media photons";
+  if (f.section != "all") out << " (--section " << f.section << ")";
+  out << "\n";
+  if (r.reference == "truth")
+    out << "reference: the exact direction of each photon from " << f.truth
+        << "; bands by that direction's latitude\n";
+  else
+    out << "reference: the map's own directions, decoded by " << r.reference
+        << "; each row is what converting to that scheme costs, beside the scheme's intrinsic "
+           "error there (the floor no converter can beat)\n";
+  out << "error: angle to the reference in degrees; intr: the scheme's own error for uniform "
+         "directions in the band (mean) and its exact worst case (max); bands without photons "
+         "are left out here (csv and json list every band)\n";
+
+  for (const ComparisonStats& c : r.comparisons) {
+    out << "\n" << c.comparison.label() << "\n";
+    out << "  lat_lo  lat_hi    photons   mean_deg    rms_deg    max_deg  intr_mean   intr_max"
+           "  codes_avail  codes_used\n";
+    for (size_t b = 0; b < c.bands.size(); ++b) {
+      const BandStats& s = c.bands[b];
+      if (!s.error.photons) continue;  // (csv and json have every band)
+      char line[200];
+      std::snprintf(line, sizeof line, "  %6.1f  %6.1f %10llu %10.4f %10.4f %10.4f",
+                    r.bands[b].loDeg, r.bands[b].hiDeg,
+                    static_cast<unsigned long long>(s.error.photons), s.error.meanDeg(),
+                    s.error.rmsDeg(), s.error.maxDeg);
+      out << line;
+      if (c.intrinsicKnown)
+        std::snprintf(line, sizeof line, " %10.4f %10.4f", s.intrinsic.meanDeg, s.intrinsic.maxDeg);
+      else
+        std::snprintf(line, sizeof line, " %10s %10s", "-", "-");
+      out << line;
+      std::snprintf(line, sizeof line, " %12llu %11llu\n",
+                    static_cast<unsigned long long>(s.codesAvailable),
+                    static_cast<unsigned long long>(s.codesUsed));
+      out << line;
+    }
+  }
+
+  out << "\nsummary: " << r.measured << " photons measured; excluded: " << excludedText(r) << "\n";
+  size_t width = 0;
+  for (const ComparisonStats& c : r.comparisons)
+    width = std::max(width, c.comparison.label().size());
+  for (const ComparisonStats& c : r.comparisons) {
+    std::string label = c.comparison.label();
+    label.resize(width, ' ');
+    out << "  " << label << "  mean " << fmt("%.4f", c.overall.meanDeg()) << "  rms "
+        << fmt("%.4f", c.overall.rmsDeg()) << "  max " << fmt("%.4f", c.overall.maxDeg)
+        << " deg   codes used " << c.codesUsed << " of " << c.codesAvailable;
+    if (c.intrinsicKnown)
+      out << "   intrinsic mean " << fmt("%.4f", c.intrinsic.meanDeg) << " max "
+          << fmt("%.4f", c.intrinsic.maxDeg);
+    out << "\n";
+  }
+  const uint64_t defined = codesDefined(l.scheme);
+  out << "  stored codes: " << r.distinctCodes << " distinct of " << defined << " the "
+      << schemeName(l.scheme) << " scheme defines ("
+      << fmt("%.1f", 100.0 * r.distinctCodes / defined) << "%; "
+      << fmt("%.1f", 100.0 * defined / kCodeSpace) << "% of the 16-bit code space)\n";
+  out << "  entropy of the stored codes: " << fmt("%.3f", r.entropyBits) << " bits per photon";
+  if (r.surface && r.media)
+    out << " (surface " << fmt("%.3f", r.entropySurfaceBits) << ", media "
+        << fmt("%.3f", r.entropyMediaBits) << ")";
+  out << "\n";
+  if (r.undefinedCodes)
+    out << "  " << r.undefinedCodes
+        << " photons hold legacy codes POV-Ray never writes (decoded as legacy.h documents)\n";
+}
+
+// --- csv and json -----------------------------------------------------------------------------
+
+void printCsv(const StatsReport& r, std::ostream& out) {
+  out << "scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,"
+         "codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg\n";
+  for (const ComparisonStats& c : r.comparisons)
+    for (size_t b = 0; b < c.bands.size(); ++b) {
+      const BandStats& s = c.bands[b];
+      out << c.comparison.scheme << "," << measureName(c.comparison.measure) << ","
+          << c.comparison.source << "," << fmt("%.6f", r.bands[b].loDeg) << ","
+          << fmt("%.6f", r.bands[b].hiDeg) << "," << s.error.photons << ",";
+      // No photons: no error figures (empty fields, not zeros that would read as perfect).
+      if (s.error.photons)
+        out << fmt("%.6f", s.error.meanDeg()) << "," << fmt("%.6f", s.error.rmsDeg()) << ","
+            << fmt("%.6f", s.error.maxDeg);
+      else
+        out << ",,";
+      out << "," << s.codesAvailable << "," << s.codesUsed << ",";
+      if (c.intrinsicKnown)
+        out << fmt("%.6f", s.intrinsic.meanDeg) << "," << fmt("%.6f", s.intrinsic.maxDeg);
+      else
+        out << ",";
+      out << "\n";
+    }
+}
+
+nlohmann::ordered_json figures(const ErrorFigures& e) {
+  nlohmann::ordered_json j;
+  j["photons"] = e.photons;
+  if (e.photons) {
+    j["mean_deg"] = e.meanDeg();
+    j["rms_deg"] = e.rmsDeg();
+    j["max_deg"] = e.maxDeg;
+  } else {
+    j["mean_deg"] = nullptr;
+    j["rms_deg"] = nullptr;
+    j["max_deg"] = nullptr;
+  }
+  return j;
+}
+
+void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
+  using json = nlohmann::ordered_json;
+  json j;
+  j["format_version"] = 1;
+  j["map"] = r.path;
+  j["scheme"] = schemeName(r.layout.scheme);
+  j["scheme_source"] = schemeSource(r.layout, f);
+  j["reference"] = r.reference;
+  j["truth"] = f.truth.empty() ? json(nullptr) : json(f.truth);
+  j["bands"] = f.bands;
+  j["section"] = f.section;
+  json rows = json::array();
+  for (const ComparisonStats& c : r.comparisons)
+    for (size_t b = 0; b < c.bands.size(); ++b) {
+      const BandStats& s = c.bands[b];
+      json row;
+      row["scheme"] = c.comparison.scheme;
+      row["measure"] = measureName(c.comparison.measure);
+      row["source"] = c.comparison.source;
+      row["lat_lo_deg"] = r.bands[b].loDeg;
+      row["lat_hi_deg"] = r.bands[b].hiDeg;
+      row.update(figures(s.error));
+      row["codes_available"] = s.codesAvailable;
+      row["codes_used"] = s.codesUsed;
+      row["intrinsic_mean_deg"] = c.intrinsicKnown ? json(s.intrinsic.meanDeg) : json(nullptr);
+      row["intrinsic_max_deg"] = c.intrinsicKnown ? json(s.intrinsic.maxDeg) : json(nullptr);
+      rows.push_back(row);
+    }
+  j["rows"] = rows;
+
+  json summary;
+  summary["format_version"] = 1;
+  summary["photons_surface"] = r.surface;
+  summary["photons_media"] = r.media;
+  summary["photons_measured"] = r.measured;
+  json excluded = json::object();
+  for (const auto& [why, n] : r.excluded) excluded[std::string(unexplainedName(why))] = n;
+  summary["photons_excluded"] = excluded;
+  json comparisons = json::array();
+  for (const ComparisonStats& c : r.comparisons) {
+    json x;
+    x["label"] = c.comparison.label();
+    x["scheme"] = c.comparison.scheme;
+    x["measure"] = measureName(c.comparison.measure);
+    x["source"] = c.comparison.source;
+    x.update(figures(c.overall));
+    x["codes_defined"] = c.codesAvailable;
+    x["codes_used"] = c.codesUsed;
+    x["intrinsic_mean_deg"] = c.intrinsicKnown ? json(c.intrinsic.meanDeg) : json(nullptr);
+    x["intrinsic_max_deg"] = c.intrinsicKnown ? json(c.intrinsic.maxDeg) : json(nullptr);
+    comparisons.push_back(x);
+  }
+  summary["comparisons"] = comparisons;
+  summary["distinct_codes"] = r.distinctCodes;
+  summary["codes_defined"] = codesDefined(r.layout.scheme);
+  summary["entropy_bits_per_photon"] = r.entropyBits;
+  summary["entropy_surface_bits"] = r.entropySurfaceBits;
+  summary["entropy_media_bits"] = r.entropyMediaBits;
+  summary["undefined_legacy_codes"] = r.undefinedCodes;
+  j["summary"] = summary;
+  out << j.dump(2) << "\n";
+}
+
+int run(const StatsFlags& f) {
+  StatsOptions o;
+  o.read = f.read.options();
+  o.legacyDecode = f.legacyDecode;
+  o.encoder = f.encoder;
+  o.against.clear();
+  for (const std::string& a : f.against) o.against.push_back(kSchemeNames.at(a));
+  o.bands =
+      f.bands == "rows" ? LatitudeBands::fs264Rows() : LatitudeBands::uniform(std::stod(f.bands));
+  o.surface = f.section != "media";
+  o.media = f.section != "surface";
+  if (!f.exr.empty()) o.imageHeight = f.exrHeight;
+  if (!f.truth.empty()) {
+    auto model = readTruthFile(f.truth);
+    if (!model) {
+      std::cerr << "povcodec: " << model.error().describe() << "\n";
+      return kBadInput;
+    }
+    o.truth = *model;
+  }
+
+  auto report = mapStats(f.map, o);
+  if (!report) {
+    std::cerr << "povcodec: " << report.error().describe() << "\n";
+    return kBadInput;
+  }
+  if (f.format == "csv")
+    printCsv(*report, std::cout);
+  else if (f.format == "json")
+    printJson(*report, f, std::cout);
+  else
+    printTable(*report, f, std::cout);
+
+  if (report->image) {
+    const ErrorImage& img = *report->image;
+    ExrImage exr{img.width, img.height, {}, {}};
+    for (const ImageChannel& c : img.channels) exr.channels.push_back({c.name, c.pixels});
+    exr.attributes = {{"povcodec.map", f.map},
+                      {"povcodec.reference", report->reference},
+                      {"povcodec.content",
+                       "per pixel: each comparison's mean angular error in degrees (0 where no "
+                       "photon), and photon_density in photons per steradian; pixels by the "
+                       "reference direction"},
+                      {"povcodec.projection", kEquirectangularNote}};
+    if (auto ok = writeExr(f.exr, exr); !ok) {
+      std::cerr << "povcodec: " << ok.error().describe() << "\n";
+      return kBadInput;
+    }
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Command setupStats(CLI::App& root) {
+  auto f = std::make_shared<StatsFlags>();
+  CLI::App* app = root.add_subcommand(
+      "stats",
+      "Angular error and code use of a map's photon directions by latitude band: against the "
+      "map's own decoded directions (what converting to each scheme costs, beside the scheme's "
+      "intrinsic error), or with --truth against each photon's exact direction (stored, "
+      "transcoded, and a fresh encode of the truth)");
+  app->add_option("map", f->map, "Photon map ('-' for standard input)")->required();
+  app->add_option("--against", f->against, "Schemes to compare (default: fs264 legacy)")
+      ->check(CLI::IsMember({"legacy", "fs264"}))
+      ->expected(1, 2);
+  app->add_option("--bands", f->bands,
+                  "Latitude bands: 10 or 5 degrees, or rows (one per FS264 row)")
+      ->check(CLI::IsMember({"10", "5", "rows"}))
+      ->capture_default_str();
+  app->add_option("--truth", f->truth,
+                  "Scene truth file (scenes/NAME.truth.json): compare with each photon's exact "
+                  "direction; photons the scene model cannot explain are counted and left out");
+  app->add_option("--format", f->format,
+                  "table (for reading), csv (one line per scheme and band) or json; csv and "
+                  "json put nothing but data on stdout")
+      ->check(CLI::IsMember({"table", "csv", "json"}))
+      ->capture_default_str();
+  app->add_option("--exr", f->exr,
+                  std::string("Also write an OpenEXR image: per comparison the mean error in "
+                              "degrees (LABEL.error_deg), and photon_density (photons per "
+                              "steradian), pixels by the reference direction. ") +
+                      kEquirectangularNote);
+  app->add_option("--exr-height", f->exrHeight, "Image height in pixels (width is twice it)")
+      ->check(CLI::Range(2, 8192))
+      ->capture_default_str();
+  app->add_option("--section", f->section, "Photons to include: all, surface or media")
+      ->check(CLI::IsMember({"all", "surface", "media"}))
+      ->capture_default_str();
+  f->read.add(app);
+  addLegacyDecode(app, f->legacyDecode);
+  addEncoder(app, f->encoder);
+  return {app, [f] { return run(*f); }};
+}
+
+}  // namespace povcodec::cli
