@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <utility>
 
 namespace povcodec {
@@ -10,14 +11,14 @@ namespace povcodec {
 // Implicit layout, as POV-Ray's: the node of range [lo, hi) sits at mid = lo + (hi - lo) / 2,
 // its left subtree in [lo, mid), its right in [mid + 1, hi).
 
-PhotonTree::PhotonTree(std::span<const std::array<float, 3>> locations) {
+PhotonTree::PhotonTree(std::span<const std::array<float, 3>> locations, int threads) {
   nodes_.resize(locations.size());
   for (size_t i = 0; i < locations.size(); ++i)
     nodes_[i] = {{locations[i][0], locations[i][1], locations[i][2]}, static_cast<uint32_t>(i), 0};
-  build(0, nodes_.size());
+  build(0, nodes_.size(), threads);
 }
 
-void PhotonTree::build(size_t lo, size_t hi) {
+void PhotonTree::build(size_t lo, size_t hi, int threads) {
   while (hi - lo > 1) {
     float mn[3], mx[3];
     for (int a = 0; a < 3; ++a) mn[a] = mx[a] = nodes_[lo].p[a];
@@ -37,7 +38,14 @@ void PhotonTree::build(size_t lo, size_t hi) {
                               (a.p[axis] == b.p[axis] && a.index < b.index);
                      });
     nodes_[mid].axis = axis;
-    build(lo, mid);
+    if (threads > 1 && mid - lo > 4096) {
+      // The two halves are disjoint ranges: build the left one on a thread of its own.
+      std::thread left([this, lo, mid, threads] { build(lo, mid, threads / 2); });
+      build(mid + 1, hi, threads - threads / 2);
+      left.join();
+      return;
+    }
+    build(lo, mid, 1);
     lo = mid + 1;
   }
 }

@@ -74,7 +74,8 @@ struct Gathered {
 class PhotonTree {
  public:
   PhotonTree() = default;
-  explicit PhotonTree(std::span<const std::array<float, 3>> locations);
+  // `threads` > 1 builds the top subtrees side by side; the tree is the same for any count.
+  explicit PhotonTree(std::span<const std::array<float, 3>> locations, int threads = 1);
 
   size_t size() const { return nodes_.size(); }
 
@@ -90,7 +91,7 @@ class PhotonTree {
     uint32_t axis;   // split axis 0..2
   };
   struct Search;
-  void build(size_t lo, size_t hi);
+  void build(size_t lo, size_t hi, int threads);
   std::vector<Node> nodes_;
 };
 

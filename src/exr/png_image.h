@@ -1,0 +1,18 @@
+// Writes 8-bit RGB PNG images through libpng: the previews `povcodec render` draws. Beside the
+// EXR writer, in the image layer; the core library stays free of image dependencies.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "povcodec/error.h"
+
+namespace povcodec {
+
+// rgb: width * height * 3 bytes, top row first. Writes atomically (temporary file beside
+// `path`, then rename), as writeExr does.
+Result<void> writePng(const std::string& path, int width, int height,
+                      const std::vector<uint8_t>& rgb);
+
+}  // namespace povcodec
