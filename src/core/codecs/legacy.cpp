@@ -55,6 +55,12 @@ Vec3 legacyDecodeAngles(LegacyAngles a, LegacyDecode how) {
   return {c * std::cos(phi), std::sin(theta), c * std::sin(phi)};
 }
 
+bool LegacyCodec::producesCode(uint32_t code) const {
+  if (code > 0xffff) return false;
+  const LegacyAngles a = legacyAngles(code);
+  return a.theta >= -63 && a.theta <= 63 && a.phi >= -127;  // +-127 only on the -X seam
+}
+
 std::string LegacyCodec::name() const {
   return how_ == LegacyDecode::edge ? "legacy-edge" : "legacy-centre";
 }

@@ -4,9 +4,10 @@
 // Conventions shared by every codec (they are POV-Ray's, see shared/FORMAT.md):
 //  - Y is the pole; longitude runs from +X toward +Z; a photon's stored direction points from
 //    its landing point back toward where it came from.
-//  - encode() takes any finite non-zero vector, unit length not required, and returns a code in
-//    [0, codeCount()). NaN, infinite or zero input returns invalidInputCode(): a fixed,
-//    documented code, never undefined behaviour.
+//  - encode() takes any finite non-zero vector, unit length not required, and returns a code
+//    for which producesCode() holds: codes are dense, [0, codeCount()), for every codec but
+//    legacy, whose 16-bit code is its two stored bytes. NaN, infinite or zero input returns
+//    invalidInputCode(): a fixed, documented code, never undefined behaviour.
 //  - decode() takes any 32-bit value; codes outside the codec's range decode to a documented
 //    direction (never out-of-bounds reads). The result has unit length within 1e-6.
 #pragma once
@@ -37,6 +38,8 @@ class DirectionCodec {
   virtual std::string summary() const = 0;  // one line: the formula's family and its source
   virtual int bits() const = 0;             // storage bits per direction
   virtual uint64_t codeCount() const = 0;   // distinct codes the encoder can produce
+  // Whether encode() can return `code`. Dense codes by default.
+  virtual bool producesCode(uint32_t code) const { return code < codeCount(); }
   virtual uint32_t invalidInputCode() const { return 0; }
 
   virtual uint32_t encode(Vec3 d) const = 0;

@@ -52,7 +52,9 @@ inline LegacyAngles legacyAngles(uint32_t code) {
           static_cast<int8_t>(static_cast<uint8_t>(code))};
 }
 
-// Codes POV-Ray can produce: 127 latitudes x 253 longitudes, plus the two seam values.
+// The code space POV-Ray uses: 127 latitudes x 253 longitudes (phi -126..126). The seam values
+// phi = +-127 occur only exactly on the -X meridian and are not counted here (producesCode()
+// accepts them).
 inline constexpr uint64_t kLegacyCodesDefined = 127 * 253;
 
 class LegacyCodec final : public CodecBase<LegacyCodec> {
@@ -63,6 +65,7 @@ class LegacyCodec final : public CodecBase<LegacyCodec> {
   std::string summary() const override;
   int bits() const override { return 16; }
   uint64_t codeCount() const override { return kLegacyCodesDefined; }
+  bool producesCode(uint32_t code) const override;
   ErrorBound maxError() const override;
 
   uint32_t encodeOne(Vec3 d) const { return legacyCode(legacyEncodeAngles(d)); }
