@@ -1,0 +1,397 @@
+// povcodec render: what direction precision changes in the picture. Estimates POV-Ray's surface
+// photon light on a receiver with exact and with each codec's directions (irradiance.h), writes
+// the images to EXR (and a PNG preview) and prints RMSE and max difference per codec.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.h"
+#include "exr_image.h"
+#include "options.h"
+#include "png_image.h"
+#include "povcodec/irradiance.h"
+#include "truth_file.h"
+
+namespace povcodec::cli {
+
+namespace {
+
+using nlohmann::json;
+
+struct RenderFlags {
+  std::string map;
+  std::string truth;
+  std::string receiver;
+  std::vector<std::string> codecs = {"legacy-edge", "fs264-nearest"};
+  std::string size;  // WxH; empty: 200 along the receiver's longer edge, square pixels
+  std::string exr;
+  std::string png;
+  std::string format = "table";
+  int threads = 0;
+  double radius = 0;
+  std::vector<int> gather = {20, 100};
+  ReadFlags read;
+};
+
+// ---- the receiver file
+// ---------------------------------------------------------------------------
+//   {"corner": [x, y, z], "u": [x, y, z], "v": [x, y, z], "normal": [x, y, z],
+//    "bump": {"amplitude": A, "frequency": F}, "description": "..."}
+// "bump" and "description" optional; receiver.h says what each means.
+
+std::string oneLine(std::string m) {
+  if (auto p = m.find("] "); p != std::string::npos) m = m.substr(p + 2);  // nlohmann's prefix
+  for (char& c : m)
+    if (c == '\n' || c == '\r') c = ' ';
+  return m;
+}
+
+Result<Vec3> vectorAt(const std::string& path, const json& j, const std::string& key) {
+  if (!j.contains(key)) return fail(path, "missing \"" + key + "\"");
+  const json& a = j.at(key);
+  if (!a.is_array() || a.size() != 3)
+    return fail(path, "\"" + key + "\" must be an array of three numbers");
+  double v[3];
+  for (int i = 0; i < 3; ++i) {
+    if (!a[i].is_number()) return fail(path, "\"" + key + "\" must be an array of three numbers");
+    v[i] = a[i].get<double>();
+  }
+  return Vec3{v[0], v[1], v[2]};
+}
+
+Result<double> numberAt(const std::string& path, const json& j, const std::string& key) {
+  if (!j.contains(key)) return fail(path, "missing \"bump." + key + "\"");
+  if (!j.at(key).is_number()) return fail(path, "\"bump." + key + "\" must be a number");
+  return j.at(key).get<double>();
+}
+
+Result<void> onlyKeys(const std::string& path, const json& j, const std::string& where,
+                      std::initializer_list<const char*> allowed) {
+  for (const auto& [key, value] : j.items()) {
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (!known) return fail(path, "unknown key \"" + key + "\"" + where);
+  }
+  return {};
+}
+
+Result<Receiver> readReceiverFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail(path, "cannot open receiver file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) return fail(path, "cannot read receiver file");
+  json j;
+  try {
+    j = json::parse(buffer.str());
+  } catch (const json::parse_error& e) {
+    return failAt(path, e.byte, "not valid JSON: " + oneLine(e.what()));
+  }
+  if (!j.is_object())
+    return fail(path, "a receiver file is a JSON object with \"corner\", \"u\", \"v\", \"normal\"");
+  if (auto ok = onlyKeys(path, j, "", {"corner", "u", "v", "normal", "bump", "description"}); !ok)
+    return povcodec::unexpected(ok.error());
+  Receiver r;
+  const std::pair<const char*, Vec3*> vectors[] = {
+      {"corner", &r.corner}, {"u", &r.u}, {"v", &r.v}, {"normal", &r.normal}};
+  for (const auto& [key, target] : vectors) {
+    auto v = vectorAt(path, j, key);
+    if (!v) return povcodec::unexpected(v.error());
+    *target = *v;
+  }
+  if (j.contains("bump")) {
+    const json& b = j["bump"];
+    if (!b.is_object())
+      return fail(path, "\"bump\" must be an object with \"amplitude\" and \"frequency\"");
+    if (auto ok = onlyKeys(path, b, " in \"bump\"", {"amplitude", "frequency"}); !ok)
+      return povcodec::unexpected(ok.error());
+    auto a = numberAt(path, b, "amplitude");
+    if (!a) return povcodec::unexpected(a.error());
+    auto f = numberAt(path, b, "frequency");
+    if (!f) return povcodec::unexpected(f.error());
+    r.bump = BumpField{*a, *f};
+  }
+  if (j.contains("description") && !j["description"].is_string())
+    return fail(path, "\"description\" must be a string");
+  if (auto ok = checkReceiver(r); !ok) return fail(path, ok.error().message);
+  return r;
+}
+
+// ---- output
+// --------------------------------------------------------------------------------------
+
+std::string fixed(double v, int digits) {
+  char s[48];
+  std::snprintf(s, sizeof s, "%.*f", digits, v);
+  return s;
+}
+std::string general(double v) {
+  char s[48];
+  std::snprintf(s, sizeof s, "%.6g", v);
+  return s;
+}
+
+struct Context {
+  const RenderFlags& flags;
+  const LoadReport& load;
+  const IrradianceImage& image;
+  bool autoRadius;
+};
+
+std::string excludedText(const LoadReport& r) {
+  if (r.excluded.empty()) return "none";
+  std::string s;
+  for (const auto& [why, n] : r.excluded)
+    s += (s.empty() ? "" : ", ") + std::to_string(n) + " " + std::string(unexplainedName(why));
+  return s;
+}
+
+void printTable(const Context& c, std::ostream& out) {
+  const auto& l = c.load;
+  const auto& img = c.image;
+  out << c.flags.map << ": " << schemeName(l.layout.scheme) << " map, " << l.surface
+      << " surface photons, " << l.used << " rendered (excluded: " << excludedText(l) << ")\n";
+  if (l.layout.scheme == DirectionScheme::legacy)
+    out << "stored codes equal to the legacy encode of the truth: " << l.storedMatchesFresh
+        << " of " << l.used << "\n";
+  out << "receiver: " << c.flags.receiver << ", " << img.width << " x " << img.height
+      << " pixels; gather radius " << general(img.baseRadius)
+      << (c.autoRadius ? " (automatic, as POV-Ray's)" : " (--radius)") << ", gather "
+      << c.flags.gather[0] << ".." << c.flags.gather[1] << " photons\n";
+  out << "directions: truth = exact from " << c.flags.truth
+      << "; each codec = its encoding of the truth, decoded (what a POV-Ray built with it shows)\n";
+  out << "lit pixels: " << img.litPixels << " of " << static_cast<uint64_t>(img.width) * img.height
+      << "; truth mean " << general(img.truthMean) << "\n";
+  out << "difference to the truth over the lit pixels, relative to the truth mean:\n";
+  size_t width = 5;
+  for (const auto& f : img.figures) width = std::max(width, f.name.size());
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-*s %10s %10s %10s\n", static_cast<int>(width), "codec",
+                "rmse", "max", "bias");
+  out << line;
+  for (const auto& f : img.figures) {
+    std::snprintf(line, sizeof line, "  %-*s %9.4f%% %9.4f%% %+9.4f%%\n", static_cast<int>(width),
+                  f.name.c_str(), 100 * f.rmseRelative, 100 * f.maxRelative, 100 * f.biasRelative);
+    out << line;
+  }
+}
+
+void printCsv(const Context& c, std::ostream& out) {
+  out << "codec,rmse_rel,max_rel,bias_rel,lit_pixels,truth_mean\n";
+  for (const auto& f : c.image.figures)
+    out << f.name << "," << fixed(f.rmseRelative, 8) << "," << fixed(f.maxRelative, 8) << ","
+        << fixed(f.biasRelative, 8) << "," << c.image.litPixels << "," << general(c.image.truthMean)
+        << "\n";
+}
+
+void printJson(const Context& c, std::ostream& out) {
+  const auto& img = c.image;
+  nlohmann::ordered_json j;
+  j["format_version"] = 1;
+  j["map"] = {{"path", c.flags.map},
+              {"scheme", schemeName(c.load.layout.scheme)},
+              {"surface", c.load.surface},
+              {"rendered", c.load.used}};
+  if (c.load.layout.scheme == DirectionScheme::legacy)
+    j["map"]["stored_equal_to_fresh_legacy"] = c.load.storedMatchesFresh;
+  j["excluded"] = nlohmann::ordered_json::object();
+  for (const auto& [why, n] : c.load.excluded) j["excluded"][std::string(unexplainedName(why))] = n;
+  j["receiver"] = c.flags.receiver;
+  j["width"] = img.width;
+  j["height"] = img.height;
+  j["gather_radius"] = img.baseRadius;
+  j["gather_radius_automatic"] = c.autoRadius;
+  j["gather_min"] = c.flags.gather[0];
+  j["gather_max"] = c.flags.gather[1];
+  j["lit_pixels"] = img.litPixels;
+  j["truth_mean"] = img.truthMean;
+  j["codecs"] = nlohmann::ordered_json::array();
+  for (const auto& f : img.figures)
+    j["codecs"].push_back({{"codec", f.name},
+                           {"rmse_rel", f.rmseRelative},
+                           {"max_rel", f.maxRelative},
+                           {"bias_rel", f.biasRelative}});
+  out << j.dump(2) << "\n";
+}
+
+ExrImage toExr(const IrradianceImage& img, const RenderFlags& f) {
+  ExrImage exr{img.width, img.height, {}, {}};
+  auto floats = [](const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); };
+  for (size_t k = 0; k < img.sets.size(); ++k)
+    exr.channels.push_back({estimateChannelName(img.sets[k].name), floats(img.estimates[k])});
+  for (size_t k = 1; k < img.sets.size(); ++k) {
+    std::vector<double> e(img.estimates[k].size());
+    for (size_t p = 0; p < e.size(); ++p) e[p] = img.estimates[k][p] - img.estimates[0][p];
+    exr.channels.push_back({codecErrorChannelName(img.sets[k].name), floats(e)});
+  }
+  exr.channels.push_back(
+      {kGatheredChannel, std::vector<float>(img.gathered.begin(), img.gathered.end())});
+  exr.channels.push_back({kRadiusChannel, floats(img.radius)});
+  // Nothing here may depend on the thread count: the file is compared across thread counts.
+  exr.attributes = {
+      {"povcodec.command", "render"},
+      {"povcodec.map", f.map},
+      {"povcodec.truth", f.truth},
+      {"povcodec.receiver", f.receiver},
+      {"povcodec.gather_radius", general(img.baseRadius)},
+      {"povcodec.channels",
+       "SET.Y: POV-Ray's surface photon estimate (luminance, per unit area) with the directions "
+       "of SET (truth = exact; a codec = its encoding of the truth, decoded); CODEC.error.Y: "
+       "CODEC.Y - truth.Y; gather.count: photons gathered; gather.radius: the r of pi r^2"},
+  };
+  return exr;
+}
+
+// ---- the command
+// -----------------------------------------------------------------------------------
+
+bool parseSize(const std::string& s, int* w, int* h) {
+  int a = 0, b = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
+    return false;
+  if (a < 1 || b < 1 || a > 8192 || b > 8192) return false;
+  *w = a;
+  *h = b;
+  return true;
+}
+
+int run(const RenderFlags& f) {
+  std::vector<const DirectionCodec*> codecs;
+  for (const auto& name : f.codecs) {
+    const DirectionCodec* c = findCodec(name);
+    if (!c) {
+      std::cerr << "povcodec: --codecs: unknown codec \"" << name
+                << "\" (povcodec bench lists them)\n";
+      return kUsage;
+    }
+    for (const auto* seen : codecs)
+      if (seen == c) {
+        std::cerr << "povcodec: --codecs: \"" << name << "\" is listed twice\n";
+        return kUsage;
+      }
+    codecs.push_back(c);
+  }
+  if (f.gather[0] < 0 || f.gather[1] < 1 || f.gather[0] > f.gather[1]) {
+    std::cerr << "povcodec: --gather: MIN,MAX with 0 <= MIN <= MAX and MAX >= 1\n";
+    return kUsage;
+  }
+  RenderOptions o;
+  if (!f.size.empty() && !parseSize(f.size, &o.width, &o.height)) {
+    std::cerr << "povcodec: --size: expected WxH, each 1..8192, e.g. 200x200\n";
+    return kUsage;
+  }
+
+  auto truth = readTruthFile(f.truth);
+  if (!truth) {
+    std::cerr << "povcodec: " << truth.error().describe() << "\n";
+    return kBadInput;
+  }
+  auto receiver = readReceiverFile(f.receiver);
+  if (!receiver) {
+    std::cerr << "povcodec: " << receiver.error().describe() << "\n";
+    return kBadInput;
+  }
+  if (f.size.empty()) {
+    const double u = length(receiver->u), v = length(receiver->v);
+    o.width = u >= v ? 200 : std::max(1, static_cast<int>(std::lround(200 * u / v)));
+    o.height = v >= u ? 200 : std::max(1, static_cast<int>(std::lround(200 * v / u)));
+  }
+  LoadReport load;
+  auto photons = loadRenderPhotons(f.map, f.read.options(), *truth, codecs, &load, f.threads);
+  if (!photons) {
+    std::cerr << "povcodec: " << photons.error().describe() << "\n";
+    return kBadInput;
+  }
+  o.threads = f.threads;
+  o.gather.radius = f.radius;
+  o.gather.minCount = f.gather[0];
+  o.gather.maxCount = f.gather[1];
+  const IrradianceImage image = renderIrradiance(*photons, *receiver, o);
+
+  if (auto ok = writeExr(f.exr, toExr(image, f)); !ok) {
+    std::cerr << "povcodec: " << ok.error().describe() << "\n";
+    return kBadInput;
+  }
+  if (!f.png.empty()) {
+    const PreviewImage preview = makePreview(image);
+    if (auto ok = writePng(f.png, preview.width, preview.height, preview.rgb); !ok) {
+      std::cerr << "povcodec: " << ok.error().describe() << "\n";
+      return kBadInput;
+    }
+  }
+  const Context c{f, load, image, !(f.radius > 0)};
+  if (f.format == "json")
+    printJson(c, std::cout);
+  else if (f.format == "csv")
+    printCsv(c, std::cout);
+  else
+    printTable(c, std::cout);
+  return kOk;
+}
+
+}  // namespace
+
+Command setupRender(CLI::App& root) {
+  auto f = std::make_shared<RenderFlags>();
+  CLI::App* app = root.add_subcommand(
+      "render",
+      "What direction precision changes in the picture: estimates POV-Ray's surface photon light "
+      "on a receiver (a plane, optionally bumped) with each photon's exact direction from the "
+      "scene's truth and with each codec's encoding of it; writes the estimates and their "
+      "differences to EXR, a side-by-side PNG, and RMSE and max difference per codec. The map's "
+      "surface photons are held in memory (at most 4,000,000; about 16 + 24 x (1 + codecs) bytes "
+      "each); media photons are not gathered.");
+  app->footer(
+      "Estimate per pixel, as POV-Ray's Trace::ComputePhotonDiffuseLight (shared/FORMAT.md): sum "
+      "of flux x (N.d) / clamp(n.d, 0.1, 1) over the gathered photons, skipping N.d < 1e-10, "
+      "divided by pi r^2; n the receiver's plane normal, N its bumped normal, d the photon's "
+      "direction. Gather: POV-Ray's adaptive search for the --gather MIN..MAX nearest photons "
+      "from a base radius (automatic as POV-Ray computes it, or --radius).\n"
+      "EXR channels: truth.Y and CODEC.Y (the estimates, luminance), CODEC.error.Y (CODEC.Y - "
+      "truth.Y), gather.count, gather.radius.\n"
+      "PNG: top row the truth's and each codec's estimate (grey, one scale); bottom row a legend "
+      "and each codec's error (black none, orange brighter than the truth, blue darker, one "
+      "scale), labelled with RMSE and max.\n"
+      "Receiver file: {\"corner\": [x,y,z], \"u\": [x,y,z], \"v\": [x,y,z], \"normal\": [x,y,z], "
+      "\"bump\": {\"amplitude\": A, \"frequency\": F}}: the rectangle corner + s u + t v (image "
+      "rows along u, rows stepping along v), the normal toward the lit side, bump height A "
+      "sin(2 pi F s) sin(2 pi F t) (optional).\n"
+      "Exit 0 done, 2 bad arguments, 3 unreadable or malformed map, truth or receiver file, or an "
+      "unwritable output.");
+  app->add_option("map", f->map, "Photon map (POV-Ray's, or converted by povcodec)")->required();
+  app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)")
+      ->required();
+  app->add_option("--receiver", f->receiver, "Receiver file (JSON; see below)")->required();
+  app->add_option("--codecs", f->codecs, "Codecs to compare, comma-separated registry names")
+      ->delimiter(',')
+      ->capture_default_str();
+  app->add_option("--size", f->size,
+                  "Image size WxH in pixels (default: 200 along the receiver's longer edge, "
+                  "square pixels)");
+  app->add_option("--exr", f->exr, "Output EXR")->required();
+  app->add_option("--png", f->png, "Also write the side-by-side preview here (PNG)");
+  app->add_option("--format", f->format, "Output format of the table")
+      ->check(CLI::IsMember({"table", "csv", "json"}))
+      ->capture_default_str();
+  app->add_option("--threads", f->threads,
+                  "Threads (0: every core); the images do not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app->add_option("--radius", f->radius,
+                  "Base gather radius, scene units (POV-Ray's photons { radius }); 0: automatic")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app->add_option("--gather", f->gather, "MIN,MAX photons per gather (POV-Ray's gather)")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
+  f->read.add(app);
+  return {app, [f] { return run(*f); }};
+}
+
+}  // namespace povcodec::cli
