@@ -55,10 +55,10 @@ struct Expected {
   }
 };
 
-// 10-degree bands, [lo, hi), a latitude within 1e-9 degrees below an edge on it (as stats.h).
+// 10-degree bands, [lo, hi), a latitude within 1e-5 degrees below an edge on it (as stats.h).
 size_t band10(Vec3 d) {
   const double lat = std::asin(std::clamp(d.y, -1.0, 1.0)) * 180 / kPi;
-  return std::min<size_t>(17, static_cast<size_t>(std::floor((lat + 90 + 1e-9) / 10)));
+  return std::min<size_t>(17, static_cast<size_t>(std::floor((lat + 90 + 1e-5) / 10)));
 }
 
 void expectBand(const BandStats& got, const Expected& want, size_t band) {

@@ -240,9 +240,9 @@ TEST(LatitudeBands, EdgesAndLookup) {
   EXPECT_EQ(b[0].loDeg, -90);
   EXPECT_EQ(b[17].hiDeg, 90);
   EXPECT_EQ(b.bandOf(-90), 0u);
-  EXPECT_EQ(b.bandOf(-80.0000001), 0u);
-  EXPECT_EQ(b.bandOf(-80 - 1e-12), 1u);  // rounding just below an edge counts as on it
-  EXPECT_EQ(b.bandOf(-80), 1u);          // [lo, hi)
+  EXPECT_EQ(b.bandOf(-80.0001), 0u);
+  EXPECT_EQ(b.bandOf(-80 - 1e-6), 1u);  // rounding just below an edge counts as on it
+  EXPECT_EQ(b.bandOf(-80), 1u);         // [lo, hi)
   EXPECT_EQ(b.bandOf(0), 9u);
   EXPECT_EQ(b.bandOf(89.999), 17u);
   EXPECT_EQ(b.bandOf(90), 17u);  // the last band is closed at the pole
@@ -259,8 +259,9 @@ TEST(LatitudeBands, EdgesAndLookup) {
   std::uniform_real_distribution<double> lat(-90, 90);
   for (int i = 0; i < 10000; ++i) {
     const double l = lat(rng);
-    const int latCode = static_cast<int>((kFs264LatCount - 1) * (l / 180 + 0.5) + 0.5);
-    EXPECT_EQ(rows.bandOf(l), static_cast<size_t>(latCode)) << l;
+    const double x = (kFs264LatCount - 1) * (l / 180 + 0.5) + 0.5;
+    if (x - std::floor(x) > 1 - 1e-6) continue;  // within the edge tolerance below a row edge
+    EXPECT_EQ(rows.bandOf(l), static_cast<size_t>(x)) << l;
   }
   EXPECT_NEAR(latitudeDeg({0, 1, 0}), 90, 0);
   EXPECT_NEAR(bandArea(-90, 90), 4 * kPi, 1e-15);

@@ -16,7 +16,7 @@ struct LatitudeBand {
   double hiDeg = 90;
 };
 
-inline constexpr double kBandEdgeToleranceDeg = 1e-9;
+inline constexpr double kBandEdgeToleranceDeg = 1e-5;
 
 class LatitudeBands {
  public:
@@ -34,8 +34,9 @@ class LatitudeBands {
   std::span<const LatitudeBand> bands() const { return bands_; }
 
   // The band holding latDeg (values beyond +-90 go to the first or last band). A latitude within
-  // kBandEdgeToleranceDeg below an edge counts as on it: whole FS264 rows decode to exactly
-  // +-10, 30, 50, 70 degrees in exact arithmetic, and rounding must not scatter them.
+  // kBandEdgeToleranceDeg below an edge counts as on it: whole FS264 rows lie exactly on
+  // +-10, 30, 50, 70 degrees, and neither double rounding nor a float decode table (5e-8 rad,
+  // 3e-6 degrees) may move them across.
   size_t bandOf(double latDeg) const;
 
  private:
