@@ -384,15 +384,27 @@ PreviewImage makePreview(const IrradianceImage& image) {
   y += kLineHeight;
   canvas.text(x0, y, "blue: darker", {110, 180, 255});
   y += kLineHeight + 8;
+  canvas.text(x0, y, "one scale for all");
+  y += kLineHeight;
+  canvas.text(x0, y, "error panels, one");
+  y += kLineHeight;
+  canvas.text(x0, y, "for all estimates");
+  y += kLineHeight + 8;
   canvas.text(x0, y, "rmse, max: over");
   y += kLineHeight;
   canvas.text(x0, y, "lit pixels, of");
   y += kLineHeight;
   canvas.text(x0, y, "the truth mean");
   y += kLineHeight + 8;
-  char radius[64];
-  std::snprintf(radius, sizeof radius, "gather r %.3g", image.baseRadius);
-  canvas.text(x0, y, radius);
+  std::vector<double> radii;
+  for (double r : image.radius)
+    if (r > 0) radii.push_back(r);
+  char line[64];
+  std::snprintf(line, sizeof line, "gather r: median %.3g", percentile(radii, 0.5));
+  canvas.text(x0, y, line);
+  y += kLineHeight;
+  std::snprintf(line, sizeof line, "(base %.3g)", image.baseRadius);
+  canvas.text(x0, y, line);
   return out;
 }
 
