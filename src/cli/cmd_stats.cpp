@@ -102,8 +102,10 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   for (const ComparisonStats& c : r.comparisons) {
     std::string label = c.comparison.label();
     label.resize(width, ' ');
-    out << "  " << label << "  mean " << fmt("%.4f", c.overall.meanDeg()) << "  rms "
-        << fmt("%.4f", c.overall.rmsDeg()) << "  max " << fmt("%.4f", c.overall.maxDeg)
+    // No photons: no figures (not zeros, which would read as perfect).
+    auto figure = [&](double v) { return c.overall.photons ? fmt("%.4f", v) : std::string("-"); };
+    out << "  " << label << "  mean " << figure(c.overall.meanDeg()) << "  rms "
+        << figure(c.overall.rmsDeg()) << "  max " << figure(c.overall.maxDeg)
         << " deg   codes used " << c.codesUsed << " of " << c.codesAvailable;
     if (c.intrinsicKnown)
       out << "   intrinsic mean " << fmt("%.4f", c.intrinsic.meanDeg) << " max "
