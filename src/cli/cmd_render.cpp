@@ -1,7 +1,6 @@
 // povcodec render: what direction precision changes in the picture. Estimates POV-Ray's surface
 // photon light on a receiver with exact and with each codec's directions (irradiance.h), writes
 // the images to EXR (and a PNG preview) and prints RMSE and max difference per codec.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>

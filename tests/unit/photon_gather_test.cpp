@@ -65,6 +65,21 @@ TEST(PhotonTree, GathersExactlyWhatALinearScanFinds) {
   }
 }
 
+TEST(PhotonTree, BuiltOnSeveralThreadsItGathersTheSame) {
+  const Locations l = randomLocations(60000, 3, 0.0f);  // large enough to build on threads
+  const PhotonTree one(l, 1), four(l, 4);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int q = 0; q < 300; ++q) {
+    const Vec3 pt{u(rng), 0, u(rng)};
+    Gathered a, b;
+    one.gather(pt, nullptr, 0.3, 100, a);
+    four.gather(pt, nullptr, 0.3, 100, b);
+    ASSERT_EQ(a.photons, b.photons);
+    ASSERT_EQ(a.radius, b.radius);
+  }
+}
+
 TEST(PhotonTree, DuplicateLocationsAndEmptyMaps) {
   const Locations same(300, {1.0f, 0.0f, 2.0f});
   const PhotonTree tree(same);
