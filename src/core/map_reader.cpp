@@ -104,6 +104,7 @@ MapReader& MapReader::operator=(MapReader&& o) noexcept {
     seekable_ = o.seekable_;
     offset_ = o.offset_;
     bodyCrc_ = o.bodyCrc_;
+    checkCrc_ = o.checkCrc_;
     section_ = o.section_;
     doneInSection_ = o.doneInSection_;
     finished_ = o.finished_;
@@ -175,6 +176,8 @@ Result<MapReader> MapReader::open(std::FILE* stream, const std::string& name,
   } else {
     r.layout_.endian = options.endian.value_or(kNative);
   }
+  // A seekable map without a trailer has no CRC to check: skip computing one.
+  r.checkCrc_ = !r.seekable_ || r.layout_.trailer.has_value();
   if (r.layout_.trailer) {
     r.layout_.scheme = r.layout_.trailer->scheme;
     r.layout_.schemeFromTrailer = true;
@@ -196,7 +199,7 @@ Result<void> MapReader::readExact(void* dst, uint64_t n, const char* what) {
     if (std::ferror(file_)) return failAt(path_, offset_ + got, "cannot read: " + systemError());
     return failAt(path_, offset_ + got, std::string("file ends inside ") + what);
   }
-  bodyCrc_ = crc32Update(bodyCrc_, dst, n);
+  if (checkCrc_) bodyCrc_ = crc32Update(bodyCrc_, dst, n);
   offset_ += n;
   return {};
 }
@@ -245,7 +248,7 @@ Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
                       std::to_string(doneInSection_ + got) + " of " + std::to_string(total) +
                       " (truncated record)");
   }
-  bodyCrc_ = crc32Update(bodyCrc_, out.data(), n * kRecordBytes);
+  if (checkCrc_) bodyCrc_ = crc32Update(bodyCrc_, out.data(), n * kRecordBytes);
   offset_ += n * kRecordBytes;
   Chunk c{section_, doneInSection_, n};
   doneInSection_ += n;

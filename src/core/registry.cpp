@@ -14,16 +14,35 @@ namespace povcodec {
 
 namespace {
 
-std::vector<std::unique_ptr<DirectionCodec>> buildRegistry() {
-  std::vector<std::unique_ptr<DirectionCodec>> r;
+using Codecs = std::vector<std::unique_ptr<DirectionCodec>>;
+
+// Codecs are built in groups, on first use: a command that needs one codec (convert, stats)
+// does not pay for building the others (fs24's tables alone hold 2^24 directions). The names
+// are listed here so findCodec() knows which group to build; a test checks they match.
+struct Group {
+  std::vector<std::string> names;
+  Codecs (*make)();
+  std::once_flag once;
+  Codecs codecs;
+};
+
+Codecs legacyCodecs() {
   // POV-Ray 3.7's two signed bytes (legacy.h).
+  Codecs r;
   r.push_back(std::make_unique<LegacyCodec>(LegacyDecode::edge));
   r.push_back(std::make_unique<LegacyCodec>(LegacyDecode::centre));
-  // FS264 and its decoder variants, the FS family at other sizes (fs264.h), Smith et al. 2012.
-  for (auto& c : makeFs264Codecs()) r.push_back(std::move(c));
-  for (auto& c : makeFsFamilyCodecs()) r.push_back(std::move(c));
-  r.push_back(makeSmith16Codec());
-  // The published alternatives bench compares against (octahedral.h, fibonacci.h, snorm.h).
+  return r;
+}
+
+Codecs smithCodecs() {
+  Codecs r;
+  r.push_back(makeSmith16Codec());  // Smith, Petrova & Schaefer 2012 (smith.h)
+  return r;
+}
+
+Codecs publishedAlternatives() {
+  // What bench compares against (octahedral.h, fibonacci.h, snorm.h).
+  Codecs r;
   for (int bitsPerAxis : {8, 10, 12})
     for (auto how : {OctahedralEncode::rtn, OctahedralEncode::precise})
       r.push_back(std::make_unique<OctahedralCodec>(bitsPerAxis, how));
@@ -33,16 +52,58 @@ std::vector<std::unique_ptr<DirectionCodec>> buildRegistry() {
   return r;
 }
 
+// Registry order is bench's table order.
+std::vector<Group>& groups() {
+  static std::vector<Group> g = [] {
+    std::vector<Group> v(5);
+    v[0].names = {"legacy-edge", "legacy-centre"};
+    v[0].make = legacyCodecs;
+    // FS264 and its decoder variants, then the FS family at other sizes (fs264.h).
+    v[1].names = {"fs264-nearest",   "fs264-seed",     "fs264-trig",     "fs264-table-f64",
+                  "fs264-table-i16", "fs264-table-i8", "fs264-table-i8n"};
+    v[1].make = makeFs264Codecs;
+    v[2].names = {"fs12", "fs14", "fs18", "fs20", "fs22", "fs24"};
+    v[2].make = makeFsFamilyCodecs;
+    v[3].names = {"smith16"};
+    v[3].make = smithCodecs;
+    v[4].names = {"oct8-rtn",      "oct8-precise", "oct10-rtn",  "oct10-precise", "oct12-rtn",
+                  "oct12-precise", "sf16",         "sf16-table", "snorm8x3"};
+    v[4].make = publishedAlternatives;
+    return v;
+  }();
+  return g;
+}
+
+const Codecs& built(Group& g) {
+  std::call_once(g.once, [&g] { g.codecs = g.make(); });
+  return g.codecs;
+}
+
 }  // namespace
 
-const std::vector<std::unique_ptr<DirectionCodec>>& codecRegistry() {
-  static const std::vector<std::unique_ptr<DirectionCodec>> registry = buildRegistry();
-  return registry;
+const std::vector<const DirectionCodec*>& codecRegistry() {
+  static const std::vector<const DirectionCodec*> all = [] {
+    std::vector<const DirectionCodec*> v;
+    for (Group& g : groups())
+      for (const auto& c : built(g)) v.push_back(c.get());
+    return v;
+  }();
+  return all;
+}
+
+std::vector<std::string> codecNames() {
+  std::vector<std::string> v;
+  for (const Group& g : groups()) v.insert(v.end(), g.names.begin(), g.names.end());
+  return v;
 }
 
 const DirectionCodec* findCodec(std::string_view name) {
-  for (const auto& c : codecRegistry())
-    if (c->name() == name) return c.get();
+  for (Group& g : groups())
+    for (size_t i = 0; i < g.names.size(); ++i)
+      if (g.names[i] == name) {
+        const Codecs& c = built(g);
+        return i < c.size() && c[i]->name() == name ? c[i].get() : nullptr;
+      }
   return nullptr;
 }
 

@@ -71,11 +71,14 @@ class CodecBase : public DirectionCodec {
   const Derived& self() const { return static_cast<const Derived&>(*this); }
 };
 
-// Every codec worth comparing, in a fixed order (the order of bench's table).
-// Built once on first use; the objects live for the program's lifetime.
-const std::vector<std::unique_ptr<DirectionCodec>>& codecRegistry();
+// Every codec worth comparing, in a fixed order (the order of bench's table). Builds them all
+// on first call; the objects live for the program's lifetime.
+const std::vector<const DirectionCodec*>& codecRegistry();
 
-// The registered codec of that name, or nullptr.
+// The registry's names, in the same order, without building any codec.
+std::vector<std::string> codecNames();
+
+// The registered codec of that name, or nullptr. Builds only that codec's group.
 const DirectionCodec* findCodec(std::string_view name);
 
 }  // namespace povcodec

@@ -79,6 +79,7 @@ class MapReader {
   bool seekable_ = false;
   uint64_t offset_ = 0;   // bytes consumed so far
   uint32_t bodyCrc_ = 0;  // CRC-32 of the bytes consumed so far
+  bool checkCrc_ = true;  // false when there is no trailer to check it against
   Section section_ = Section::surface;
   uint64_t doneInSection_ = 0;
   bool finished_ = false;
