@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "exr_image.h"
@@ -27,12 +28,79 @@ struct StatsFlags {
   ReadFlags read;
   LegacyDecode legacyDecode = LegacyDecode::centre;
   Fs264Encoder encoder = Fs264Encoder::nearest;
+  std::string failAbove;
 };
 
 std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
   return b;
+}
+
+// --fail-above mean=DEG,max=DEG[,scheme=NAME][,scope=bands|all]: limits a regression script
+// gates on, checked in every band and overall (scope=all: overall only). NAME is a
+// comparison's label ("fresh fs264-nearest") or a scheme's coder name (every comparison of it).
+struct Limits {
+  std::optional<double> mean, max;
+  std::string scheme;
+  bool overallOnly = false;  // scope=all: the overall figures only, not each band
+};
+
+std::optional<Limits> parseLimits(const std::string& text, std::string* why) {
+  Limits l;
+  size_t at = 0;
+  while (at <= text.size()) {
+    const size_t end = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, end - at);
+    const size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq),
+                      value = eq == std::string::npos ? "" : item.substr(eq + 1);
+    if (key == "scheme" && !value.empty()) {
+      l.scheme = value;
+    } else if (key == "scope" && (value == "all" || value == "bands")) {
+      l.overallOnly = value == "all";
+    } else if ((key == "mean" || key == "max") && !value.empty()) {
+      char* stop = nullptr;
+      const double v = std::strtod(value.c_str(), &stop);
+      if (*stop != 0 || !(v >= 0)) {
+        *why = "--fail-above: " + key + " needs a number of degrees, not '" + value + "'";
+        return std::nullopt;
+      }
+      (key == "mean" ? l.mean : l.max) = v;
+    } else {
+      *why =
+          "--fail-above: '" + item + "' is not mean=DEG, max=DEG, scheme=NAME or scope=bands|all";
+      return std::nullopt;
+    }
+    at = end + 1;
+  }
+  if (!l.mean && !l.max) {
+    *why = "--fail-above needs mean=DEG or max=DEG";
+    return std::nullopt;
+  }
+  return l;
+}
+
+// One line per broken limit, naming the comparison, the band and the figure.
+std::vector<std::string> brokenLimits(const StatsReport& r, const Limits& l) {
+  std::vector<std::string> out;
+  auto check = [&](const std::string& where, const ErrorFigures& e) {
+    if (e.photons == 0) return;
+    if (l.mean && e.meanDeg() > *l.mean)
+      out.push_back(where + ": mean " + fmt("%.4f", e.meanDeg()) + " > " + fmt("%g", *l.mean) +
+                    " deg");
+    if (l.max && e.maxDeg > *l.max)
+      out.push_back(where + ": max " + fmt("%.4f", e.maxDeg) + " > " + fmt("%g", *l.max) + " deg");
+  };
+  for (const ComparisonStats& c : r.comparisons) {
+    const std::string label = c.comparison.label();
+    if (!l.scheme.empty() && l.scheme != label && l.scheme != c.comparison.scheme) continue;
+    for (size_t b = 0; !l.overallOnly && b < c.bands.size(); ++b)
+      check(label + ": band " + fmt("%g", r.bands[b].loDeg) + " .. " + fmt("%g", r.bands[b].hiDeg),
+            c.bands[b].error);
+    check(label + ": all bands", c.overall);
+  }
+  return out;
 }
 
 const char* schemeSource(const MapLayout& l, const StatsFlags& f) {
@@ -232,6 +300,15 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
 }
 
 int run(const StatsFlags& f) {
+  std::optional<Limits> limits;
+  if (!f.failAbove.empty()) {
+    std::string why;
+    limits = parseLimits(f.failAbove, &why);
+    if (!limits) {
+      std::cerr << "povcodec: " << why << "\n";
+      return kUsage;
+    }
+  }
   StatsOptions o;
   o.read = f.read.options();
   o.legacyDecode = f.legacyDecode;
@@ -280,6 +357,18 @@ int run(const StatsFlags& f) {
       return kBadInput;
     }
   }
+  if (limits) {
+    const auto broken = brokenLimits(*report, *limits);
+    bool matched = limits->scheme.empty();
+    for (const ComparisonStats& c : report->comparisons)
+      matched |= c.comparison.label() == limits->scheme || c.comparison.scheme == limits->scheme;
+    if (!matched) {
+      std::cerr << "povcodec: --fail-above: no comparison is named '" << limits->scheme << "'\n";
+      return kUsage;
+    }
+    for (const auto& line : broken) std::cerr << "povcodec: " << f.map << ": " << line << "\n";
+    if (!broken.empty()) return kCheckFailed;
+  }
   return kOk;
 }
 
@@ -320,6 +409,11 @@ Command setupStats(CLI::App& root) {
   app->add_option("--section", f->section, "Photons to include: all, surface or media")
       ->check(CLI::IsMember({"all", "surface", "media"}))
       ->capture_default_str();
+  app->add_option("--fail-above", f->failAbove,
+                  "mean=DEG,max=DEG[,scheme=NAME][,scope=bands|all]: exit 1, naming the band and "
+                  "figure, when any band's or the overall mean or max error exceeds the limit "
+                  "(scope=all: the overall figures only); NAME is a comparison label as printed "
+                  "(e.g. 'fresh fs264-nearest') or a coder name");
   f->read.add(app);
   addLegacyDecode(app, f->legacyDecode);
   addEncoder(app, f->encoder);
