@@ -27,6 +27,7 @@ add_subdirectory(src/core)
 if(POVCODEC_BUILD_CLI)
   add_subdirectory(src/exr)
   add_subdirectory(src/cli)
+  add_subdirectory(tools)
 endif()
 
 if(POVCODEC_BUILD_TESTS AND POVCODEC_BUILD_CLI)
