@@ -124,7 +124,7 @@ Command setupConvert(CLI::App& root) {
   app->add_option("-o,--output-dir", f->outDir, "Write each IN to DIR/basename(IN)");
   app->add_option("--to", f->to, "Direction scheme to write")
       ->required()
-      ->check(CLI::IsMember({"legacy", "fs264"}));
+      ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}));
   f->read.add(app);
   addLegacyDecode(app, f->legacyDecode);
   addEncoder(app, f->encoder);

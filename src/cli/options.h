@@ -13,7 +13,9 @@
 namespace povcodec::cli {
 
 inline const std::map<std::string, DirectionScheme> kSchemeNames = {
-    {"legacy", DirectionScheme::legacy}, {"fs264", DirectionScheme::fs264}};
+    {"legacy", DirectionScheme::legacy},
+    {"fs264", DirectionScheme::fs264},
+    {"tuned16", DirectionScheme::tuned16}};
 
 // --from auto|legacy|fs264 and --endian auto|little|big, filling ReadOptions.
 struct ReadFlags {
@@ -23,7 +25,7 @@ struct ReadFlags {
     app->add_option("--from", from,
                     "Direction scheme of the input: auto reads povcodec's trailer (a map without "
                     "one is legacy); legacy or fs264 override it")
-        ->check(CLI::IsMember({"auto", "legacy", "fs264"}))
+        ->check(CLI::IsMember({"auto", "legacy", "fs264", "tuned16"}))
         ->capture_default_str();
     app->add_option("--endian", endian,
                     "Byte order of the input: auto recognises a big-endian map by its counts")

@@ -16,6 +16,8 @@ const DirectionCodec& codecFor(DirectionScheme s, LegacyDecode legacyDecode, Fs2
   const char* name = nullptr;
   if (s == DirectionScheme::legacy)
     name = legacyDecode == LegacyDecode::centre ? "legacy-centre" : "legacy-edge";
+  else if (s == DirectionScheme::tuned16)
+    name = "tuned16";  // one encoder: nearest
   else
     name = enc == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
   return *findCodec(name);

@@ -14,12 +14,15 @@ std::string_view schemeName(DirectionScheme s) {
       return "legacy";
     case DirectionScheme::fs264:
       return "fs264";
+    case DirectionScheme::tuned16:
+      return "tuned16";
   }
   return "unknown";
 }
 
 bool parseScheme(std::string_view name, DirectionScheme* out) {
-  for (DirectionScheme s : {DirectionScheme::legacy, DirectionScheme::fs264})
+  for (DirectionScheme s :
+       {DirectionScheme::legacy, DirectionScheme::fs264, DirectionScheme::tuned16})
     if (schemeName(s) == name) {
       *out = s;
       return true;

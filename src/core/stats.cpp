@@ -153,6 +153,7 @@ double ErrorFigures::rmsDeg() const {
 std::string coderName(DirectionScheme s, LegacyDecode legacyDecode, Fs264Encoder encoder) {
   if (s == DirectionScheme::legacy)
     return legacyDecode == LegacyDecode::edge ? "legacy-edge" : "legacy-centre";
+  if (s == DirectionScheme::tuned16) return "tuned16";
   return encoder == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "povcodec/codecs/fs264.h"
+#include "povcodec/codecs/tuned16.h"
 
 namespace povcodec {
 
@@ -39,13 +40,20 @@ uint32_t schemeTableChecksum(DirectionScheme s) {
     const uint32_t constants[3] = {127, 63, 127};  // steps per pi, max theta code, max phi code
     return crc32Update(0, constants, sizeof constants);
   }
-  // FS264: the LngCount table as little-endian uint16 values, row 0 (south pole) first.
-  const auto& counts = fs264Table().lngCount;
+  // Ring tables: the LngCount table as little-endian uint16 values, row 0 (south pole) first;
+  // tuned16 then adds its rows' longitude offsets in half cells (one byte each).
   std::vector<uint8_t> bytes;
-  bytes.reserve(counts.size() * 2);
-  for (auto c : counts) {
-    bytes.push_back(static_cast<uint8_t>(c));
-    bytes.push_back(static_cast<uint8_t>(c >> 8));
+  auto addCounts = [&bytes](const auto& counts) {
+    for (auto c : counts) {
+      bytes.push_back(static_cast<uint8_t>(c));
+      bytes.push_back(static_cast<uint8_t>(c >> 8));
+    }
+  };
+  if (s == DirectionScheme::fs264) {
+    addCounts(fs264Table().lngCount);
+  } else {
+    addCounts(tuned16Table().lngCount);
+    for (double o : tuned16Table().lngOffset) bytes.push_back(static_cast<uint8_t>(o * 2));
   }
   return crc32Update(0, bytes.data(), bytes.size());
 }
@@ -81,7 +89,7 @@ Result<Trailer> parseTrailer(const uint8_t* b, uint64_t size, const std::string&
                   "unknown trailer version " + std::to_string(t.version) + " (this build reads " +
                       std::to_string(kTrailerVersion) + ")");
   const uint32_t scheme = getLe32(&b[12]);
-  if (scheme > static_cast<uint32_t>(DirectionScheme::fs264))
+  if (scheme > static_cast<uint32_t>(DirectionScheme::tuned16))
     return failAt(path, offset + 12, "unknown direction scheme id " + std::to_string(scheme));
   t.scheme = static_cast<DirectionScheme>(scheme);
   t.tableChecksum = getLe32(&b[16]);

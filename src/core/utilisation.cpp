@@ -135,6 +135,7 @@ bool isDefinedCode(DirectionScheme s, uint16_t code) {
 }
 
 std::string_view defaultCoder(DirectionScheme s) {
+  if (s == DirectionScheme::tuned16) return "tuned16";
   return s == DirectionScheme::legacy ? "legacy-centre" : "fs264-nearest";
 }
 

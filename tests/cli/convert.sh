@@ -37,6 +37,14 @@ same_but_directions "$TMP/in.ph" "$TMP/back.ph" || fail "fs264 -> legacy changed
 # Both sections survive (media map).
 expect 0 "$POVCODEC" convert "$MEDIA" "$TMP/media.fs.ph" --to fs264
 same_but_directions "$MEDIA" "$TMP/media.fs.ph" || fail "media map: more than directions changed"
+# tuned16, povcodec's own table, is a scheme like fs264: same record layout, its own trailer id.
+expect 0 "$POVCODEC" convert "$TMP/in.ph" "$TMP/t16.ph" --to tuned16
+same_but_directions "$TMP/in.ph" "$TMP/t16.ph" || fail "legacy -> tuned16 changed more than directions"
+expect 0 "$POVCODEC" info "$TMP/t16.ph"
+contains "scheme: tuned16 \(from povcodec trailer\)" "$TMP/out"
+expect 0 "$POVCODEC" convert "$TMP/t16.ph" "$TMP/t16back.ph" --to legacy -q
+same_but_directions "$TMP/in.ph" "$TMP/t16back.ph" || fail "tuned16 -> legacy changed more than directions"
+expect 0 "$POVCODEC" compare "$TMP/fs.ph" "$TMP/t16.ph" --max-angle 1.1
 # The output is reproducible: the same conversion twice gives the same bytes.
 expect 0 "$POVCODEC" convert "$TMP/in.ph" "$TMP/fs2.ph" --to fs264
 cmp -s "$TMP/fs.ph" "$TMP/fs2.ph" || fail "two conversions of one map differ"

@@ -33,7 +33,9 @@ std::string_view sectionName(Section s);
 //          As a 16-bit code: (uint8 theta) << 8 | (uint8 phi).
 //  fs264:  byte 17 = 0, bytes 18-19 = the FS264 dirCode as little-endian uint16, where a POV-Ray
 //          built with FS264 would keep it in place of the two angle bytes.
-enum class DirectionScheme : uint32_t { legacy = 0, fs264 = 1 };
+//  tuned16: the same layout as fs264, holding a tuned16 code (codecs/tuned16.h: povcodec's own
+//          ring table with a smaller worst case than FS264's at the same cost to decode).
+enum class DirectionScheme : uint32_t { legacy = 0, fs264 = 1, tuned16 = 2 };
 std::string_view schemeName(DirectionScheme s);
 bool parseScheme(std::string_view name, DirectionScheme* out);
 
