@@ -23,6 +23,15 @@ int main(int argc, char** argv) {
       setupRender(app),
   };
 
+  // CLI11 would only say that a subcommand is required; name the word it did not know.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const auto& c : commands) known |= c.app->get_name() == argv[1];
+    if (!known) {
+      std::cerr << "povcodec: unknown command '" << argv[1] << "' (see povcodec --help)\n";
+      return kUsage;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
