@@ -28,7 +28,7 @@ class RegisteredCodec final : public BenchCodec {
   }
   Probe probe(Vec3 d) const override {
     const uint32_t code = c_.encode(d);
-    const bool inRange = code < c_.codeCount() && (c_.bits() >= 32 || code >> c_.bits() == 0);
+    const bool inRange = c_.producesCode(code) && (c_.bits() >= 32 || code >> c_.bits() == 0);
     return {std::to_string(code), inRange, code == c_.invalidInputCode(), c_.decode(code)};
   }
 

@@ -146,8 +146,8 @@ void checkValid(const BenchCodec& codec, double bound, Vec3 in, StabilityCell& c
   const double len = length(a.decoded);
   std::string what;
   if (!a.inRange)
-    what = "range: code " + a.code + " not below codeCount() " +
-           (codec.codec() ? std::to_string(codec.codec()->codeCount()) : "") + " or 2^bits()";
+    what = "range: code " + a.code + " not one the encoder produces (codeCount() " +
+           (codec.codec() ? std::to_string(codec.codec()->codeCount()) : "") + ", 2^bits())";
   else if (a.code != b.code)
     what = "nondet: codes " + a.code + " then " + b.code;
   else if (!(std::fabs(len - 1) <= kLengthTolerance))

@@ -16,13 +16,9 @@ namespace {
 
 // Contract failures of codecs owned elsewhere, known and reported to their owners; the matrix
 // (`povcodec bench --stability`) shows them and exits 1. Each entry: codec, failing check.
-//  - legacy-*: codes are (uint8 theta) << 8 | (uint8 phi), up to 65535, while codeCount()
-//    counts the 32131 distinct ones; codec.h promises codes below codeCount().
 //  - fs264-table-i16 / -i8: integer tables decoded without renormalising: length off by up to
 //    5e-5 / 4e-3, where codec.h promises unit length within 1e-6.
 const std::set<std::pair<std::string, std::string>> kKnownElsewhere = {
-    {"legacy-edge", "range"},
-    {"legacy-centre", "range"},
     {"fs264-table-i16", "length"},
     {"fs264-table-i8", "length"},
 };
