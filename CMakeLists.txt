@@ -11,6 +11,7 @@ endif()
 
 option(POVCODEC_BUILD_TESTS "Build the test suite" ON)
 option(POVCODEC_BUILD_CLI "Build the povcodec executable" ON)
+option(POVCODEC_FUZZ "Build the libFuzzer target (clang) and run it briefly under CTest" OFF)
 
 # Every dependency comes from a Debian package (tools/dev.sh installs them); nothing is downloaded.
 find_package(ZLIB REQUIRED)  # crc32 for the converted-map trailer

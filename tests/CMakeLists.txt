@@ -32,7 +32,6 @@ foreach(kind cli povray)
 endforeach()
 
 # libFuzzer target for the reader and the trailer parser (clang only: the asan preset).
-option(POVCODEC_FUZZ "Build the libFuzzer target and run it briefly under CTest" OFF)
 if(POVCODEC_FUZZ)
   add_executable(map_reader_fuzz fuzz/map_reader_fuzz.cpp)
   target_link_libraries(map_reader_fuzz PRIVATE povcodec::core)

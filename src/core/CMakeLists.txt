@@ -7,6 +7,10 @@ target_include_directories(povcodec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
                                                 $<INSTALL_INTERFACE:include>)
 target_link_libraries(povcodec_core PRIVATE ZLIB::ZLIB PUBLIC Threads::Threads)
 set_target_properties(povcodec_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(POVCODEC_FUZZ)
+  # Coverage feedback from the library itself, not only from the fuzz target's own file.
+  target_compile_options(povcodec_core PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 # Installable for renderers: `find_package(povcodec)` then link `povcodec::core`.
 include(GNUInstallDirs)
