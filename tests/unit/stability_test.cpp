@@ -16,10 +16,9 @@ namespace {
 
 // Contract failures of codecs owned elsewhere, known and reported to their owners; the matrix
 // (`povcodec bench --stability`) shows them and exits 1. Each entry: codec, failing check.
-//  - fs264-table-i16 / -i8: integer tables decoded without renormalising: length off by up to
-//    5e-5 / 4e-3, where codec.h promises unit length within 1e-6.
+//  - fs264-table-i8: the seed's int8 table decoded without renormalising: length off by up to
+//    4e-3, where codec.h promises unit length within 1e-6 (fs264-table-i8n renormalises).
 const std::set<std::pair<std::string, std::string>> kKnownElsewhere = {
-    {"fs264-table-i16", "length"},
     {"fs264-table-i8", "length"},
 };
 
@@ -53,7 +52,6 @@ TEST(Stability, InvalidInputsAndCellHooksForTheseCodecs) {
   for (const auto& row : r->rows)
     for (size_t f = 0; f < row.cells.size(); ++f) {
       const StabilityCell& c = row.cells[f];
-      if (row.codec == "legacy-centre" && c.brief() == "range") continue;
       EXPECT_TRUE(c.pass()) << row.codec << ", " << r->families[f] << ": " << c.failure;
       if (r->families[f] == "cells") {
         EXPECT_EQ(c.inputs > 0, row.codec != "float3") << row.codec;

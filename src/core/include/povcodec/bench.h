@@ -41,8 +41,8 @@ class BenchCodec {
   virtual void encodeMany(std::span<const Vec3> in) = 0;
   virtual void decodeMany(std::span<Vec3> out) const = 0;
 
-  // One direction, for stability: the code as text, whether it is in range (below codeCount()
-  // and below 2^bits()), whether it is invalidInputCode(), and its decode.
+  // One direction, for stability: the code as text, whether it is in range (producesCode() and
+  // below 2^bits()), whether it is invalidInputCode(), and its decode.
   struct Probe {
     std::string code;
     bool inRange = true;

@@ -2,7 +2,8 @@
 // formulas divide by zero, take acos of 1 + epsilon, meet a seam or lose their sign.
 //
 // Families of valid input (finite, non-zero) and what each cell checks, for every input:
-//  - the code is below codeCount(), the same on a second encode;
+//  - the code is one the codec produces (producesCode(): below codeCount() for dense codes)
+//    and below 2^bits(), the same on a second encode;
 //  - the decode has unit length within 1e-6;
 //  - the angular error (against the normalised input) is within maxError().maxDeg + 1e-7 deg.
 // Families of invalid input (NaN, infinities, zero): the code equals invalidInputCode(), the same
