@@ -18,8 +18,10 @@ namespace {
 // (`povcodec bench --stability`) shows them and exits 1. Each entry: codec, failing check.
 //  - fs264-table-i8: the seed's int8 table decoded without renormalising: length off by up to
 //    4e-3, where codec.h promises unit length within 1e-6 (fs264-table-i8n renormalises).
+//  - fs264-table-i16: likewise, off by up to 2.5e-5, until its decode renormalises.
 const std::set<std::pair<std::string, std::string>> kKnownElsewhere = {
     {"fs264-table-i8", "length"},
+    {"fs264-table-i16", "length"},
 };
 
 bool mine(const std::string& codec) {
