@@ -173,12 +173,26 @@ std::vector<Vec3> edgePoints(uint32_t code) {
   return out;
 }
 
+// encodeNearestMany (in one batch: the AVX2 kernel where the CPU has it) against the reference.
+void expectBatchEqualsReference(const std::vector<Vec3>& in) {
+  const RingCode& c = fs264RingCode();
+  std::vector<uint32_t> codes(in.size());
+  c.encodeNearestMany(in, codes);
+  for (size_t i = 0; i < in.size(); ++i)
+    ASSERT_EQ(codes[i], c.encodeNearestReference(in[i]))
+        << i << ": " << in[i].x << " " << in[i].y << " " << in[i].z;
+}
+
 TEST(Fs264Encode, FastEqualsReferenceOnCentresAndCellEdges) {
   const RingCode& c = fs264RingCode();
+  std::vector<Vec3> all;
   for (uint32_t k = 0; k < 65536; ++k)
-    for (Vec3 v : edgePoints(k))
+    for (Vec3 v : edgePoints(k)) {
       ASSERT_EQ(c.encodeNearest(v), c.encodeNearestReference(v))
           << k << ": " << v.x << " " << v.y << " " << v.z;
+      all.push_back(v);
+    }
+  expectBatchEqualsReference(all);
 }
 
 TEST(Fs264Encode, SeedMatchesTheSeedFormula) {
@@ -197,6 +211,7 @@ TEST(Fs264Encode, FastEqualsReferenceOnVoronoiVertices) {
   // meet and every score comparison is a near-tie.
   const RingCode& c = fs264RingCode();
   const Fs264Table& t = fs264Table();
+  std::vector<Vec3> all;
   for (int r = 1; r < 224; ++r)
     for (uint32_t j = 0; j < t.lngCount[r]; ++j) {
       const Vec3 a = c.decodeTrig(t.latBase[r] + j);
@@ -206,10 +221,13 @@ TEST(Fs264Encode, FastEqualsReferenceOnVoronoiVertices) {
         if (c.rowOf(k) != r + 1) continue;
         Vec3 v = normalized(cross(b - a, c.decodeTrig(k) - a));
         if (dot(v, a) < 0) v = -1.0 * v;
-        for (Vec3 w : withUlps(v))
+        for (Vec3 w : withUlps(v)) {
           ASSERT_EQ(c.encodeNearest(w), c.encodeNearestReference(w)) << r << " " << j;
+          all.push_back(w);
+        }
       }
     }
+  expectBatchEqualsReference(all);
 }
 
 TEST(Fs264Encode, EveryCodeRoundTripsThroughEveryDecoder) {
@@ -230,7 +248,9 @@ TEST(Fs264Encode, EveryCodeRoundTripsThroughEveryDecoder) {
 TEST(Fs264Encode, SpecialInputs) {
   const RingCode& c = fs264RingCode();
   const double denorm = std::numeric_limits<double>::denorm_min();
+  std::vector<Vec3> seen;   // every input below, for one batch at the end
   auto all = [&](Vec3 d) {  // the three encoders agree with each other where they must
+    seen.push_back(d);
     const uint32_t fast = c.encodeNearest(d);
     EXPECT_EQ(fast, c.encodeNearestReference(d)) << d.x << " " << d.y << " " << d.z;
     EXPECT_EQ(fs264Encode(d), fast);
@@ -288,7 +308,9 @@ TEST(Fs264Encode, SpecialInputs) {
     EXPECT_EQ(fs264Encode(d), kFs264InvalidInputCode);
     EXPECT_EQ(fs264EncodeSeed(d), kFs264InvalidInputCode);
     EXPECT_EQ(c.encodeNearestReference(d), kFs264InvalidInputCode);
+    seen.push_back(d);
   }
+  expectBatchEqualsReference(seen);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -296,17 +318,18 @@ TEST(Fs264Encode, SpecialInputs) {
 
 TEST(Fs264Decode, VariantsAgainstTheTrigDecoder) {
   // Measured (and pinned a little above): f64 identical; f32 4.5e-8 rad, length 4.9e-8;
-  // int16 2.6e-5 rad, length 2.5e-5; int8 6.5e-3 rad, length 6.2e-3; int8 renormalised
-  // 6.5e-3 rad, length 3.3e-16. int16 and int8 are not renormalised, so they miss codec.h's
+  // int16 (renormalised) 2.6e-5 rad, length 3.3e-16; int8 6.5e-3 rad, length 6.2e-3; int8
+  // renormalised 6.5e-3 rad, length 3.3e-16. int8 is not renormalised, so it misses codec.h's
   // unit length within 1e-6 by design (the seed's "live with the consequences").
   const RingCode& c = fs264RingCode();
   struct Limit {
     RingDecoder d;
     double angle, len;
   };
-  for (Limit l : {Limit{RingDecoder::tableF64, 0, 3e-16}, Limit{RingDecoder::tableF32, 1e-7, 1e-7},
-                  Limit{RingDecoder::tableI16, 3e-5, 3e-5}, Limit{RingDecoder::tableI8, 7e-3, 7e-3},
-                  Limit{RingDecoder::tableI8Renormalised, 7e-3, 1e-15}}) {
+  for (Limit l :
+       {Limit{RingDecoder::tableF64, 0, 3e-16}, Limit{RingDecoder::tableF32, 1e-7, 1e-7},
+        Limit{RingDecoder::tableI16, 3e-5, 1e-15}, Limit{RingDecoder::tableI8, 7e-3, 7e-3},
+        Limit{RingDecoder::tableI8Renormalised, 7e-3, 1e-15}}) {
     double worstAngle = 0, worstLen = 0;
     for (uint32_t k = 0; k < 65536; ++k) {
       const Vec3 ref = c.decodeTrig(k), v = c.decode(l.d, k);
@@ -448,6 +471,26 @@ TEST(Fs264Registry, Entries) {
   }
   EXPECT_NEAR(nearest->maxError().maxDeg, 0.568874, 1e-6);
   EXPECT_NEAR(seed->maxError().maxDeg, 0.645916, 1e-6);
+  // The batch forms (RingCodec's own: the AVX2 kernel, one table look-up per batch) give what
+  // encode and decode give, for every FS264 entry and the family.
+  std::vector<Vec3> in(1000);
+  for (Vec3& v : in) v = rng.direction();
+  in[0] = {0, 0, 0}, in[1] = {0, 1, 0}, in[2] = {3e200, -1e200, 0};
+  std::vector<uint32_t> codes(in.size());
+  std::vector<Vec3> out(in.size());
+  for (const auto& codec : codecRegistry()) {
+    if (codec->name().rfind("fs", 0) != 0) continue;
+    codec->encodeMany(in, codes);
+    codes[3] = 0xFFFFFFFFu;  // out of range
+    codec->decodeMany(codes, out);
+    for (size_t i = 0; i < in.size(); ++i) {
+      if (i != 3) {
+        ASSERT_EQ(codes[i], codec->encode(in[i])) << codec->name() << " " << i;
+      }
+      const Vec3 v = codec->decode(codes[i]);
+      ASSERT_TRUE(out[i].x == v.x && out[i].y == v.y && out[i].z == v.z) << codec->name() << i;
+    }
+  }
   for (int bits : {12, 14, 18, 20, 22, 24}) {
     const DirectionCodec* codec = findCodec("fs" + std::to_string(bits));
     ASSERT_NE(codec, nullptr) << bits;

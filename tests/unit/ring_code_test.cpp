@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -113,17 +115,52 @@ TEST(RingCode, FastArctangentError) {
   EXPECT_EQ(RingCode::fastAtan2(0.0, 0.0), 0.0);
 }
 
-// Random directions: the all-codes definition, the two-row reference and the fast encoder.
+// The fast encoder one by one and in batches (encodeNearestMany: the AVX2 kernel where the CPU
+// has it) against the two-row reference, on every direction of `in`.
+void checkFastEqualsReference(const RingCode& c, const std::vector<Vec3>& in) {
+  std::vector<uint32_t> batch(in.size());
+  c.encodeNearestMany(in, batch);
+  for (size_t i = 0; i < in.size(); ++i) {
+    const uint32_t ref = c.encodeNearestReference(in[i]);
+    ASSERT_EQ(c.encodeNearest(in[i]), ref)
+        << i << ": " << in[i].x << " " << in[i].y << " " << in[i].z;
+    ASSERT_EQ(batch[i], ref) << i << ": " << in[i].x << " " << in[i].y << " " << in[i].z;
+  }
+}
+
+// The batch kernel (AVX2 where the CPU has it) against the scalar one, lane for lane: the same
+// decision and, where it decides, the same code.
+void checkKernelLanes(const RingCode& c, std::span<const Vec3> in) {
+  std::vector<uint32_t> codes(in.size());
+  std::vector<uint8_t> decided(in.size());
+  c.kernelDecidesMany(in, codes, decided);
+  for (size_t i = 0; i < in.size(); ++i) {
+    uint32_t code = 0;
+    const bool one = c.kernelDecides(in[i], &code);
+    ASSERT_EQ(decided[i] != 0, one) << i << ": " << in[i].x << " " << in[i].y << " " << in[i].z;
+    if (one) {
+      ASSERT_EQ(codes[i], code) << i;
+    }
+  }
+}
+
+// Random directions: the all-codes definition, the two-row reference and the fast encoder (one
+// by one and in batches of 4096).
 void checkAgreement(const RingCode& c, int allCodes, int random, uint64_t seed) {
   const std::vector<Vec3> centres = allCentres(c);
   Rng rng(seed);
+  std::vector<Vec3> chunk;
   for (int i = 0; i < random; ++i) {
     Vec3 d = rng.direction();
     if (i % 4 == 1) d = (1 + 9 * rng.unit()) * d;  // non-unit input
-    const uint32_t ref = c.encodeNearestReference(d);
-    ASSERT_EQ(c.encodeNearest(d), ref) << d.x << " " << d.y << " " << d.z;
     if (i < allCodes) {
-      ASSERT_EQ(allCodesNearest(centres, d), ref) << i;
+      ASSERT_EQ(allCodesNearest(centres, d), c.encodeNearestReference(d)) << i;
+    }
+    chunk.push_back(d);
+    if (chunk.size() == 4096 || i + 1 == random) {
+      checkFastEqualsReference(c, chunk);
+      if (testing::Test::HasFatalFailure()) return;
+      chunk.clear();
     }
   }
 }
@@ -132,6 +169,170 @@ TEST(RingCode, NearestSearchesAgreeFs264) {
   // 10k directions against all 65536 codes, 2 million fast against reference
   // (10^8 in DISABLED_ManyRandom, run with --gtest_also_run_disabled_tests).
   checkAgreement(fs264RingCode(), 10000, 2000000, 1);
+}
+
+TEST(RingCode, GeneralPathAgreesWithReference) {
+  // encodeNearest is the kernel or else the general path: each half on its own.
+  for (const RingCode* c : {&fs264RingCode(), &smith16RingCode()}) {
+    Rng rng(21);
+    for (int i = 0; i < 300000; ++i) {
+      Vec3 d = rng.direction();
+      if (i % 3 == 1) d = (0.1 + 9 * rng.unit()) * d;
+      const uint32_t ref = c->encodeNearestReference(d);
+      ASSERT_EQ(c->encodeNearestGeneral(d), ref) << i;
+      uint32_t code = 0;
+      if (c->kernelDecides(d, &code)) {
+        ASSERT_EQ(code, ref) << i;
+      }
+    }
+  }
+}
+
+// A direction at latitude lat (radians) and longitude lng.
+Vec3 latLng(double lat, double lng) {
+  return {std::cos(lat) * std::cos(lng), std::sin(lat), std::cos(lat) * std::sin(lng)};
+}
+
+TEST(RingCode, KernelDeclinesWhereItMust) {
+  // Every way the kernel can leave a direction to the general path, and that it decides the
+  // rest: ring_code.h, K1 to K3.
+  const RingCode& c = fs264RingCode();
+  const auto lat = c.latitude();
+  const auto count = c.lngCount();
+  uint32_t code = 0;
+  auto declines = [&](Vec3 d) { return !c.kernelDecides(d, &code); };
+  // Most uniform directions: the kernel (and its codes are the reference's).
+  Rng rng(31);
+  int decided = 0;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = rng.direction();
+    if (c.kernelDecides(d, &code)) {
+      ++decided;
+      ASSERT_EQ(code, c.encodeNearestReference(d));
+    }
+  }
+  EXPECT_GT(decided, 0.97 * n);
+  // Near the poles (|y| >= 0.98), invalid and extreme input.
+  EXPECT_TRUE(declines({0.1, 0.995, 0.0}));
+  EXPECT_TRUE(declines({0.0, -1.0, 0.0}));
+  EXPECT_TRUE(declines({std::nan(""), 0.0, 1.0}));
+  EXPECT_TRUE(declines({std::numeric_limits<double>::infinity(), 0.0, 0.0}));
+  EXPECT_TRUE(declines({0.0, 0.0, 0.0}));
+  EXPECT_TRUE(declines({1e-150, 1e-150, 0.0}));
+  EXPECT_TRUE(declines({1e150, 0.0, 1e150}));
+  EXPECT_FALSE(declines({0.6, 0.1, 0.8}));
+  // Half-way between two codes of the lower row only, of the upper row only (rows 150, 151 at
+  // latitude a quarter of the gap from either: the nearest code is clear in latitude).
+  const int r = 150;
+  const double gap = lat[r + 1] - lat[r];
+  for (int q : {r, r + 1}) {
+    const double edge = (7.5 / count[q] - 0.5) * 2 * kPi;  // between codes 7 and 8 of row q
+    for (double phi : {lat[r] + 0.25 * gap, lat[r] + 0.75 * gap}) {
+      EXPECT_TRUE(declines(latLng(phi, edge))) << q << " " << phi;
+      EXPECT_FALSE(declines(latLng(phi, edge + 0.01 * 2 * kPi / count[q]))) << q << " " << phi;
+    }
+  }
+  // Scores within 1e-9: on the boundary between the two rows' cells (found by bisection in
+  // latitude at a code's longitude), and 1e-6 rad to either side.
+  const double lng = (3.0 / count[r] - 0.5) * 2 * kPi;
+  double lo = lat[r], hi = lat[r + 1];
+  const uint32_t lower = c.encodeNearestReference(latLng(lo, lng));
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (c.encodeNearestReference(latLng(mid, lng)) == lower ? lo : hi) = mid;
+  }
+  EXPECT_TRUE(declines(latLng(lo, lng)));
+  EXPECT_TRUE(declines(latLng(hi, lng)));
+  EXPECT_FALSE(declines(latLng(lo - 1e-6, lng)));
+  EXPECT_FALSE(declines(latLng(hi + 1e-6, lng)));
+  // Rows of fewer than 64 codes (fs12, about 56 degrees up): the pair's NaN.
+  const RingCode fs12(fsRingTable(fsLatCount(12), 1 << 12));
+  for (int q = 1; q + 2 < fs12.rowCount(); ++q) {
+    const double phi = 0.5 * (fs12.latitude()[q] + fs12.latitude()[q + 1]);
+    if (std::fabs(std::sin(phi)) >= 0.97) continue;
+    const bool small = fs12.lngCount()[q] < 64 || fs12.lngCount()[q + 1] < 64;
+    const Vec3 d = latLng(phi - 0.2 * (fs12.latitude()[q + 1] - fs12.latitude()[q]), 0.3);
+    EXPECT_EQ(!fs12.kernelDecides(d, &code), small) << q;
+    if (!small) {
+      EXPECT_EQ(code, fs12.encodeNearestReference(d)) << q;
+    }
+  }
+}
+
+TEST(RingCode, RowBoundariesOneByOneAndInBatches) {
+  // Points on the boundary between the cells of two rows (bisection in latitude at several
+  // longitudes, both sides kept), where the kernel's lead is below its margin, and in tables
+  // with rows of fewer than 64 codes where it must not decide at all; the batch kernel makes
+  // the scalar one's decisions there and elsewhere.
+  std::vector<const RingCode*> codes = {&fs264RingCode(), &smith16RingCode()};
+  const RingCode fs12(fsRingTable(fsLatCount(12), 1 << 12));
+  const RingCode fs14(fsRingTable(fsLatCount(14), 1 << 14));
+  codes.push_back(&fs12);
+  codes.push_back(&fs14);
+  for (const RingCode* c : codes) {
+    std::vector<Vec3> points;
+    const auto lat = c->latitude();
+    for (int r = 0; r + 1 < c->rowCount(); ++r) {
+      if (std::fabs(std::sin(lat[r])) > 0.99) continue;
+      const int longitudes = c->codeCount() <= (1 << 14) ? 64 : 8;
+      for (int k = 0; k < longitudes; ++k) {
+        const double lng = (k + 0.37) / longitudes * 2 * kPi - kPi;
+        double lo = lat[r], hi = lat[r + 1];
+        const uint32_t lower = c->encodeNearestReference(latLng(lo, lng));
+        for (int i = 0; i < 80; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (c->encodeNearestReference(latLng(mid, lng)) == lower ? lo : hi) = mid;
+        }
+        points.push_back(latLng(lo, lng));
+        points.push_back(latLng(hi, lng));
+      }
+    }
+    checkFastEqualsReference(*c, points);
+    checkKernelLanes(*c, points);
+    // And the kernel's other cases: random directions, half-way longitudes of every row.
+    Rng rng(c->rowCount());
+    points.clear();
+    for (int i = 0; i < 20000; ++i) points.push_back((0.5 + rng.unit()) * rng.direction());
+    for (int r = 0; r < c->rowCount(); ++r) {
+      const double n = c->lngCount()[r];
+      for (double j : {0.5, 7.5, n - 0.5})
+        points.push_back(latLng(lat[r], ((j + c->lngOffset()[r]) / n - 0.5) * 2 * kPi));
+    }
+    checkKernelLanes(*c, points);
+  }
+}
+
+TEST(RingCode, BatchEqualsOneByOne) {
+  // encodeNearestMany over every length 0 .. 70 (the AVX2 blocks of four and their tails),
+  // starting at every offset mod 32 bytes (directions are 24 bytes apart), with special inputs
+  // mixed in.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double denorm = std::numeric_limits<double>::denorm_min();
+  std::vector<Vec3> pool = {
+      {0, 0, 0},       {nan, 0, 1},         {0, -inf, 0},           {1, 1, inf},
+      {0, 1, 0},       {0, -1, 0},          {-1, 0, 0.0},           {-1, 0, -0.0},
+      {denorm, 0, 0},  {1e-300, 2e-300, 0}, {1e300, -1e300, 3e299}, {DBL_MAX, 0, 0},
+      {0.6, 0.0, 0.8}, {-0.0, 0.3, -0.0},   {1e-8, 1, 1e-8}};
+  Rng rng(17);
+  while (pool.size() < 200) {
+    Vec3 d = rng.direction();
+    if (pool.size() % 5 == 0) d = (1e-3 + 1e3 * rng.unit()) * d;
+    pool.push_back(d);
+  }
+  for (const RingCode* c : {&fs264RingCode(), &smith16RingCode()}) {
+    for (size_t length = 0; length <= 70; ++length)
+      for (size_t start = 0; start < 4; ++start) {
+        const std::span<const Vec3> in(pool.data() + start, length);
+        std::vector<uint32_t> out(length + 1, 0xDEADBEEF);
+        c->encodeNearestMany(in, std::span(out.data(), length));
+        for (size_t i = 0; i < length; ++i)
+          ASSERT_EQ(out[i], c->encodeNearestReference(in[i])) << length << " " << start << " " << i;
+        ASSERT_EQ(out[length], 0xDEADBEEF);  // nothing written past the end
+        checkKernelLanes(*c, in);
+      }
+  }
 }
 
 TEST(RingCode, NearestSearchesAgreeFamilyAndSmith) {
@@ -270,22 +471,54 @@ TEST(RingCode, DISABLED_ManyRandom) {
   checkAgreement(fs264RingCode(), 300000, 100000000, 99);
 }
 
+constexpr RingDecoder kDecoders[] = {RingDecoder::trig,     RingDecoder::tableF64,
+                                     RingDecoder::tableF32, RingDecoder::tableI16,
+                                     RingDecoder::tableI8,  RingDecoder::tableI8Renormalised};
+
 TEST(RingCode, DecodersNeverReadOutOfBounds) {
   // Any 32-bit value: codes past the end decode like code 0 (the south pole).
   const RingCode& c = fs264RingCode();
   const Vec3 south = c.decodeTrig(0);
   EXPECT_EQ(south.y, -1.0);
   Rng rng(5);
+  std::vector<uint32_t> codes;
   for (int i = 0; i < 20000; ++i) {
     const uint32_t code = i < 8 ? (0xFFFFFFFFu - i) : static_cast<uint32_t>(rng.next());
-    for (RingDecoder d :
-         {RingDecoder::trig, RingDecoder::tableF64, RingDecoder::tableF32, RingDecoder::tableI16,
-          RingDecoder::tableI8, RingDecoder::tableI8Renormalised}) {
+    codes.push_back(code);
+    for (RingDecoder d : kDecoders) {
       const Vec3 v = c.decode(d, code);
       if (code >= c.codeCount()) {
         EXPECT_EQ(v.y, -1.0);
       }
       ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z));
+    }
+  }
+  for (RingDecoder d : kDecoders) {
+    std::vector<Vec3> out(codes.size());
+    c.decodeMany(d, codes, out);
+    for (size_t i = 0; i < codes.size(); ++i) ASSERT_EQ(out[i].y, c.decode(d, codes[i]).y);
+  }
+}
+
+TEST(RingCode, DecodeManyEqualsDecode) {
+  // Every code of FS264, Smith 2012 and a table without mirror symmetry, every decoder: the
+  // batch form gives the very doubles of the single one.
+  RingTable t = fsRingTable(fsLatCount(14), 1 << 14);
+  t.lngOffset.assign(t.latitude.size(), 0.0);
+  for (size_t r = t.latitude.size() / 2; r + 1 < t.latitude.size(); ++r) t.lngOffset[r] = 0.25;
+  const RingCode lopsided(t);
+  for (const RingCode* c : {&fs264RingCode(), &smith16RingCode(), &lopsided}) {
+    std::vector<uint32_t> codes(c->codeCount() + 3);
+    for (uint32_t k = 0; k < codes.size(); ++k) codes[k] = k;
+    codes.back() = 0xFFFFFFFFu;
+    std::vector<Vec3> out(codes.size());
+    for (RingDecoder d : kDecoders) {
+      c->decodeMany(d, codes, out);
+      for (size_t i = 0; i < codes.size(); ++i) {
+        const Vec3 v = c->decode(d, codes[i]);
+        ASSERT_TRUE(out[i].x == v.x && out[i].y == v.y && out[i].z == v.z)
+            << ringDecoderName(d) << " " << codes[i];
+      }
     }
   }
 }

@@ -60,7 +60,7 @@ RingTable fs264RingTable() {
   return t;
 }
 
-std::shared_ptr<const RingCode> fs264Shared() {
+const std::shared_ptr<const RingCode>& fs264Shared() {
   static const std::shared_ptr<const RingCode> code = std::make_shared<RingCode>(fs264RingTable());
   return code;
 }
@@ -73,7 +73,8 @@ const Fs264Table& fs264Table() {
 }
 
 const RingCode& fs264RingCode() {
-  return *fs264Shared();
+  static const RingCode& code = *fs264Shared();  // no shared_ptr copy (two atomics) per call
+  return code;
 }
 
 uint16_t fs264Encode(Vec3 d) {
@@ -154,10 +155,12 @@ std::vector<std::unique_ptr<DirectionCodec>> makeFs264Codecs() {
   v.push_back(makeRingCodec(code, fsSpec("fs264-table-f64", src + "nearest code, double table",
                                          RingEncoder::nearest, RingDecoder::tableF64)));
   v.push_back(makeRingCodec(
-      code, fsSpec("fs264-table-i16", src + "nearest code, int16 table (x32767, not renormalised)",
+      code, fsSpec("fs264-table-i16", src + "nearest code, int16 table (x32767), renormalised",
                    RingEncoder::nearest, RingDecoder::tableI16)));
   v.push_back(makeRingCodec(
-      code, fsSpec("fs264-table-i8", src + "nearest code, int8 table (x127, not renormalised)",
+      code, fsSpec("fs264-table-i8",
+                   src + "nearest code, int8 table (x127) not renormalised: length off by up to "
+                         "6.2e-3, outside codec.h's 1e-6 by design",
                    RingEncoder::nearest, RingDecoder::tableI8)));
   v.push_back(makeRingCodec(
       code, fsSpec("fs264-table-i8n", src + "nearest code, int8 table (x127), renormalised",

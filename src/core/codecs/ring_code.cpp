@@ -6,9 +6,17 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define POVCODEC_RING_AVX2 1
+#include <immintrin.h>
+#else
+#define POVCODEC_RING_AVX2 0
+#endif
 
 #include "povcodec/codec.h"
 
@@ -141,16 +149,37 @@ RingCode::RingCode(RingTable t) {
   northRow_ = symmetric_ ? L / 2 : 0;
   northBase_ = base_[northRow_];
 
-  // rowOf: buckets of 2^codeShift_ codes, about an eighth of an average row.
+  // rowOf: buckets of 2^codeShift_ codes, about an eighth of an average row, or smaller (down
+  // to 2^16 buckets) until no bucket holds two row boundaries: then one step finishes.
   const double avgRow = static_cast<double>(codeCount_) / L;
   codeShift_ = 0;
   while ((2.0 * (1u << codeShift_)) * 8 <= avgRow && codeShift_ < 24) ++codeShift_;
-  const uint32_t buckets = ((codeCount_ - 1) >> codeShift_) + 1;
-  codeBucketRow_.resize(buckets);
-  for (uint32_t b = 0; b < buckets; ++b) {
-    const uint32_t first = b << codeShift_;
-    codeBucketRow_[b] = static_cast<int32_t>(
-        std::upper_bound(base_.begin(), base_.end() - 1, first) - base_.begin() - 1);
+  auto rowOfCode = [&](uint32_t code) {
+    return static_cast<int>(std::upper_bound(base_.begin(), base_.end() - 1, code) - base_.begin() -
+                            1);
+  };
+  for (;;) {
+    const uint32_t buckets = ((codeCount_ - 1) >> codeShift_) + 1;
+    codeBucketRow_.resize(buckets);
+    codeSteps_ = 0;
+    for (uint32_t b = 0; b < buckets; ++b) {
+      const uint32_t first = b << codeShift_;
+      const uint32_t last =
+          std::min<uint64_t>(uint64_t(first) + (1u << codeShift_), codeCount_) - 1;
+      codeBucketRow_[b] = rowOfCode(first);
+      codeSteps_ = std::max(codeSteps_, rowOfCode(last) - codeBucketRow_[b]);
+    }
+    if (codeSteps_ <= 1 || codeShift_ == 0 || 2 * uint64_t(buckets) > (1u << 16)) break;
+    --codeShift_;
+  }
+  // Decoders: code + shift (mod 2^32) is the code's index in the stored hemisphere; a south
+  // row r is stored as row L-1-r with the same j, y negated.
+  hemisphereShift_.resize(L);
+  hemisphereSign_.resize(L);
+  for (int r = 0; r < L; ++r) {
+    const bool south = r < northRow_;
+    hemisphereShift_[r] = (south ? base_[L - 1 - r] - base_[r] : 0u) - northBase_;
+    hemisphereSign_[r] = south ? -1.0 : 1.0;
   }
 
   // Fast encoder: t = lng * n/(2 pi) + (n/2 - o) per row.
@@ -180,7 +209,6 @@ RingCode::RingCode(RingTable t) {
   int yBuckets = 1, hBuckets = 1;
   while (yBuckets * gapY < 2 * kPolarY) yBuckets *= 2;
   while (hBuckets * gapH < polarH * 1.01) hBuckets *= 2;
-  yBucketScale_ = yBuckets / (2 * kPolarY);
   hBucketScale_ = hBuckets / (polarH * 1.01);
   sinLatPadded_ = sinLat_;
   sinLatPadded_.push_back(std::numeric_limits<double>::infinity());
@@ -192,15 +220,23 @@ RingCode::RingCode(RingTable t) {
     return r;
   };
   constexpr double kTol = 1e-12;
-  rowSteps_ = 0;
-  yBucketRow_.resize(yBuckets);
-  for (int b = 0; b < yBuckets; ++b) {
-    const double lo = b / yBucketScale_ - kPolarY - kTol,
-                 hi = (b + 1) / yBucketScale_ - kPolarY + kTol;
-    yBucketRow_[b] = below([&](int r) { return sinLat_[r] <= lo; });
-    rowSteps_ =
-        std::max(rowSteps_, below([&](int r) { return sinLat_[r] <= hi; }) - yBucketRow_[b]);
+  // Twice as many y buckets until none holds two row boundaries: the kernel takes one step.
+  for (;;) {
+    yBucketScale_ = yBuckets / (2 * kPolarY);
+    yRowSteps_ = 0;
+    yBucketRow_.resize(yBuckets + 1);
+    for (int b = 0; b < yBuckets; ++b) {
+      const double lo = b / yBucketScale_ - kPolarY - kTol,
+                   hi = (b + 1) / yBucketScale_ - kPolarY + kTol;
+      yBucketRow_[b] = below([&](int r) { return sinLat_[r] <= lo; });
+      yRowSteps_ =
+          std::max(yRowSteps_, below([&](int r) { return sinLat_[r] <= hi; }) - yBucketRow_[b]);
+    }
+    if (yRowSteps_ <= 1 || yBuckets >= (1 << 20)) break;
+    yBuckets *= 2;
   }
+  yBucketRow_[yBuckets] = yBucketRow_[yBuckets - 1];  // y just below kPolarY may round up to it
+  rowSteps_ = yRowSteps_;
   // North: rows with lat >= 0 and cos(lat) >= h; south: rows with lat < 0 and cos(lat) <= h.
   hBucketNorth_.resize(hBuckets);
   hBucketSouth_.resize(hBuckets);
@@ -218,6 +254,30 @@ RingCode::RingCode(RingTable t) {
   }
 
   centreTableForEncoder_ = (codeCount_ - northBase_) <= (1u << 17);
+
+  // The kernel's rows (ring_code.h). The dummy row L keeps row L-1's neighbour in bounds; a
+  // pair the kernel must not decide gets pairNaN = NaN, which makes its lead NaN. A kernel row
+  // holds >= kKernelMinCount codes, and its within-row score margin (K2: 0.037 h cos(lat)/n^2
+  // with h >= 0.199) is >= 1e-12.
+  kernelRows_.resize(L + 1);
+  const bool kernelUsable = yRowSteps_ <= 1 && codeCount_ <= (1u << 31);
+  auto kernelRow = [&](int r) {
+    const double n = count_[r];
+    return count_[r] >= kKernelMinCount && 0.037 * 0.199 * cosLat_[r] / (n * n) >= 1e-12;
+  };
+  for (int r = 0; r <= L; ++r) {
+    KernelRow& k = kernelRows_[r];
+    const uint32_t n = r < L ? count_[r] : 1;
+    const bool pairOk = kernelUsable && r + 1 < L && kernelRow(r) && kernelRow(r + 1);
+    k.lngScale = n / kTwoPi;
+    k.lngShift = n / 2.0 - (r < L ? offset_[r] : 0.0) + 1.5;
+    k.sinLat = r < L ? sinLat_[r] : 1.0;
+    k.cosLat = r < L ? cosLat_[r] : 0.0;
+    k.cellRad = kTwoPi / n;
+    k.pairNaN = pairOk ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    k.base = r < L ? base_[r] : codeCount_;
+    k.count = n;
+  }
 
   eseed_ = computeRoundingMaxError();
   if (!(eseed_ < minGap_))
@@ -261,8 +321,10 @@ RingCode::RingCode(RingTable t) {
 RingCode::~RingCode() = default;
 
 int RingCode::rowOf(uint32_t code) const {
+  // A fixed number of branch-free steps (codeSteps_, counted by the constructor): base_[L] is
+  // codeCount_, so r never passes the last row.
   int r = codeBucketRow_[code >> codeShift_];
-  while (base_[r + 1] <= code) ++r;
+  for (int k = 0; k < codeSteps_; ++k) r += base_[r + 1] <= code;
   return r;
 }
 
@@ -379,26 +441,45 @@ uint32_t RingCode::encodeBruteForce(Vec3 d) const {
 // ---------------------------------------------------------------------------------------------
 // The fast nearest encoder
 
+namespace {
+
 // atan(a) for 0 <= a <= 1 as a * P(a^2), P of degree 10 interpolating atan(sqrt(s))/sqrt(s) at
-// the 11 Chebyshev nodes of [0, 1] (fitted for this file). Max error 2.4e-10 rad, measured on
-// 2e6 points and in ring_code_test; the fast encoder needs < 1e-6 cells (ring_code.h).
-double RingCode::fastAtan2(double z, double x) {
-  static constexpr std::array<double, 11> kP = {
-      0.9999999995535377,   -0.3333332248891214,   0.1999955810037991,   -0.14278576024985387,
-      0.1105077127687888,   -0.08785043285842423,  0.06685281525063631,  -0.0439284108248576,
-      0.021912945935557822, -0.007030669499898236, 0.0010576074432736777};
-  const double ax = std::fabs(x), az = std::fabs(z);
-  const double mx = std::max(ax, az), mn = std::min(ax, az);
-  const double a = mx > 0 ? mn / mx : 0.0;
+// the 11 Chebyshev nodes of [0, 1] (fitted for this file); then the octant's offset and sign,
+// lng = offset + sign * atan(a), one rounding whichever the octant. Max error 2.4e-10 rad,
+// measured on 2e6 points and in ring_code_test.
+constexpr double kAtanP[11] = {0.9999999995535377,    -0.3333332248891214,  0.1999955810037991,
+                               -0.14278576024985387,  0.1105077127687888,   -0.08785043285842423,
+                               0.06685281525063631,   -0.0439284108248576,  0.021912945935557822,
+                               -0.007030669499898236, 0.0010576074432736777};
+
+// Octant index (|z| > |x|) + 2 (x < 0) + 4 (z < 0): lng = offset + sign * atan(min/max). z = -0
+// counts as positive, so that the -X seam gives +pi (the same code as -pi).
+constexpr double kOctantOffset[8] = {0, kHalfPi, kPi, kHalfPi, -0.0, -kHalfPi, -kPi, -kHalfPi};
+constexpr double kOctantSign[8] = {1, -1, -1, 1, -1, 1, 1, -1};
+
+inline double atanPoly(double a) {
+  const auto& kP = kAtanP;
   // Estrin's scheme: a shorter dependency chain than Horner's, same accuracy here.
   const double s = a * a, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
   const double p = ((kP[0] + kP[1] * s) + s2 * (kP[2] + kP[3] * s)) +
                    s4 * ((kP[4] + kP[5] * s) + s2 * (kP[6] + kP[7] * s)) +
                    s8 * ((kP[8] + kP[9] * s) + s2 * kP[10]);
-  double r = a * p;
-  if (az > ax) r = kHalfPi - r;
-  if (x < 0) r = kPi - r;
-  return z < 0 ? -r : r;  // z = -0 gives +pi on the -X seam: the same code as -pi
+  return a * p;
+}
+
+// Without a branch: the octant is a coin toss.
+inline double atanOctants(double z, double x) {
+  const double ax = std::fabs(x), az = std::fabs(z);
+  const double mx = std::max(ax, az), mn = std::min(ax, az);
+  const double a = mx > 0 ? mn / mx : 0.0;  // the origin: 0 (only the general path's poles)
+  const int octant = (az > ax) | (x < 0) << 1 | (z < 0) << 2;
+  return kOctantOffset[octant] + kOctantSign[octant] * atanPoly(a);
+}
+
+}  // namespace
+
+double RingCode::fastAtan2(double z, double x) {
+  return atanOctants(z, x);
 }
 
 // The row r below u: lat[r] <= lat(u) < lat[r+1] (up to rounding, which the two-row search
@@ -426,6 +507,55 @@ int RingCode::rowBelow(Vec3 u) const {
     }
   }
   return r;
+}
+
+// The kernel (ring_code.h, "The kernel"): rows r and r+1 from the y bucket and one step, the
+// rounded code of each row, and the better of the two by approximate score, without a branch.
+// False (the general path decides) when the pair is not the kernel's (pairNaN), either row's
+// t is within kLngMargin of half-way, or the scores are within 1e-9 of each other. The batch
+// loop (kernelMany) does the same arithmetic four directions at a time.
+inline RingCode::KernelView RingCode::kernelView() const {
+  return {yBucketRow_.data(), sinLatPadded_.data(), kernelRows_.data(), yBucketScale_};
+}
+
+namespace {
+
+// cos(x) for |x| <= pi/64 (half a cell of a row of >= 64 codes): 1 - x^2/2 + x^4/24, error
+// below x^6/720 < 2e-11.
+inline double cosHalfCell(double x) {
+  const double x2 = x * x;
+  return 1 + x2 * (-0.5 + x2 * (1.0 / 24));
+}
+
+// round(t) = i - 1, -1 .. n, wrapped into the row: the code base + j.
+inline uint32_t wrappedCode(int32_t i, double base, double count) {
+  const int32_t n = static_cast<int32_t>(count);
+  int32_t j = i - 1;
+  j += j < 0 ? n : 0;
+  j -= j >= n ? n : 0;
+  return static_cast<uint32_t>(base) + static_cast<uint32_t>(j);
+}
+
+}  // namespace
+
+inline bool RingCode::kernel(const KernelView& k, int32_t bucket, double y, double h, double lng,
+                             uint32_t* code) {
+  int r = k.bucketRow[bucket];
+  r += k.sinLatPadded[r + 1] <= y;
+  const KernelRow& a = k.rows[r];
+  const KernelRow& b = k.rows[r + 1];
+  // t + 1.5 > 0.5 (|lng| <= pi), so truncation is floor: i - 1 = floor(t + 1/2) = round(t),
+  // and f = t + 1.5 - i - 1/2 = t - round(t), half-way between two codes when |f| is near 1/2.
+  const double ta = lng * a.lngScale + a.lngShift, tb = lng * b.lngScale + b.lngShift;
+  const int32_t ia = static_cast<int32_t>(ta), ib = static_cast<int32_t>(tb);
+  const double fa = (ta - ia) - 0.5, fb = (tb - ib) - 0.5;
+  const bool halfway = (std::fabs(fa) > 0.5 - kLngMargin) | (std::fabs(fb) > 0.5 - kLngMargin);
+  const double sa = (y * a.sinLat + h * a.cosLat * cosHalfCell(fa * a.cellRad)) + a.pairNaN;
+  const double sb = y * b.sinLat + h * b.cosLat * cosHalfCell(fb * b.cellRad);
+  const double lead = sb - sa;
+  const uint32_t ca = wrappedCode(ia, a.base, a.count), cb = wrappedCode(ib, b.base, b.count);
+  *code = ca + ((cb - ca) & -uint32_t{lead > 0});  // no branch: a coin toss in the band
+  return !halfway & (std::fabs(lead) > 1e-9);
 }
 
 template <class Centre>
@@ -506,7 +636,7 @@ uint32_t RingCode::nearestFast(Vec3 d, Vec3 u, const Centre& centre) const {
   return best;
 }
 
-uint32_t RingCode::encodeNearest(Vec3 d) const {
+uint32_t RingCode::encodeNearestGeneral(Vec3 d) const {
   if (!isEncodable(d)) return kRingInvalidInputCode;
   // Candidates come from d / |d| by one sqrt and one division (within 1e-15 of normalized(d),
   // far inside every margin above), when d.d neither overflows nor loses precision.
@@ -525,6 +655,218 @@ uint32_t RingCode::encodeNearest(Vec3 d) const {
   return nearestFast(d, u, [&](int q, uint32_t j) { return centreOf(q, j); });
 }
 
+// Step 1 of ring_code.h for one direction: y and h of u = d / |d| (within 1e-15 of
+// normalized(d)) when d.d neither overflows nor loses precision (NaN, infinite and zero input
+// fail that test too), then the kernel.
+bool RingCode::kernelDecides(Vec3 d, uint32_t* code) const {
+  const double dd = d.x * d.x + d.y * d.y + d.z * d.z;
+  if (!(dd > 1e-200 && dd < 1e200)) return false;
+  const double inv = 1 / std::sqrt(dd);
+  const double y = d.y * inv;
+  if (!(std::fabs(y) < kPolarY)) return false;
+  const KernelView k = kernelView();
+  const double h = std::sqrt(d.x * d.x + d.z * d.z) * inv;
+  const int32_t bucket = static_cast<int32_t>((y + kPolarY) * k.bucketScale);
+  return kernel(k, bucket, y, h, atanOctants(d.z, d.x), code);
+}
+
+uint32_t RingCode::encodeNearest(Vec3 d) const {
+  uint32_t code = 0;
+  return kernelDecides(d, &code) ? code : encodeNearestGeneral(d);
+}
+
+#if POVCODEC_RING_AVX2
+
+namespace {
+
+// Four directions at a time with AVX2, chosen at run time. Every lane does kernelDecides' and
+// kernel()'s operations in the same order, so it computes the same doubles (unless a build
+// with FMA contracts some of them on one side, which the proof's bounds cover as well). Lanes
+// that fail a test hold garbage (NaN, bucket 0) that only reaches results the general path
+// replaces. The row type is a template parameter only because RingCode::KernelRow is private.
+#define POVCODEC_AVX2 __attribute__((target("avx2")))
+
+POVCODEC_AVX2 inline __m256d select4(__m256d mask, __m256d a, __m256d b) {
+  return _mm256_blendv_pd(b, a, mask);
+}
+POVCODEC_AVX2 inline __m256d absolute4(__m256d v) {
+  return _mm256_and_pd(v, _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff)));
+}
+POVCODEC_AVX2 inline __m256d constant4(double c) {
+  return _mm256_set1_pd(c);
+}
+
+struct alignas(32) Block4 {
+  static constexpr size_t kSize = 64;  // directions; a multiple of 4
+  double y[kSize], h[kSize], lng[kSize], ok[kSize];
+  int32_t bucket[kSize], row[kSize];
+  int decided[kSize / 4];
+};
+
+POVCODEC_AVX2 void blockInputs4(const Vec3* d, size_t m, double bucketScale, double polarY,
+                                Block4& o) {
+  const __m256d zero = _mm256_setzero_pd(), one = constant4(1.0);
+  for (size_t i = 0; i < m; i += 4) {
+    const double* p = &d[i].x;
+    // (x0 y0 x2 y2), (z0 x1 z2 x3), (y1 z1 y3 z3)
+    const __m256d a =
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 6), 1);
+    const __m256d b =
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p + 2)), _mm_loadu_pd(p + 8), 1);
+    const __m256d c =
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p + 4)), _mm_loadu_pd(p + 10), 1);
+    const __m256d x = _mm256_shuffle_pd(a, b, 0b1010), y = _mm256_shuffle_pd(a, c, 0b0101),
+                  z = _mm256_shuffle_pd(b, c, 0b1010);
+    const __m256d xx = _mm256_mul_pd(x, x), zz = _mm256_mul_pd(z, z);
+    const __m256d dd = _mm256_add_pd(_mm256_add_pd(xx, _mm256_mul_pd(y, y)), zz);
+    const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(dd));
+    const __m256d uy = _mm256_mul_pd(y, inv);
+    const __m256d ok = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(dd, constant4(1e-200), _CMP_GT_OQ),
+                                                   _mm256_cmp_pd(dd, constant4(1e200), _CMP_LT_OQ)),
+                                     _mm256_cmp_pd(absolute4(uy), constant4(polarY), _CMP_LT_OQ));
+    _mm256_store_pd(o.y + i, uy);
+    _mm256_store_pd(o.h + i, _mm256_mul_pd(_mm256_sqrt_pd(_mm256_add_pd(xx, zz)), inv));
+    _mm256_store_pd(o.ok + i, ok);
+    const __m128i bk = _mm256_cvttpd_epi32(_mm256_and_pd(
+        ok, _mm256_mul_pd(_mm256_add_pd(uy, constant4(polarY)), constant4(bucketScale))));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(o.bucket + i), bk);
+    const __m256d ax = absolute4(x), az = absolute4(z);
+    const __m256d mx = _mm256_max_pd(ax, az), mn = _mm256_min_pd(ax, az);
+    const __m256d at = _mm256_div_pd(mn, select4(_mm256_cmp_pd(mx, zero, _CMP_GT_OQ), mx, one));
+    const __m256d s = _mm256_mul_pd(at, at), s2 = _mm256_mul_pd(s, s), s4 = _mm256_mul_pd(s2, s2),
+                  s8 = _mm256_mul_pd(s4, s4);
+    auto lin = [&](int k) POVCODEC_AVX2 {
+      return _mm256_add_pd(constant4(kAtanP[k]), _mm256_mul_pd(constant4(kAtanP[k + 1]), s));
+    };
+    const __m256d p0 = _mm256_add_pd(lin(0), _mm256_mul_pd(s2, lin(2)));
+    const __m256d p1 = _mm256_add_pd(lin(4), _mm256_mul_pd(s2, lin(6)));
+    const __m256d p2 = _mm256_add_pd(lin(8), _mm256_mul_pd(s2, constant4(kAtanP[10])));
+    const __m256d poly =
+        _mm256_add_pd(_mm256_add_pd(p0, _mm256_mul_pd(s4, p1)), _mm256_mul_pd(s8, p2));
+    // atanOctants' offset + sign * atan: sign -1 when an odd number of (|z| > |x|), (x < 0),
+    // (z < 0) hold; offset pi/2, pi or 0 by the first two, negated when z < 0.
+    const __m256d zAbove = _mm256_cmp_pd(az, ax, _CMP_GT_OQ),
+                  xNeg = _mm256_cmp_pd(x, zero, _CMP_LT_OQ),
+                  zNeg = _mm256_cmp_pd(z, zero, _CMP_LT_OQ), sign = constant4(-0.0);
+    const __m256d offset = select4(zAbove, constant4(kHalfPi), _mm256_and_pd(xNeg, constant4(kPi)));
+    const __m256d negate = _mm256_and_pd(_mm256_xor_pd(_mm256_xor_pd(zAbove, xNeg), zNeg), sign);
+    const __m256d r = _mm256_add_pd(_mm256_xor_pd(offset, _mm256_and_pd(zNeg, sign)),
+                                    _mm256_xor_pd(_mm256_mul_pd(at, poly), negate));
+    _mm256_store_pd(o.lng + i, r);
+  }
+}
+
+// Fields f .. f+3 of four rows, transposed: out[k] holds field f+k of rows q0 .. q3.
+POVCODEC_AVX2 inline void fields4(const double* q0, const double* q1, const double* q2,
+                                  const double* q3, __m256d out[4]) {
+  const __m256d r0 = _mm256_load_pd(q0), r1 = _mm256_load_pd(q1), r2 = _mm256_load_pd(q2),
+                r3 = _mm256_load_pd(q3);
+  const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1),
+                t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+  out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+  out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+  out[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+  out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+template <bool kLowerRow, class Row>
+POVCODEC_AVX2 inline void rowSide4(const Row* const q[4], __m256d lng, __m256d y, __m256d h,
+                                   __m256d& score, __m256d& code, __m256d& halfway) {
+  __m256d f0[4], f1[4];  // lngScale, lngShift, sinLat, cosLat; cellRad, pairNaN, base, count
+  fields4(&q[0]->lngScale, &q[1]->lngScale, &q[2]->lngScale, &q[3]->lngScale, f0);
+  fields4(&q[0]->cellRad, &q[1]->cellRad, &q[2]->cellRad, &q[3]->cellRad, f1);
+  const __m256d t = _mm256_add_pd(_mm256_mul_pd(lng, f0[0]), f0[1]);
+  const __m256d i = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(t));
+  const __m256d f = _mm256_sub_pd(_mm256_sub_pd(t, i), constant4(0.5));
+  halfway = _mm256_cmp_pd(absolute4(f), constant4(0.5 - RingCode::kLngMargin), _CMP_GT_OQ);
+  const __m256d x = _mm256_mul_pd(f, f1[0]), x2 = _mm256_mul_pd(x, x);
+  const __m256d c = _mm256_add_pd(
+      constant4(1.0),
+      _mm256_mul_pd(x2, _mm256_add_pd(constant4(-0.5), _mm256_mul_pd(x2, constant4(1.0 / 24)))));
+  score = _mm256_add_pd(_mm256_mul_pd(y, f0[2]), _mm256_mul_pd(_mm256_mul_pd(h, f0[3]), c));
+  if constexpr (kLowerRow) score = _mm256_add_pd(score, f1[1]);
+  __m256d j = _mm256_sub_pd(i, constant4(1.0));
+  j = _mm256_add_pd(j, _mm256_and_pd(_mm256_cmp_pd(j, _mm256_setzero_pd(), _CMP_LT_OQ), f1[3]));
+  j = _mm256_sub_pd(j, _mm256_and_pd(_mm256_cmp_pd(j, f1[3], _CMP_GE_OQ), f1[3]));
+  code = _mm256_add_pd(f1[2], j);
+}
+
+template <class Row>
+POVCODEC_AVX2 void blockKernel4(const Row* rows, const int32_t* bucketRow,
+                                const double* sinLatPadded, size_t m, Block4& o, uint32_t* codes) {
+  for (size_t i = 0; i < m; ++i) {
+    const int r = bucketRow[o.bucket[i]];
+    o.row[i] = r + (sinLatPadded[r + 1] <= o.y[i]);
+  }
+  for (size_t i = 0; i < m; i += 4) {
+    const Row* qa[4] = {rows + o.row[i], rows + o.row[i + 1], rows + o.row[i + 2],
+                        rows + o.row[i + 3]};
+    const Row* qb[4] = {qa[0] + 1, qa[1] + 1, qa[2] + 1, qa[3] + 1};
+    const __m256d lng = _mm256_load_pd(o.lng + i), y = _mm256_load_pd(o.y + i),
+                  h = _mm256_load_pd(o.h + i);
+    __m256d sa, ca, ha, sb, cb, hb;
+    rowSide4<true>(qa, lng, y, h, sa, ca, ha);
+    rowSide4<false>(qb, lng, y, h, sb, cb, hb);
+    const __m256d lead = _mm256_sub_pd(sb, sa);
+    const __m256d code = select4(_mm256_cmp_pd(lead, _mm256_setzero_pd(), _CMP_GT_OQ), cb, ca);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(codes + i), _mm256_cvttpd_epi32(code));
+    const __m256d decided = _mm256_andnot_pd(
+        _mm256_or_pd(ha, hb),
+        _mm256_and_pd(_mm256_load_pd(o.ok + i),
+                      _mm256_cmp_pd(absolute4(lead), constant4(1e-9), _CMP_GT_OQ)));
+    o.decided[i / 4] = _mm256_movemask_pd(decided);
+  }
+}
+
+bool haveAvx2() {
+  static const bool have = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return have;
+}
+
+}  // namespace
+
+#endif
+
+// The kernel over every direction of `in`: four at a time with AVX2 where the CPU has it, one
+// by one otherwise and for the last few. out[i] is the kernel's code where it decides;
+// declined(i) is called for each direction it leaves to the general path.
+template <class Declined>
+void RingCode::kernelMany(std::span<const Vec3> in, uint32_t* out, Declined declined) const {
+  size_t first = 0;
+#if POVCODEC_RING_AVX2
+  if (haveAvx2()) {
+    const KernelView k = kernelView();
+    Block4 o;
+    for (size_t m; (m = std::min(Block4::kSize, (in.size() - first) & ~size_t{3})) > 0;
+         first += m) {
+      blockInputs4(in.data() + first, m, k.bucketScale, kPolarY, o);
+      blockKernel4(k.rows, k.bucketRow, k.sinLatPadded, m, o, out + first);
+      for (size_t i = 0; i < m; i += 4) {
+        const int decided = o.decided[i / 4];
+        if (decided == 15) continue;
+        for (size_t lane = 0; lane < 4; ++lane)
+          if (!(decided >> lane & 1)) declined(first + i + lane);
+      }
+    }
+  }
+#endif
+  for (; first < in.size(); ++first)
+    if (!kernelDecides(in[first], out + first)) declined(first);
+}
+
+void RingCode::encodeNearestMany(std::span<const Vec3> in, std::span<uint32_t> out) const {
+  kernelMany(in, out.data(), [&](size_t i) { out[i] = encodeNearestGeneral(in[i]); });
+}
+
+void RingCode::kernelDecidesMany(std::span<const Vec3> in, std::span<uint32_t> out,
+                                 std::span<uint8_t> decided) const {
+  std::fill(decided.begin(), decided.begin() + in.size(), 1);
+  kernelMany(in, out.data(), [&](size_t i) { decided[i] = 0; });
+}
+
 // ---------------------------------------------------------------------------------------------
 // Decoders
 
@@ -534,14 +876,10 @@ Vec3 RingCode::decodeTrig(uint32_t code) const {
   return centreOf(r, code - base_[r]);
 }
 
-uint32_t RingCode::hemisphereIndex(uint32_t code, bool* south) const {
-  if (code >= northBase_) {
-    *south = false;
-    return code - northBase_;
-  }
+uint32_t RingCode::hemisphereIndex(uint32_t code, double* ySign) const {
   const int r = rowOf(code);
-  *south = true;
-  return base_[rowCount() - 1 - r] + (code - base_[r]) - northBase_;
+  *ySign = hemisphereSign_[r];
+  return code + hemisphereShift_[r];
 }
 
 RingCode::HemisphereTables& RingCode::tables() const {
@@ -581,46 +919,114 @@ const int8_t* RingCode::i8Table() const {
                      [](double v) { return static_cast<int8_t>(std::lround(v * 127)); });
 }
 
+namespace {
+
+// One decoded table entry: the stored hemisphere's e, y signed, scaled back (int tables) and
+// renormalised (int tables but i8). Every multiplication by the sign is exact.
+template <RingDecoder D, class T>
+inline Vec3 tableEntry(const T* e, double ySign) {
+  if constexpr (D == RingDecoder::tableF64 || D == RingDecoder::tableF32) {
+    return {static_cast<double>(e[0]), ySign * static_cast<double>(e[1]),
+            static_cast<double>(e[2])};
+  } else {
+    constexpr double kScale = D == RingDecoder::tableI16 ? 1.0 / 32767 : 1.0 / 127;
+    const Vec3 v{e[0] * kScale, ySign * (e[1] * kScale), e[2] * kScale};
+    if constexpr (D == RingDecoder::tableI8) {
+      return v;
+    } else {
+      // |v| >= 1 - sqrt(3)/254 > 0 (i8; i16 closer still): never a division by zero.
+      const double s = 1.0 / length(v);
+      return {v.x * s, v.y * s, v.z * s};
+    }
+  }
+}
+
+}  // namespace
+
 Vec3 RingCode::decodeF64(uint32_t code) const {
   const double* t = f64Table();
   if (code >= codeCount_) code = 0;
-  bool south;
-  const double* e = t + 3 * size_t(hemisphereIndex(code, &south));
-  return {e[0], south ? -e[1] : e[1], e[2]};
+  double sign;
+  const uint32_t k = hemisphereIndex(code, &sign);
+  return tableEntry<RingDecoder::tableF64>(t + 3 * size_t(k), sign);
 }
 
 Vec3 RingCode::decodeF32(uint32_t code) const {
   const float* t = f32Table();
   if (code >= codeCount_) code = 0;
-  bool south;
-  const float* e = t + 3 * size_t(hemisphereIndex(code, &south));
-  return {e[0], south ? -e[1] : e[1], e[2]};
+  double sign;
+  const uint32_t k = hemisphereIndex(code, &sign);
+  return tableEntry<RingDecoder::tableF32>(t + 3 * size_t(k), sign);
 }
 
 Vec3 RingCode::decodeI16(uint32_t code) const {
   const int16_t* t = i16Table();
   if (code >= codeCount_) code = 0;
-  bool south;
-  const int16_t* e = t + 3 * size_t(hemisphereIndex(code, &south));
-  constexpr double kScale = 1.0 / 32767;
-  const double y = e[1] * kScale;
-  return {e[0] * kScale, south ? -y : y, e[2] * kScale};
+  double sign;
+  const uint32_t k = hemisphereIndex(code, &sign);
+  return tableEntry<RingDecoder::tableI16>(t + 3 * size_t(k), sign);
 }
 
 Vec3 RingCode::decodeI8(uint32_t code) const {
   const int8_t* t = i8Table();
   if (code >= codeCount_) code = 0;
-  bool south;
-  const int8_t* e = t + 3 * size_t(hemisphereIndex(code, &south));
-  constexpr double kScale = 1.0 / 127;
-  const double y = e[1] * kScale;
-  return {e[0] * kScale, south ? -y : y, e[2] * kScale};
+  double sign;
+  const uint32_t k = hemisphereIndex(code, &sign);
+  return tableEntry<RingDecoder::tableI8>(t + 3 * size_t(k), sign);
 }
 
 Vec3 RingCode::decodeI8Renormalised(uint32_t code) const {
-  const Vec3 v = decodeI8(code);
-  const double s = 1.0 / length(v);  // |v| >= 1 - sqrt(3)/254 > 0: never a division by zero
-  return {v.x * s, v.y * s, v.z * s};
+  const int8_t* t = i8Table();
+  if (code >= codeCount_) code = 0;
+  double sign;
+  const uint32_t k = hemisphereIndex(code, &sign);
+  return tableEntry<RingDecoder::tableI8Renormalised>(t + 3 * size_t(k), sign);
+}
+
+template <RingDecoder D, class T>
+void RingCode::decodeTableMany(const T* table, std::span<const uint32_t> in,
+                               std::span<Vec3> out) const {
+  const uint32_t count = codeCount_;
+  const int32_t* bucketRow = codeBucketRow_.data();
+  const uint32_t* base = base_.data();
+  const uint32_t* shift = hemisphereShift_.data();
+  const double* sign = hemisphereSign_.data();
+  const int bucketShift = codeShift_;
+  auto decodeAll = [&](auto rowOf) {
+    for (size_t i = 0; i < in.size(); ++i) {
+      const uint32_t code = in[i] < count ? in[i] : 0;
+      const int r = rowOf(code);
+      out[i] = tableEntry<D>(table + 3 * size_t(code + shift[r]), sign[r]);
+    }
+  };
+  if (codeSteps_ <= 1) {  // rowOf with its one step written out (FS264)
+    decodeAll([&](uint32_t code) {
+      const int r = bucketRow[code >> bucketShift];
+      return r + (base[r + 1] <= code);
+    });
+  } else {
+    decodeAll([&](uint32_t code) { return rowOf(code); });
+  }
+}
+
+void RingCode::decodeMany(RingDecoder dec, std::span<const uint32_t> in,
+                          std::span<Vec3> out) const {
+  switch (dec) {
+    case RingDecoder::trig:
+      for (size_t i = 0; i < in.size(); ++i) out[i] = decodeTrig(in[i]);
+      return;
+    case RingDecoder::tableF64:
+      return decodeTableMany<RingDecoder::tableF64>(f64Table(), in, out);
+    case RingDecoder::tableF32:
+      return decodeTableMany<RingDecoder::tableF32>(f32Table(), in, out);
+    case RingDecoder::tableI16:
+      return decodeTableMany<RingDecoder::tableI16>(i16Table(), in, out);
+    case RingDecoder::tableI8:
+      return decodeTableMany<RingDecoder::tableI8>(i8Table(), in, out);
+    case RingDecoder::tableI8Renormalised:
+      break;
+  }
+  decodeTableMany<RingDecoder::tableI8Renormalised>(i8Table(), in, out);
 }
 
 Vec3 RingCode::decode(RingDecoder dec, uint32_t code) const {
@@ -860,6 +1266,18 @@ class RingCodec final : public CodecBase<RingCodec<E, D>> {
       return code_->decodeI8(c);
     else
       return code_->decodeI8Renormalised(c);
+  }
+
+  // The batch forms through the ring code's own: one table look-up per batch, and the nearest
+  // encoder's vectorised kernel.
+  void encodeMany(std::span<const Vec3> in, std::span<uint32_t> out) const override {
+    if constexpr (E == RingEncoder::nearest)
+      code_->encodeNearestMany(in, out);
+    else
+      CodecBase<RingCodec<E, D>>::encodeMany(in, out);
+  }
+  void decodeMany(std::span<const uint32_t> in, std::span<Vec3> out) const override {
+    code_->decodeMany(D, in, out);
   }
 
   ErrorBound maxError() const override {

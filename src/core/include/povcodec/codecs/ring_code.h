@@ -39,8 +39,7 @@
 // computed bracket is off by one, the point lies within rounding of a row (or longitude) of the
 // bracket, and the row (longitude) left out is a full gap away, far beyond double rounding.
 //
-// encodeNearest() (the fast one) returns the same code without atan2 and, for three points in
-// four, without looking at any centre:
+// encodeNearest() (the fast one) returns the same code without atan2. Its general path:
 //  1. u = d / sqrt(d.d) (within 1e-15 of normalized(d)); the row r below u from a bucket on y
 //     (on h = sqrt(x^2 + z^2) within 11.5 degrees of a pole) and one branch-free step.
 //  2. Which of rows r, r+1 can win: a point at latitude phi is at least lat[r+1] - phi from
@@ -58,17 +57,42 @@
 // What a step leaves out is farther by a margin (1e-9 rad, 1/1024 cell, 1e-9 in score) far
 // beyond double rounding (~1e-16): the 1/1024-cell margin is worth >= 7e-8 in score on FS264
 // and >= 3e-10 at 2^24 codes, for every point whose nearest code is not a pole (those points
-// are at least 0.4 row gaps from the pole). Tests check
-// fast == reference == all-codes search on every code centre, every cell edge and one ulp either
-// side, Voronoi vertices and millions of random directions.
+// are at least 0.4 row gaps from the pole).
+//
+// The kernel, which decides about 98% of uniform directions before the general path (FS264)
+// and takes no data-dependent branch: for |y| < kPolarY = 0.98,
+//  K1. u as in step 1; r from the y bucket and exactly one step (the constructor doubles the
+//      buckets until none holds two row boundaries). Rounding can put r one row off only for
+//      a point within ~1e-15 of a row, for which the left-out row is a full gap away.
+//  K2. In each of rows r and r+1, the code round(t) (step 3's t; no row of fewer than
+//      kKernelMinCount = 64 codes, so no pole row). If either row's t is within kLngMargin of
+//      half-way, the general path decides. Otherwise round(t) is that row's nearest code, by a
+//      score margin of at least 0.037 h cos(lat)/n^2 over every other code of the row (the
+//      point is at most 1/2 - 1/1024 + 1/65536 cells from round(t), at least 1/2 + 1/1024 -
+//      1/65536 from the others; h >= 0.199 here), which the constructor requires to be
+//      >= 1e-12 (FS264: >= 3e-8), far beyond rounding.
+//  K3. Step 4's approximate score for both candidates, cos(dlng) by 1 - x^2/2 + x^4/24
+//      (|dlng| <= pi/64: error < 2e-11): each within 4e-11 of the definition's score (the
+//      arctangent moves dlng by < 2.5e-10, worth < 1.3e-11 with |sin dlng| <= 0.05). A lead
+//      of more than 1e-9 decides, by step 2's two-row argument without its band; closer calls
+//      go to the general path. A pair of rows the kernel must not decide (a row failing K2's
+//      conditions; tables of more than 2^31 codes) carries a NaN that makes the lead NaN.
+// encodeNearestMany() runs the kernel on four directions at a time with AVX2 where the CPU has
+// it (chosen at run time; each lane does the scalar kernel's operations in the same order), and
+// the general path on the directions it leaves. Tests check fast == reference == all-codes
+// search, one by one and in batches, on every code centre, every cell edge and one ulp either
+// side, Voronoi vertices, special inputs and millions of random directions, and that the
+// kernel declines each case it must.
 //
 // Decoders: trig (the reference: cos/sin per call, double) and tables of the decoded directions
 // for one hemisphere (the seed's 2^15-entry list for FS264), the other hemisphere by mirroring y:
-// in double (bit-identical to trig), float, int16 scaled by 32767 and int8 scaled by 127, the
-// last with or without renormalisation. A mirrored code is not at a fixed offset (rows are
-// numbered from the south pole, so row r maps to row L-1-r with the same j); its row comes from
-// a coarse table of code >> k plus a few steps. Codes >= codeCount() decode like code 0 (the
-// south pole, which is also what all-zero bytes hold). No decoder reads out of bounds.
+// in double (bit-identical to trig), float, int16 scaled by 32767 and renormalised (unit length
+// within 1e-15, as codec.h asks), and int8 scaled by 127, with or without renormalisation (the
+// seed's "live with the consequences": length off by up to 6.2e-3). A mirrored code is not at a
+// fixed offset (rows are numbered from the south pole, so row r maps to row L-1-r with the same
+// j); its row comes from a coarse table of code >> k plus a fixed number of branch-free steps,
+// then a per-row shift and sign. Codes >= codeCount() decode like code 0 (the south pole, which
+// is also what all-zero bytes hold). No decoder reads out of bounds.
 //
 // Exact worst cases (exactMaxError): rounding encoder: the farthest corner of any cell from its
 // decoded direction (pole cells: the rim of the cap). Nearest encoder: the farthest Voronoi
@@ -140,6 +164,17 @@ class RingCode {
   uint32_t encodeRounding(Vec3 d) const;
   uint32_t encodeNearestReference(Vec3 d) const;
   uint32_t encodeNearest(Vec3 d) const;
+  // encodeNearest of each of `in` (out.size() >= in.size()): the same codes, the kernel on four
+  // directions at a time (AVX2, where the CPU has it).
+  void encodeNearestMany(std::span<const Vec3> in, std::span<uint32_t> out) const;
+  // encodeNearest's two halves, for their tests: the general path (steps 1 to 4), and
+  // whether the kernel decides d (then *code is encodeNearest(d)) or leaves it to the former.
+  uint32_t encodeNearestGeneral(Vec3 d) const;
+  bool kernelDecides(Vec3 d, uint32_t* code) const;
+  // kernelDecides of each of `in` the way encodeNearestMany runs it (decided[i] 0 or 1; out[i]
+  // the kernel's code where decided). The tests check it lane for lane against kernelDecides.
+  void kernelDecidesMany(std::span<const Vec3> in, std::span<uint32_t> out,
+                         std::span<uint8_t> decided) const;
   // The nearest-encoder definition itself: every code scored. O(codeCount()); for tests.
   uint32_t encodeBruteForce(Vec3 d) const;
 
@@ -153,6 +188,8 @@ class RingCode {
   Vec3 decodeI16(uint32_t code) const;
   Vec3 decodeI8(uint32_t code) const;
   Vec3 decodeI8Renormalised(uint32_t code) const;
+  // decode(dec, in[i]) for each i (out.size() >= in.size()), the table looked up once.
+  void decodeMany(RingDecoder dec, std::span<const uint32_t> in, std::span<Vec3> out) const;
 
   // Exact supremum of the error of encoder `e` followed by decoder `dec` (rounding, or either
   // nearest encoder), computed from the cell geometry as the header comment says, and cached.
@@ -176,7 +213,24 @@ class RingCode {
   Vec3 centreOf(int row, uint32_t j) const;  // trig, the definition of every decoder
   uint32_t lngRound(int row, double lng) const;
   int rowBelow(Vec3 u) const;
-  uint32_t hemisphereIndex(uint32_t code, bool* south) const;
+  // Index of a code (< codeCount()) in the stored hemisphere, and the sign of its y there.
+  uint32_t hemisphereIndex(uint32_t code, double* ySign) const;
+  // The kernel (ring_code.h): the code of u = d/|d| from y = u.y (|y| < kPolarY), its y bucket,
+  // h = sqrt(u.x^2 + u.z^2) and lng = fastAtan2(u.z, u.x); false leaves u to the general path.
+  struct KernelRow;
+  struct KernelView {  // what the kernel reads, out of the vectors (kept in registers)
+    const int32_t* bucketRow;
+    const double* sinLatPadded;
+    const KernelRow* rows;
+    double bucketScale;
+  };
+  KernelView kernelView() const;
+  static bool kernel(const KernelView& k, int32_t bucket, double y, double h, double lng,
+                     uint32_t* code);
+  template <class Declined>
+  void kernelMany(std::span<const Vec3> in, uint32_t* out, Declined declined) const;
+  template <RingDecoder D, class T>
+  void decodeTableMany(const T* table, std::span<const uint32_t> in, std::span<Vec3> out) const;
   HemisphereTables& tables() const;
   template <class T, class Convert>
   const T* storedTable(Hemisphere<T>& h, Convert convert) const;
@@ -196,7 +250,25 @@ class RingCode {
   uint32_t northBase_ = 0;  // latBase[northRow_]
   double eseed_ = 0, minGap_ = 0;
 
-  // Fast encoder: per row n/(2 pi) and n/2 - o, and a coarse table on y.
+  // The kernel's rows r and r+1, side by side in memory; a dummy row L after the last. One
+  // cache line each: the batch loop loads fields 0-3 and 4-7 of four rows and transposes them.
+  struct alignas(64) KernelRow {
+    double lngScale, lngShift;  // t + 1.5 = lng n/(2 pi) + n/2 - o + 1.5
+    double sinLat, cosLat;
+    double cellRad;      // 2 pi / n
+    double pairNaN;      // 0 when rows r and r+1 both pass K2's conditions, else NaN
+    double base, count;  // latBase and n, exactly (codes below 2^31)
+  };
+  static constexpr uint32_t kKernelMinCount = 64;
+  std::vector<KernelRow> kernelRows_;
+  int yRowSteps_ = 0;  // steps after the y bucket's row: at most 1 (the constructor sees to it)
+  // Decoders: per row, code + hemisphereShift = index in the stored hemisphere, and the sign
+  // of y; rowOf's steps after the bucket's row.
+  std::vector<uint32_t> hemisphereShift_;  // mod 2^32
+  std::vector<double> hemisphereSign_;
+  int codeSteps_ = 0;
+
+  // General path: per row n/(2 pi) and n/2 - o, and a coarse table on y.
   std::vector<double> lngScale_, lngShift_;
   std::vector<double> yOnlyLower_, yOnlyUpper_;  // per gap r: below, only row r; above, only r+1
   static constexpr double kPolarY = 0.98;
