@@ -24,6 +24,7 @@ FAMILIES = [  # (name prefix, colour, legend label)
     ("fs264", "#d62728", "FS264"),
     ("fs", "#ff9896", "FS family (12..24 bits)"),
     ("smith", "#9467bd", "Smith et al. 2012"),
+    ("tuned", "#e377c2", "tuned16"),
     ("oct", "#1f77b4", "octahedral"),
     ("sf", "#2ca02c", "spherical Fibonacci"),
     ("snorm", "#8c564b", "snorm8x3"),

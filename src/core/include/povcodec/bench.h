@@ -6,7 +6,9 @@
 //  - speed: nanoseconds per direction of one encodeMany / decodeMany call over a batch of
 //    `timingBatch` directions of that set (the decode batch is the encoded one), the best of
 //    `timingRounds` rounds after a warm-up round. Rounds are interleaved over every codec, so
-//    a load that comes and goes reaches all codecs alike;
+//    a load that comes and goes reaches all codecs alike. (This machine also changes speed by
+//    up to 1.5x for stretches of milliseconds to seconds with no load to show for it: short
+//    batches and many rounds give every codec many chances at the fast phase.)
 //  - the speeds as ratios to oct8-rtn timed in the same run: oct8-rtn's ns / this codec's ns,
 //    so above 1 is faster than oct8-rtn. Compare ratios between runs, not raw nanoseconds.
 // Everything runs on the calling thread: the figures do not depend on the thread count.
@@ -68,8 +70,8 @@ struct BenchOptions {
   std::vector<std::string> codecs;  // empty: every codec
   std::vector<DirectionSet> sets = {kDirectionSets.begin(), kDirectionSets.end()};
   size_t count = kBenchDefaultCount;  // directions per set for the error statistics
-  size_t timingBatch = 8192;          // directions per timed call (at most count)
-  int timingRounds = 15;              // best of these, after one warm-up round
+  size_t timingBatch = 4096;          // directions per timed call (at most count)
+  int timingRounds = 31;              // best of these, after one warm-up round
   uint64_t seed = 1;
   // Called with a short description before each step; may be empty.
   std::function<void(const std::string&)> progress;
