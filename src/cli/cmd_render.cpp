@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "exr_image.h"
+#include "json_file.h"
 #include "options.h"
 #include "png_image.h"
 #include "povcodec/irradiance.h"
@@ -42,24 +43,9 @@ struct RenderFlags {
 //    "bump": {"amplitude": A, "frequency": F}, "description": "..."}
 // "bump" and "description" optional; receiver.h says what each means.
 
-std::string oneLine(std::string m) {
-  if (auto p = m.find("] "); p != std::string::npos) m = m.substr(p + 2);  // nlohmann's prefix
-  for (char& c : m)
-    if (c == '\n' || c == '\r') c = ' ';
-  return m;
-}
-
 Result<Vec3> vectorAt(const std::string& path, const json& j, const std::string& key) {
   if (!j.contains(key)) return fail(path, "missing \"" + key + "\"");
-  const json& a = j.at(key);
-  if (!a.is_array() || a.size() != 3)
-    return fail(path, "\"" + key + "\" must be an array of three numbers");
-  double v[3];
-  for (int i = 0; i < 3; ++i) {
-    if (!a[i].is_number()) return fail(path, "\"" + key + "\" must be an array of three numbers");
-    v[i] = a[i].get<double>();
-  }
-  return Vec3{v[0], v[1], v[2]};
+  return jsonVector3(path, j.at(key), key);
 }
 
 Result<double> numberAt(const std::string& path, const json& j, const std::string& key) {
@@ -68,31 +54,14 @@ Result<double> numberAt(const std::string& path, const json& j, const std::strin
   return j.at(key).get<double>();
 }
 
-Result<void> onlyKeys(const std::string& path, const json& j, const std::string& where,
-                      std::initializer_list<const char*> allowed) {
-  for (const auto& [key, value] : j.items()) {
-    bool known = false;
-    for (const char* a : allowed) known = known || key == a;
-    if (!known) return fail(path, "unknown key \"" + key + "\"" + where);
-  }
-  return {};
-}
-
 Result<Receiver> readReceiverFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path, "cannot open receiver file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return fail(path, "cannot read receiver file");
-  json j;
-  try {
-    j = json::parse(buffer.str());
-  } catch (const json::parse_error& e) {
-    return failAt(path, e.byte, "not valid JSON: " + oneLine(e.what()));
-  }
+  auto parsed = readJsonFile(path, "receiver file");
+  if (!parsed) return povcodec::unexpected(parsed.error());
+  const json& j = *parsed;
   if (!j.is_object())
     return fail(path, "a receiver file is a JSON object with \"corner\", \"u\", \"v\", \"normal\"");
-  if (auto ok = onlyKeys(path, j, "", {"corner", "u", "v", "normal", "bump", "description"}); !ok)
+  if (auto ok = jsonOnlyKeys(path, j, "", {"corner", "u", "v", "normal", "bump", "description"});
+      !ok)
     return povcodec::unexpected(ok.error());
   Receiver r;
   const std::pair<const char*, Vec3*> vectors[] = {
@@ -106,7 +75,7 @@ Result<Receiver> readReceiverFile(const std::string& path) {
     const json& b = j["bump"];
     if (!b.is_object())
       return fail(path, "\"bump\" must be an object with \"amplitude\" and \"frequency\"");
-    if (auto ok = onlyKeys(path, b, " in \"bump\"", {"amplitude", "frequency"}); !ok)
+    if (auto ok = jsonOnlyKeys(path, b, " in \"bump\"", {"amplitude", "frequency"}); !ok)
       return povcodec::unexpected(ok.error());
     auto a = numberAt(path, b, "amplitude");
     if (!a) return povcodec::unexpected(a.error());
