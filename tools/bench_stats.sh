@@ -29,30 +29,7 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/povcodec-bench-stats.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 
 MAP=$WORK/synthetic-$PHOTONS.ph
-/usr/bin/python3 - "$PHOTONS" "$MAP" <<'PYEOF'
-import sys
-import numpy as np
-n, path = int(sys.argv[1]), sys.argv[2]
-media = n // 10
-rng = np.random.default_rng(20261213)
-rec = np.dtype([("loc", "<f4", 3), ("rgbe", "u1", 4), ("info", "u1"), ("theta", "i1"),
-                ("phi", "i1"), ("pad", "u1")])
-assert rec.itemsize == 20
-with open(path, "wb") as f:
-    for count in (n - media, media):
-        f.write(np.int32(count).tobytes())
-        left = count
-        while left:
-            k = min(left, 1 << 20)
-            r = np.zeros(k, rec)
-            r["loc"] = rng.uniform(-10, 10, (k, 3))
-            r["rgbe"] = rng.integers(0, 256, (k, 4))
-            r["info"] = rng.integers(0, 3, k)
-            r["theta"] = rng.integers(-63, 64, k)
-            r["phi"] = rng.integers(-126, 127, k)
-            f.write(r.tobytes())
-            left -= k
-PYEOF
+/usr/bin/python3 "$(dirname "$0")/synthetic_map.py" "$PHOTONS" "$MAP" 20261213
 cat "$MAP" >/dev/null  # into the page cache
 
 # measure NAME CMD...: appends "wall_ms user_s peak_kB" to $WORK/NAME.times
