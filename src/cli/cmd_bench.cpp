@@ -134,7 +134,8 @@ void printStability(std::ostream& out, const StabilityReport& r, const std::stri
                                 {"result", c.brief()},
                                 {"failure", c.failure}};
       }
-      j["rows"].push_back({{"codec", row.codec}, {"cells", cells}});
+      j["rows"].push_back(
+          {{"codec", row.codec}, {"length_tolerance", row.lengthTolerance}, {"cells", cells}});
     }
     out << j.dump(2) << "\n";
     return;
@@ -157,9 +158,14 @@ void printStability(std::ostream& out, const StabilityReport& r, const std::stri
     for (const auto& c : row.cells) rows.back().push_back(c.brief());
   }
   printTable(out, rows, rows[0].size());
-  out << "\nValid-input families check code range, unit length within 1e-6 and the error within "
-         "the codec's bound;\ninvalid ones (nan, +inf, -inf, zero) the code against "
+  out << "\nValid-input families check code range, unit length (within 1e-6 unless "
+         "the codec states more) and the error within the codec's bound;\ninvalid ones (nan, +inf, "
+         "-inf, zero) the code against "
          "invalidInputCode(). \"-\": no hook for that codec.\n";
+  for (const auto& row : r.rows)
+    if (row.lengthTolerance != 1e-6)
+      out << row.codec << " states its own length tolerance, " << fmt("%.3g", row.lengthTolerance)
+          << ", and is held to it.\n";
   bool any = false;
   for (const auto& row : r.rows)
     for (size_t f = 0; f < row.cells.size(); ++f)

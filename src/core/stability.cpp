@@ -14,7 +14,7 @@ namespace povcodec {
 
 namespace {
 
-constexpr double kLengthTolerance = 1e-6;
+constexpr double kDefaultLengthTolerance = 1e-6;  // the reference (float3) has no codec
 constexpr double kBoundEpsilonDeg = 1e-7;
 
 std::string text(Vec3 v) {
@@ -138,7 +138,8 @@ std::vector<StabilityFamily> generic() {
   return f;
 }
 
-void checkValid(const BenchCodec& codec, double bound, Vec3 in, StabilityCell& cell) {
+void checkValid(const BenchCodec& codec, double bound, double lengthTolerance, Vec3 in,
+                StabilityCell& cell) {
   ++cell.inputs;
   const BenchCodec::Probe a = codec.probe(in), b = codec.probe(in);
   const Vec3 want = normalized(in);
@@ -150,7 +151,7 @@ void checkValid(const BenchCodec& codec, double bound, Vec3 in, StabilityCell& c
            (codec.codec() ? std::to_string(codec.codec()->codeCount()) : "") + ", 2^bits())";
   else if (a.code != b.code)
     what = "nondet: codes " + a.code + " then " + b.code;
-  else if (!(std::fabs(len - 1) <= kLengthTolerance))
+  else if (!(std::fabs(len - 1) <= lengthTolerance))
     what = "length: |decoded| - 1 = " + fmt(len - 1);
   else if (!(err <= bound + kBoundEpsilonDeg))
     what = "err " + fmt(err) + ">" + fmt(bound) + ": error " + fmt(err) + " deg above the bound";
@@ -159,7 +160,7 @@ void checkValid(const BenchCodec& codec, double bound, Vec3 in, StabilityCell& c
   if (cell.failures++ == 0) cell.failure = what + " (input " + text(in) + ", code " + a.code + ")";
 }
 
-void checkInvalid(const BenchCodec& codec, Vec3 in, StabilityCell& cell) {
+void checkInvalid(const BenchCodec& codec, double lengthTolerance, Vec3 in, StabilityCell& cell) {
   ++cell.inputs;
   const BenchCodec::Probe a = codec.probe(in), b = codec.probe(in);
   std::string what;
@@ -167,7 +168,7 @@ void checkInvalid(const BenchCodec& codec, Vec3 in, StabilityCell& cell) {
     what = "nondet: codes " + a.code + " then " + b.code;
   else if (!a.isInvalidCode)
     what = "code: " + a.code + " is not invalidInputCode()";
-  else if (!(std::fabs(length(a.decoded) - 1) <= kLengthTolerance))
+  else if (!(std::fabs(length(a.decoded) - 1) <= lengthTolerance))
     what = "length: the invalid code decodes to |d| - 1 = " + fmt(length(a.decoded) - 1);
   if (what.empty()) return;
   if (cell.failures++ == 0) cell.failure = what + " (input " + text(in) + ")";
@@ -322,6 +323,8 @@ StabilityReport runStability(const std::vector<const BenchCodec*>& codecs) {
     StabilityRow row;
     row.codec = codec->name();
     const double bound = codec->maxError().maxDeg;
+    row.lengthTolerance =
+        codec->codec() ? codec->codec()->lengthTolerance() : kDefaultLengthTolerance;
     for (const auto& f : families) {
       StabilityCell cell;
       std::vector<Vec3> inputs = f.inputs;
@@ -329,9 +332,9 @@ StabilityReport runStability(const std::vector<const BenchCodec*>& codecs) {
       if (f.name == "cells") inputs = cellBoundaryInputs(*codec);
       for (Vec3 in : inputs) {
         if (f.valid)
-          checkValid(*codec, bound, in, cell);
+          checkValid(*codec, bound, row.lengthTolerance, in, cell);
         else
-          checkInvalid(*codec, in, cell);
+          checkInvalid(*codec, row.lengthTolerance, in, cell);
       }
       row.cells.push_back(cell);
     }

@@ -6,28 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <set>
 
 #include "povcodec/codecs/fibonacci.h"
 #include "povcodec/codecs/octahedral.h"
 
 namespace povcodec {
 namespace {
-
-// Contract failures of codecs owned elsewhere, known and reported to their owners; the matrix
-// (`povcodec bench --stability`) shows them and exits 1. Each entry: codec, failing check.
-//  - fs264-table-i8: the seed's int8 table decoded without renormalising: length off by up to
-//    4e-3, where codec.h promises unit length within 1e-6 (fs264-table-i8n renormalises).
-//  - fs264-table-i16: likewise, off by up to 2.5e-5, until its decode renormalises.
-const std::set<std::pair<std::string, std::string>> kKnownElsewhere = {
-    {"fs264-table-i8", "length"},
-    {"fs264-table-i16", "length"},
-};
-
-bool mine(const std::string& codec) {
-  return codec.starts_with("oct") || codec.starts_with("sf16") || codec == "snorm8x3" ||
-         codec == "float3";
-}
 
 TEST(Stability, ValidInputsPassForEveryCodec) {
   auto r = runStability(std::vector<std::string>{});
@@ -41,9 +25,31 @@ TEST(Stability, ValidInputsPassForEveryCodec) {
         EXPECT_GT(c.inputs, 0u);
       }
       if (!r->familyValid[f] || c.pass()) continue;
-      if (!mine(row.codec) && kKnownElsewhere.contains({row.codec, c.brief()})) continue;
       ADD_FAILURE() << row.codec << ", " << r->families[f] << ": " << c.failure;
     }
+}
+
+// The int8 table without renormalisation (the seed discussion's trade-off) misses the 1e-6 unit
+// length every other codec keeps: it states sqrt(3)/254, its quantisation's bound, and the
+// matrix holds it to that. Shown here from its decoded codes, not from the stated figure.
+TEST(Precision, Int8TableWithoutRenormalisationMissesUnitLength) {
+  const DirectionCodec* raw = findCodec("fs264-table-i8");
+  const DirectionCodec* renorm = findCodec("fs264-table-i8n");
+  ASSERT_TRUE(raw && renorm);
+  double worstRaw = 0, worstRenorm = 0;
+  for (uint32_t c = 0; c < raw->codeCount(); ++c) {
+    worstRaw = std::max(worstRaw, std::fabs(length(raw->decode(c)) - 1));
+    worstRenorm = std::max(worstRenorm, std::fabs(length(renorm->decode(c)) - 1));
+  }
+  EXPECT_GT(worstRaw, 1e-3);  // measured 6.2e-3
+  EXPECT_LE(worstRaw, raw->lengthTolerance());
+  EXPECT_NEAR(raw->lengthTolerance(), std::sqrt(3.0) / 254, 1e-12);
+  EXPECT_LE(worstRenorm, 1e-12);
+  EXPECT_EQ(renorm->lengthTolerance(), 1e-6);
+  auto r = runStability(std::vector<std::string>{"fs264-table-i8"});
+  ASSERT_TRUE(r);
+  EXPECT_TRUE(r->validInputsPass());
+  EXPECT_EQ(r->rows.at(0).lengthTolerance, raw->lengthTolerance());
 }
 
 TEST(Stability, InvalidInputsAndCellHooksForTheseCodecs) {

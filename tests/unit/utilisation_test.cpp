@@ -52,7 +52,9 @@ TEST(Utilisation, RowsTileTheSphereAndCountTheCodes) {
     uint64_t codes = 0;
     double area = 0;
     for (size_t r = 0; r < g.rows.size(); ++r) {
-      if (r) EXPECT_DOUBLE_EQ(g.rows[r].latLoDeg, g.rows[r - 1].latHiDeg);
+      if (r) {
+        EXPECT_DOUBLE_EQ(g.rows[r].latLoDeg, g.rows[r - 1].latHiDeg);
+      }
       EXPECT_EQ(g.rows[r].latBase, codes);
       codes += g.rows[r].lngCount;
       area += g.rows[r].cellAreaSr * g.rows[r].lngCount;

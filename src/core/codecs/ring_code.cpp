@@ -1244,6 +1244,13 @@ class RingCodec final : public CodecBase<RingCodec<E, D>> {
   int bits() const override { return spec_.bits; }
   uint64_t codeCount() const override { return code_->codeCount(); }
   uint32_t invalidInputCode() const override { return kRingInvalidInputCode; }
+  // The int8 table rounds each component of a unit vector to a multiple of 1/127, an error of at
+  // most 1/254 per component, so |v| is within sqrt(3)/254 = 6.8e-3 of 1 (measured: 6.2e-3).
+  // Every other decoder renormalises or stores at least float precision: the default 1e-6.
+  double lengthTolerance() const override {
+    if constexpr (D == RingDecoder::tableI8) return std::sqrt(3.0) / 254;
+    return DirectionCodec::lengthTolerance();
+  }
 
   uint32_t encodeOne(Vec3 d) const {
     if constexpr (E == RingEncoder::rounding)

@@ -50,6 +50,10 @@ class DirectionCodec {
   virtual void decodeMany(std::span<const uint32_t> in, std::span<Vec3> out) const = 0;
 
   virtual ErrorBound maxError() const = 0;
+  // How far |decode(c)| may be from 1 for any code. 1e-6 unless a codec states otherwise: a table
+  // stored in few bits and not renormalised (fs264-table-i8, the seed discussion's trade-off)
+  // states the bound its quantisation allows, and the stability matrix holds it to that.
+  virtual double lengthTolerance() const { return 1e-6; }
 };
 
 // Implements the batch forms by calling Derived::encodeOne / decodeOne inline.

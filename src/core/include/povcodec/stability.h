@@ -61,6 +61,7 @@ struct StabilityCell {
 
 struct StabilityRow {
   std::string codec;
+  double lengthTolerance = 1e-6;     // the codec's DirectionCodec::lengthTolerance()
   std::vector<StabilityCell> cells;  // one per family, in stabilityFamilyNames() order
 };
 
