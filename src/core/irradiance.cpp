@@ -43,7 +43,7 @@ RenderPhotons makeRenderPhotons(std::vector<std::array<float, 3>> locations,
   p.truth = {"truth", std::move(truth)};
   const auto& t = p.truth.directions;
   for (const DirectionCodec* c : codecs) {
-    DirectionSet set{c->name(), std::vector<Vec3>(t.size())};
+    PhotonDirections set{c->name(), std::vector<Vec3>(t.size())};
     parallelFor(t.size(), threadCount(threads), [&](size_t begin, size_t end) {
       for (size_t i = begin; i < end; ++i) set.directions[i] = c->decode(c->encode(t[i]));
     });
@@ -147,7 +147,7 @@ IrradianceImage renderIrradiance(const RenderPhotons& photons, const Receiver& r
   img.width = options.width;
   img.height = options.height;
   const size_t pixels = static_cast<size_t>(img.width) * img.height;
-  std::vector<const DirectionSet*> sets = {&photons.truth};
+  std::vector<const PhotonDirections*> sets = {&photons.truth};
   for (const auto& c : photons.codecs) sets.push_back(&c);
   for (const auto* s : sets) img.sets.push_back({s->name, {}});
   img.estimates.assign(sets.size(), std::vector<double>(pixels, 0.0));

@@ -44,7 +44,10 @@ inline double luminance(double r, double g, double b) {
   return 0.2126 * r + 0.7152 * g + 0.0722 * b;
 }
 
-struct DirectionSet {
+// Not "DirectionSet": that is direction_sets.h's enum, and one name for two types in two files
+// (an ODR violation) let the linker give std::vector of these the enum vector's destructor,
+// which leaked every element's directions (LeakSanitizer found it in the clang build).
+struct PhotonDirections {
   std::string name;              // "truth" or a codec's registry name
   std::vector<Vec3> directions;  // one unit direction per photon
 };
@@ -52,8 +55,8 @@ struct DirectionSet {
 struct RenderPhotons {
   std::vector<std::array<float, 3>> locations;
   std::vector<double> flux;  // luminance
-  DirectionSet truth;        // name "truth"
-  std::vector<DirectionSet> codecs;
+  PhotonDirections truth;    // name "truth"
+  std::vector<PhotonDirections> codecs;
 };
 
 struct LoadReport {
@@ -98,9 +101,9 @@ struct ChannelFigures {
 
 struct IrradianceImage {
   int width = 0, height = 0;
-  double baseRadius = 0;           // minGatherRad used (given or automatic)
-  int threads = 1;                 // threads used (the pixels do not depend on it)
-  std::vector<DirectionSet> sets;  // names only (directions empty): truth, then codecs
+  double baseRadius = 0;               // minGatherRad used (given or automatic)
+  int threads = 1;                     // threads used (the pixels do not depend on it)
+  std::vector<PhotonDirections> sets;  // names only (directions empty): truth, then codecs
   // estimates[k][row * width + column], k as in `sets`.
   std::vector<std::vector<double>> estimates;
   std::vector<uint32_t> gathered;  // photons gathered per pixel
