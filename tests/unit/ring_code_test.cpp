@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -193,6 +194,35 @@ Vec3 latLng(double lat, double lng) {
   return {std::cos(lat) * std::cos(lng), std::sin(lat), std::cos(lat) * std::sin(lng)};
 }
 
+// K2's and K3's conditions on the pair of rows r, r + 1 (ring_code.h), written out again: each
+// row a pole or of >= 6 codes, the two score errors e(q) within 1e-10 together, and the
+// within-row margin 0.036 hLo cos(lat)/n^2 >= 1e-12 of each row that is not a pole.
+bool kernelPairAllowed(const RingCode& c, int r) {
+  const auto lat = c.latitude();
+  const auto n = c.lngCount();
+  auto pole = [&](int q) { return std::fabs(lat[q]) == kPi / 2; };
+  auto cosLat = [&](int q) { return pole(q) ? 0.0 : std::cos(lat[q]); };
+  auto e = [&](int q) {
+    const double x = kPi / n[q];
+    return pole(q) ? 1e-15
+                   : cosLat(q) * (std::pow(x, 10) / 3628800 + 2.5e-10 * std::sin(x)) + 1e-15;
+  };
+  auto margin = [&](int q, double hLo) {
+    return pole(q) || 0.036 * hLo * cosLat(q) / (double(n[q]) * n[q]) >= 1e-12;
+  };
+  if (r + 1 >= c.rowCount()) return false;
+  for (int q : {r, r + 1})
+    if (pole(q) ? n[q] != 1 : n[q] < 6) return false;
+  if (!(e(r) + e(r + 1) <= 1e-10) || (pole(r) && pole(r + 1))) return false;
+  if (!pole(r) && !pole(r + 1)) {
+    const double hLo = std::min(cosLat(r), cosLat(r + 1));
+    return margin(r, hLo) && margin(r + 1, hLo);
+  }
+  const int q = pole(r) ? r + 1 : r;
+  const double s = std::fabs(std::sin(lat[q]));
+  return margin(q, s * (1 - s) / cosLat(q));
+}
+
 TEST(RingCode, KernelDeclinesWhereItMust) {
   // Every way the kernel can leave a direction to the general path, and that it decides the
   // rest: ring_code.h, K1 to K3.
@@ -212,10 +242,14 @@ TEST(RingCode, KernelDeclinesWhereItMust) {
       ASSERT_EQ(code, c.encodeNearestReference(d));
     }
   }
-  EXPECT_GT(decided, 0.97 * n);
-  // Near the poles (|y| >= 0.98), invalid and extreme input.
-  EXPECT_TRUE(declines({0.1, 0.995, 0.0}));
-  EXPECT_TRUE(declines({0.0, -1.0, 0.0}));
+  EXPECT_GT(decided, 0.99 * n);
+  // The polar caps (|y| >= 0.98) are the kernel's too, the exact poles included.
+  for (Vec3 d : {Vec3{0.1, 0.995, 0.02}, Vec3{0.0, -1.0, 0.0}, Vec3{0.0, 1.0, 0.0},
+                 Vec3{-0.05, -0.99, 0.1}, Vec3{1e-9, 1.0, -1e-9}}) {
+    EXPECT_FALSE(declines(d)) << d.x << " " << d.y << " " << d.z;
+    EXPECT_EQ(code, c.encodeNearestReference(d)) << d.x << " " << d.y << " " << d.z;
+  }
+  // Invalid and extreme input.
   EXPECT_TRUE(declines({std::nan(""), 0.0, 1.0}));
   EXPECT_TRUE(declines({std::numeric_limits<double>::infinity(), 0.0, 0.0}));
   EXPECT_TRUE(declines({0.0, 0.0, 0.0}));
@@ -246,25 +280,37 @@ TEST(RingCode, KernelDeclinesWhereItMust) {
   EXPECT_TRUE(declines(latLng(hi, lng)));
   EXPECT_FALSE(declines(latLng(lo - 1e-6, lng)));
   EXPECT_FALSE(declines(latLng(hi + 1e-6, lng)));
-  // Rows of fewer than 64 codes (fs12, about 56 degrees up): the pair's NaN.
+  // Pairs of rows that fail K2's or K3's conditions carry the pair's NaN, and the others
+  // decide: every pair of FS264, fs12, fs14, Smith 2012 and a tiny FS table (8 rows, 64 codes:
+  // rows of 6 to 14 codes far from the poles, whose scores are not accurate enough), at a
+  // code's longitude a fifth of the way up the gap (the lower row wins clearly).
   const RingCode fs12(fsRingTable(fsLatCount(12), 1 << 12));
-  for (int q = 1; q + 2 < fs12.rowCount(); ++q) {
-    const double phi = 0.5 * (fs12.latitude()[q] + fs12.latitude()[q + 1]);
-    if (std::fabs(std::sin(phi)) >= 0.97) continue;
-    const bool small = fs12.lngCount()[q] < 64 || fs12.lngCount()[q + 1] < 64;
-    const Vec3 d = latLng(phi - 0.2 * (fs12.latitude()[q + 1] - fs12.latitude()[q]), 0.3);
-    EXPECT_EQ(!fs12.kernelDecides(d, &code), small) << q;
-    if (!small) {
-      EXPECT_EQ(code, fs12.encodeNearestReference(d)) << q;
+  const RingCode fs14(fsRingTable(fsLatCount(14), 1 << 14));
+  const RingCode tiny(fsRingTable(8, 64));
+  int allowedPairs = 0, refusedPairs = 0;
+  for (const RingCode* t : {&c, &fs12, &fs14, &smith16RingCode(), &tiny}) {
+    for (int q = 0; q + 1 < t->rowCount(); ++q) {
+      const double lo = t->latitude()[q], hi = t->latitude()[q + 1];
+      const double lngCentre = ((0.0 + t->lngOffset()[q]) / t->lngCount()[q] - 0.5) * 2 * kPi;
+      const Vec3 d = latLng(lo + 0.2 * (hi - lo), lngCentre + 0.1 / t->lngCount()[q]);
+      const bool allowed = kernelPairAllowed(*t, q);
+      (allowed ? allowedPairs : refusedPairs) += 1;
+      EXPECT_EQ(t->kernelDecides(d, &code), allowed) << t->codeCount() << " " << q;
+      if (allowed) {
+        EXPECT_EQ(code, t->encodeNearestReference(d)) << t->codeCount() << " " << q;
+      }
     }
   }
+  EXPECT_GT(refusedPairs, 6);  // the tiny table's
+  EXPECT_GT(allowedPairs, 400);
 }
 
 TEST(RingCode, RowBoundariesOneByOneAndInBatches) {
   // Points on the boundary between the cells of two rows (bisection in latitude at several
-  // longitudes, both sides kept), where the kernel's lead is below its margin, and in tables
-  // with rows of fewer than 64 codes where it must not decide at all; the batch kernel makes
-  // the scalar one's decisions there and elsewhere.
+  // longitudes, both sides kept, the polar caps and the pole pairs included), where the
+  // kernel's lead is below its margin, and in small tables whose rows of few codes it decides
+  // only under K2's and K3's conditions; the batch kernel makes the scalar one's decisions
+  // there and elsewhere.
   std::vector<const RingCode*> codes = {&fs264RingCode(), &smith16RingCode()};
   const RingCode fs12(fsRingTable(fsLatCount(12), 1 << 12));
   const RingCode fs14(fsRingTable(fsLatCount(14), 1 << 14));
@@ -274,7 +320,6 @@ TEST(RingCode, RowBoundariesOneByOneAndInBatches) {
     std::vector<Vec3> points;
     const auto lat = c->latitude();
     for (int r = 0; r + 1 < c->rowCount(); ++r) {
-      if (std::fabs(std::sin(lat[r])) > 0.99) continue;
       const int longitudes = c->codeCount() <= (1 << 14) ? 64 : 8;
       for (int k = 0; k < longitudes; ++k) {
         const double lng = (k + 0.37) / longitudes * 2 * kPi - kPi;
@@ -437,6 +482,139 @@ TEST(RingCode, PrunedAllCodesSearch) {
         ASSERT_EQ(c.encodeNearestReference(q), best) << k;
         ASSERT_EQ(c.encodeNearest(q), best) << k;
       }
+  }
+}
+
+// The polar caps (|y| >= 0.98, the kernel's h buckets and pole pairs): fast (one by one and in
+// one batch) == two-row reference == the pruned all-codes search on every point, and the batch
+// kernel makes the scalar kernel's decisions lane for lane.
+void checkPolarPoints(const RingCode& c, const std::vector<Vec3>& centres,
+                      const std::vector<Vec3>& points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3 q = points[i];
+    ASSERT_EQ(c.encodeNearestReference(q), prunedAllCodes(c, centres, q))
+        << i << ": " << q.x << " " << q.y << " " << q.z;
+  }
+  checkFastEqualsReference(c, points);
+  checkKernelLanes(c, points);
+}
+
+TEST(RingCode, PolarCapsFs264) {
+  const RingCode& c = fs264RingCode();
+  const std::vector<Vec3> centres = allCentres(c);
+  const auto lat = c.latitude();
+  const auto count = c.lngCount();
+  const auto base = c.latBase();
+  const int L = c.rowCount();
+  auto polarRow = [&](int r) { return std::fabs(std::sin(lat[r])) >= 0.97; };
+  std::vector<Vec3> points;
+  auto add = [&](Vec3 v) {
+    for (Vec3 w : withUlps(v)) points.push_back(w);
+  };
+  // Every code centre of the polar rows, its cell edges in longitude (half-way to the next
+  // code) and in latitude (half-way to either neighbouring row), and the corners; each with
+  // its one-ulp neighbours.
+  int rows = 0;
+  for (int r = 0; r < L; ++r) {
+    if (!polarRow(r)) continue;
+    ++rows;
+    const double down = r > 0 ? 0.5 * (lat[r - 1] + lat[r]) : lat[r];
+    const double up = r + 1 < L ? 0.5 * (lat[r] + lat[r + 1]) : lat[r];
+    for (uint32_t j = 0; j < count[r]; ++j) {
+      const double lng = (static_cast<double>(j) / count[r] - 0.5) * 2 * kPi;
+      const double half = kPi / count[r];
+      add(centres[base[r] + j]);
+      for (double la : {lat[r], down, up})
+        for (double lo : {lng, lng + half, lng - half}) add(latLng(la, lo));
+    }
+  }
+  EXPECT_EQ(rows, 36);  // 18 rows at each pole
+  // Voronoi vertices: the circumcentre of two codes adjacent in a polar row and each of the
+  // two codes nearest them in the rows above and below (the pole itself, next to a pole).
+  for (int r = 0; r < L; ++r) {
+    if (!polarRow(r) || count[r] < 2) continue;
+    for (uint32_t j = 0; j < count[r]; ++j) {
+      const Vec3 a = centres[base[r] + j], b = centres[base[r] + (j + 1) % count[r]];
+      for (int q : {r - 1, r + 1}) {
+        if (q < 0 || q >= L) continue;
+        const uint32_t k0 = c.encodeNearestReference(latLng(lat[q], std::atan2(a.z, a.x)));
+        for (uint32_t k : {k0, k0 + 1, k0 - 1}) {
+          if (k >= c.codeCount() || c.rowOf(k) != q) continue;
+          Vec3 v = normalized(cross(b - a, centres[k] - a));
+          if (dot(v, a) < 0) v = -1.0 * v;
+          add(v);
+        }
+      }
+    }
+  }
+  // The exact poles, and one ulp (or a denormal, or a tiny step) off them at many longitudes.
+  const double denorm = std::numeric_limits<double>::denorm_min();
+  const double below1 = std::nextafter(1.0, 0.0);
+  for (double sy : {1.0, -1.0}) {
+    for (Vec3 v :
+         {Vec3{0, sy, 0}, Vec3{denorm, sy, 0}, Vec3{0, sy, -denorm}, Vec3{-denorm, sy, denorm},
+          Vec3{0, sy * below1, 0}, Vec3{1e-300, sy, 0}, Vec3{-0.0, sy, -0.0}, Vec3{0, 7 * sy, 0}})
+      add(v);
+    for (int k = 0; k < 64; ++k) {
+      const double lng = (k + 0.5) / 64 * 2 * kPi - kPi;
+      for (double step : {1e-300, 1e-16, 1e-8, 1e-4})
+        add({step * std::cos(lng), sy, step * std::sin(lng)});
+    }
+  }
+  checkPolarPoints(c, centres, points);
+  if (testing::Test::HasFatalFailure()) return;
+  // 10^6 random directions with |y| > 0.98 (uniform on the two caps; every fourth one scaled),
+  // fast against reference; every 50th also against the pruned all-codes search.
+  Rng rng(1234);
+  std::vector<Vec3> chunk;
+  for (int i = 0; i < 1000000; ++i) {
+    const double y = (i % 2 ? 1 : -1) * (0.98 + 0.02 * rng.unit());
+    const double phi = 2 * kPi * rng.unit(), h = std::sqrt((1 - y) * (1 + y));
+    Vec3 d{h * std::cos(phi), y, h * std::sin(phi)};
+    if (i % 4 == 1) d = (1e-3 + 1e3 * rng.unit()) * d;
+    if (i % 50 == 0) {
+      ASSERT_EQ(c.encodeNearestReference(d), prunedAllCodes(c, centres, d)) << i;
+    }
+    chunk.push_back(d);
+    if (chunk.size() == 4096) {
+      checkFastEqualsReference(c, chunk);
+      if (i < 100000) checkKernelLanes(c, chunk);
+      if (testing::Test::HasFatalFailure()) return;
+      chunk.clear();
+    }
+  }
+  checkFastEqualsReference(c, chunk);
+  // The kernel decides nearly all of them (only half-way longitudes and near-ties are left).
+  Rng again(99);
+  int decided = 0;
+  uint32_t code = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const double y = (i % 2 ? 1 : -1) * (0.98 + 0.02 * again.unit());
+    const double phi = 2 * kPi * again.unit(), h = std::sqrt((1 - y) * (1 + y));
+    decided += c.kernelDecides({h * std::cos(phi), y, h * std::sin(phi)}, &code);
+  }
+  EXPECT_GT(decided, 99000);
+}
+
+TEST(RingCode, PolarCapsFamilyAndSmith) {
+  // The other tables' caps: random directions with |y| > 0.98 and the exact poles.
+  std::vector<std::unique_ptr<RingCode>> own;
+  std::vector<const RingCode*> codes = {&smith16RingCode()};
+  for (int bits : {12, 14, 18}) {
+    own.push_back(std::make_unique<RingCode>(fsRingTable(fsLatCount(bits), uint64_t{1} << bits)));
+    codes.push_back(own.back().get());
+  }
+  for (const RingCode* c : codes) {
+    const std::vector<Vec3> centres = allCentres(*c);
+    Rng rng(c->codeCount());
+    std::vector<Vec3> points = {{0, 1, 0}, {0, -1, 0}, {1e-300, 1, 0}, {0, -1, 1e-300}};
+    for (int i = 0; i < 30000; ++i) {
+      const double y = (i % 2 ? 1 : -1) * (0.98 + 0.02 * rng.unit());
+      const double phi = 2 * kPi * rng.unit(), h = std::sqrt((1 - y) * (1 + y));
+      points.push_back({h * std::cos(phi), y, h * std::sin(phi)});
+    }
+    checkPolarPoints(*c, centres, points);
+    if (testing::Test::HasFatalFailure()) return;
   }
 }
 

@@ -238,43 +238,100 @@ RingCode::RingCode(RingTable t) {
   yBucketRow_[yBuckets] = yBucketRow_[yBuckets - 1];  // y just below kPolarY may round up to it
   rowSteps_ = yRowSteps_;
   // North: rows with lat >= 0 and cos(lat) >= h; south: rows with lat < 0 and cos(lat) <= h.
-  hBucketNorth_.resize(hBuckets);
-  hBucketSouth_.resize(hBuckets);
-  for (int b = 0; b < hBuckets; ++b) {
-    const double lo = b / hBucketScale_ - kTol, hi = (b + 1) / hBucketScale_ + kTol;
-    auto north = [&](double h) {
-      return below([&](int r) { return lat_[r] < 0 || cosLat_[r] >= h; });
-    };
-    auto south = [&](double h) {
-      return below([&](int r) { return lat_[r] < 0 && cosLat_[r] <= h; });
-    };
-    hBucketNorth_[b] = north(hi);
-    hBucketSouth_[b] = south(lo);
-    rowSteps_ = std::max({rowSteps_, north(lo) - hBucketNorth_[b], south(hi) - hBucketSouth_[b]});
+  // Twice as many h buckets until none holds two row boundaries (the kernel takes one step
+  // here too; FS264 needs 16).
+  int hRowSteps = 0;
+  for (;;) {
+    hBucketScale_ = hBuckets / (polarH * 1.01);
+    hRowSteps = 0;
+    hBucketNorth_.resize(hBuckets);
+    hBucketSouth_.resize(hBuckets);
+    for (int b = 0; b < hBuckets; ++b) {
+      const double lo = b / hBucketScale_ - kTol, hi = (b + 1) / hBucketScale_ + kTol;
+      auto north = [&](double h) {
+        return below([&](int r) { return lat_[r] < 0 || cosLat_[r] >= h; });
+      };
+      auto south = [&](double h) {
+        return below([&](int r) { return lat_[r] < 0 && cosLat_[r] <= h; });
+      };
+      hBucketNorth_[b] = north(hi);
+      hBucketSouth_[b] = south(lo);
+      hRowSteps = std::max({hRowSteps, north(lo) - hBucketNorth_[b], south(hi) - hBucketSouth_[b]});
+    }
+    if (hRowSteps <= 1 || hBuckets >= (1 << 16)) break;
+    hBuckets *= 2;
+  }
+  rowSteps_ = std::max(yRowSteps_, hRowSteps);
+  // The kernel's row search (K1): the y buckets, then the north and the south h buckets in one
+  // array, and per region the key its one step compares (y against sin(lat); -h against
+  // -cos(lat) in the north, h against cos(lat) in the south: each ascending with the row).
+  // The north key of a pole row is +inf: the kernel never steps onto the pole, whose pair
+  // (the row below it, the pole) holds every point up to the pole itself.
+  kernelBucketRow_ = yBucketRow_;
+  kernelNorthOffset_ = static_cast<int32_t>(kernelBucketRow_.size());
+  kernelBucketRow_.insert(kernelBucketRow_.end(), hBucketNorth_.begin(), hBucketNorth_.end());
+  kernelSouthOffset_ = static_cast<int32_t>(kernelBucketRow_.size());
+  kernelBucketRow_.insert(kernelBucketRow_.end(), hBucketSouth_.begin(), hBucketSouth_.end());
+  {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    kernelStepKey_.assign(3 * size_t(L + 1), inf);
+    for (int r = 0; r < L; ++r) {
+      kernelStepKey_[r] = sinLat_[r];
+      kernelStepKey_[(L + 1) + r] = lat_[r] < 0 ? -inf : cosLat_[r] == 0 ? inf : -cosLat_[r];
+      kernelStepKey_[2 * (L + 1) + r] = lat_[r] < 0 ? cosLat_[r] : inf;
+    }
   }
 
   centreTableForEncoder_ = (codeCount_ - northBase_) <= (1u << 17);
 
-  // The kernel's rows (ring_code.h). The dummy row L keeps row L-1's neighbour in bounds; a
-  // pair the kernel must not decide gets pairNaN = NaN, which makes its lead NaN. A kernel row
-  // holds >= kKernelMinCount codes, and its within-row score margin (K2: 0.037 h cos(lat)/n^2
-  // with h >= 0.199) is >= 1e-12.
+  // The kernel's rows (ring_code.h, K2 and K3). The dummy row L keeps row L-1's neighbour in
+  // bounds; a pair the kernel must not decide gets pairNaN = NaN, which makes its lead NaN.
+  // A pair decides when each row is a pole (one code) or holds >= kKernelMinCount codes, the
+  // two rows' approximate scores are within 1e-10 of the definition's together (K3: e(q)), and
+  // the within-row margin of each row that is not a pole, 0.036 hLo cos(lat)/n^2 (K2), is
+  // >= 1e-12 for the least h = hLo at which that row's code can win.
   kernelRows_.resize(L + 1);
-  const bool kernelUsable = yRowSteps_ <= 1 && codeCount_ <= (1u << 31);
-  auto kernelRow = [&](int r) {
-    const double n = count_[r];
-    return count_[r] >= kKernelMinCount && 0.037 * 0.199 * cosLat_[r] / (n * n) >= 1e-12;
+  const bool kernelUsable = yRowSteps_ <= 1 && hRowSteps <= 1 && codeCount_ <= (1u << 31);
+  auto isPole = [&](int q) { return cosLat_[q] == 0; };
+  auto rowOk = [&](int q) { return isPole(q) ? count_[q] == 1 : count_[q] >= kKernelMinCount; };
+  auto scoreError = [&](int q) {  // K3: cos polynomial, arctangent, rounding
+    if (isPole(q)) return 1e-15;
+    const double x = kPi / count_[q];  // the largest |dlng| the kernel accepts
+    return cosLat_[q] * (std::pow(x, 10) / 3628800 + 2.5e-10 * std::sin(x)) + 1e-15;
+  };
+  auto marginOk = [&](int q, double hLo) {
+    const double n = count_[q];
+    return isPole(q) || 0.036 * hLo * cosLat_[q] / (n * n) >= 1e-12;
+  };
+  auto pairOk = [&](int r) {
+    if (!kernelUsable || r + 1 >= L || !rowOk(r) || !rowOk(r + 1)) return false;
+    if (!(scoreError(r) + scoreError(r + 1) <= 1e-10)) return false;
+    if (isPole(r) && isPole(r + 1)) return false;
+    if (!isPole(r) && !isPole(r + 1)) {  // the point is between the rows: h >= the smaller cos
+      const double hLo = std::min(cosLat_[r], cosLat_[r + 1]);
+      return marginOk(r, hLo) && marginOk(r + 1, hLo);
+    }
+    // Next to a pole (K2): row q's code beats the pole only where h > s (1 - s) / cos(lat_q),
+    // s = |sin(lat_q)|.
+    const int q = isPole(r) ? r + 1 : r;
+    const double s = std::fabs(sinLat_[q]);
+    return marginOk(q, s * (1 - s) / cosLat_[q]);
   };
   for (int r = 0; r <= L; ++r) {
     KernelRow& k = kernelRows_[r];
     const uint32_t n = r < L ? count_[r] : 1;
-    const bool pairOk = kernelUsable && r + 1 < L && kernelRow(r) && kernelRow(r + 1);
-    k.lngScale = n / kTwoPi;
-    k.lngShift = n / 2.0 - (r < L ? offset_[r] : 0.0) + 1.5;
+    if (n == 1) {  // a pole (or the dummy): t + 1.5 = 1.75, so round(t) = 0, never half-way
+      k.lngScale = 0;
+      k.lngShift = 1.75;
+      k.cellRad = 0;
+    } else {
+      k.lngScale = n / kTwoPi;
+      k.lngShift = n / 2.0 - offset_[r] + 1.5;
+      k.cellRad = kTwoPi / n;
+    }
     k.sinLat = r < L ? sinLat_[r] : 1.0;
     k.cosLat = r < L ? cosLat_[r] : 0.0;
-    k.cellRad = kTwoPi / n;
-    k.pairNaN = pairOk ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    k.pairNaN = pairOk(r) ? 0.0 : std::numeric_limits<double>::quiet_NaN();
     k.base = r < L ? base_[r] : codeCount_;
     k.count = n;
   }
@@ -515,16 +572,18 @@ int RingCode::rowBelow(Vec3 u) const {
 // t is within kLngMargin of half-way, or the scores are within 1e-9 of each other. The batch
 // loop (kernelMany) does the same arithmetic four directions at a time.
 inline RingCode::KernelView RingCode::kernelView() const {
-  return {yBucketRow_.data(), sinLatPadded_.data(), kernelRows_.data(), yBucketScale_};
+  return {kernelBucketRow_.data(), kernelStepKey_.data(), kernelRows_.data(), yBucketScale_,
+          hBucketScale_,           kernelNorthOffset_,    kernelSouthOffset_, rowCount() + 1};
 }
 
 namespace {
 
-// cos(x) for |x| <= pi/64 (half a cell of a row of >= 64 codes): 1 - x^2/2 + x^4/24, error
-// below x^6/720 < 2e-11.
+// cos(x) for |x| <= pi/6 (half a cell of a row of >= 6 codes): Taylor to x^8, an alternating
+// series whose terms decrease there, so the error is below x^10/10! (< 4.3e-10 at pi/6,
+// < 3e-23 at pi/64) and the value is at most 1.
 inline double cosHalfCell(double x) {
   const double x2 = x * x;
-  return 1 + x2 * (-0.5 + x2 * (1.0 / 24));
+  return 1 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320))));
 }
 
 // round(t) = i - 1, -1 .. n, wrapped into the row: the code base + j.
@@ -538,10 +597,10 @@ inline uint32_t wrappedCode(int32_t i, double base, double count) {
 
 }  // namespace
 
-inline bool RingCode::kernel(const KernelView& k, int32_t bucket, double y, double h, double lng,
-                             uint32_t* code) {
+inline bool RingCode::kernel(const KernelView& k, int32_t bucket, int32_t keyBase, double key,
+                             double y, double h, double lng, uint32_t* code) {
   int r = k.bucketRow[bucket];
-  r += k.sinLatPadded[r + 1] <= y;
+  r += k.stepKey[keyBase + r + 1] <= key;
   const KernelRow& a = k.rows[r];
   const KernelRow& b = k.rows[r + 1];
   // t + 1.5 > 0.5 (|lng| <= pi), so truncation is floor: i - 1 = floor(t + 1/2) = round(t),
@@ -663,11 +722,18 @@ bool RingCode::kernelDecides(Vec3 d, uint32_t* code) const {
   if (!(dd > 1e-200 && dd < 1e200)) return false;
   const double inv = 1 / std::sqrt(dd);
   const double y = d.y * inv;
-  if (!(std::fabs(y) < kPolarY)) return false;
   const KernelView k = kernelView();
   const double h = std::sqrt(d.x * d.x + d.z * d.z) * inv;
+  // K1: a bucket on y, or on h in the polar caps; the key of the region's one step.
+  if (std::fabs(y) >= kPolarY) {
+    const bool north = y > 0;
+    const int32_t bucket =
+        static_cast<int32_t>(h * k.hBucketScale) + (north ? k.northOffset : k.southOffset);
+    return kernel(k, bucket, north ? k.keyStride : 2 * k.keyStride, north ? -h : h, y, h,
+                  atanOctants(d.z, d.x), code);
+  }
   const int32_t bucket = static_cast<int32_t>((y + kPolarY) * k.bucketScale);
-  return kernel(k, bucket, y, h, atanOctants(d.z, d.x), code);
+  return kernel(k, bucket, 0, y, y, h, atanOctants(d.z, d.x), code);
 }
 
 uint32_t RingCode::encodeNearest(Vec3 d) const {
@@ -696,16 +762,28 @@ POVCODEC_AVX2 inline __m256d constant4(double c) {
   return _mm256_set1_pd(c);
 }
 
+// A 64-bit lane mask as four 32-bit lane masks.
+POVCODEC_AVX2 inline __m128i mask32(__m256d m) {
+  return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+      _mm256_castpd_si256(m), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+}
+
 struct alignas(32) Block4 {
   static constexpr size_t kSize = 64;  // directions; a multiple of 4
-  double y[kSize], h[kSize], lng[kSize], ok[kSize];
-  int32_t bucket[kSize], row[kSize];
+  double y[kSize], h[kSize], lng[kSize], ok[kSize], key[kSize];
+  int32_t bucket[kSize], keyBase[kSize], row[kSize];
   int decided[kSize / 4];
 };
 
-POVCODEC_AVX2 void blockInputs4(const Vec3* d, size_t m, double bucketScale, double polarY,
-                                Block4& o) {
+// The kernel's bucket parameters (RingCode::KernelView's, which is private).
+struct Buckets4 {
+  double yScale, hScale, polarY;
+  int32_t northOffset, southOffset, keyStride;
+};
+
+POVCODEC_AVX2 void blockInputs4(const Vec3* d, size_t m, const Buckets4& bk4, Block4& o) {
   const __m256d zero = _mm256_setzero_pd(), one = constant4(1.0);
+  const double polarY = bk4.polarY;
   for (size_t i = 0; i < m; i += 4) {
     const double* p = &d[i].x;
     // (x0 y0 x2 y2), (z0 x1 z2 x3), (y1 z1 y3 z3)
@@ -721,15 +799,30 @@ POVCODEC_AVX2 void blockInputs4(const Vec3* d, size_t m, double bucketScale, dou
     const __m256d dd = _mm256_add_pd(_mm256_add_pd(xx, _mm256_mul_pd(y, y)), zz);
     const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(dd));
     const __m256d uy = _mm256_mul_pd(y, inv);
-    const __m256d ok = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(dd, constant4(1e-200), _CMP_GT_OQ),
-                                                   _mm256_cmp_pd(dd, constant4(1e200), _CMP_LT_OQ)),
-                                     _mm256_cmp_pd(absolute4(uy), constant4(polarY), _CMP_LT_OQ));
+    const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(dd, constant4(1e-200), _CMP_GT_OQ),
+                                     _mm256_cmp_pd(dd, constant4(1e200), _CMP_LT_OQ));
+    const __m256d uh = _mm256_mul_pd(_mm256_sqrt_pd(_mm256_add_pd(xx, zz)), inv);
     _mm256_store_pd(o.y + i, uy);
-    _mm256_store_pd(o.h + i, _mm256_mul_pd(_mm256_sqrt_pd(_mm256_add_pd(xx, zz)), inv));
+    _mm256_store_pd(o.h + i, uh);
     _mm256_store_pd(o.ok + i, ok);
-    const __m128i bk = _mm256_cvttpd_epi32(_mm256_and_pd(
-        ok, _mm256_mul_pd(_mm256_add_pd(uy, constant4(polarY)), constant4(bucketScale))));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(o.bucket + i), bk);
+    // kernelDecides' K1: bucket on y, or on h plus the cap's offset where |y| >= kPolarY; the
+    // step's key y, -h (north) or h (south). Failed lanes get bucket 0 of their region.
+    const __m256d polar = _mm256_cmp_pd(absolute4(uy), constant4(polarY), _CMP_GE_OQ);
+    const __m256d north = _mm256_cmp_pd(uy, zero, _CMP_GT_OQ);
+    const __m256d yIdx = _mm256_mul_pd(_mm256_add_pd(uy, constant4(polarY)), constant4(bk4.yScale));
+    const __m256d hIdx = _mm256_mul_pd(uh, constant4(bk4.hScale));
+    const __m128i idx = _mm256_cvttpd_epi32(_mm256_and_pd(ok, select4(polar, hIdx, yIdx)));
+    const __m128i north32 = mask32(north), polar32 = mask32(polar);
+    const __m128i capOffset = _mm_and_si128(
+        polar32,
+        _mm_blendv_epi8(_mm_set1_epi32(bk4.southOffset), _mm_set1_epi32(bk4.northOffset), north32));
+    const __m128i keyBase = _mm_and_si128(
+        polar32,
+        _mm_blendv_epi8(_mm_set1_epi32(2 * bk4.keyStride), _mm_set1_epi32(bk4.keyStride), north32));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(o.bucket + i), _mm_add_epi32(idx, capOffset));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(o.keyBase + i), keyBase);
+    _mm256_store_pd(o.key + i,
+                    select4(polar, select4(north, _mm256_xor_pd(uh, constant4(-0.0)), uh), uy));
     const __m256d ax = absolute4(x), az = absolute4(z);
     const __m256d mx = _mm256_max_pd(ax, az), mn = _mm256_min_pd(ax, az);
     const __m256d at = _mm256_div_pd(mn, select4(_mm256_cmp_pd(mx, zero, _CMP_GT_OQ), mx, one));
@@ -780,9 +873,11 @@ POVCODEC_AVX2 inline void rowSide4(const Row* const q[4], __m256d lng, __m256d y
   const __m256d f = _mm256_sub_pd(_mm256_sub_pd(t, i), constant4(0.5));
   halfway = _mm256_cmp_pd(absolute4(f), constant4(0.5 - RingCode::kLngMargin), _CMP_GT_OQ);
   const __m256d x = _mm256_mul_pd(f, f1[0]), x2 = _mm256_mul_pd(x, x);
-  const __m256d c = _mm256_add_pd(
-      constant4(1.0),
-      _mm256_mul_pd(x2, _mm256_add_pd(constant4(-0.5), _mm256_mul_pd(x2, constant4(1.0 / 24)))));
+  // cosHalfCell, Horner in the same order.
+  __m256d c = _mm256_add_pd(constant4(-1.0 / 720), _mm256_mul_pd(x2, constant4(1.0 / 40320)));
+  c = _mm256_add_pd(constant4(1.0 / 24), _mm256_mul_pd(x2, c));
+  c = _mm256_add_pd(constant4(-0.5), _mm256_mul_pd(x2, c));
+  c = _mm256_add_pd(constant4(1.0), _mm256_mul_pd(x2, c));
   score = _mm256_add_pd(_mm256_mul_pd(y, f0[2]), _mm256_mul_pd(_mm256_mul_pd(h, f0[3]), c));
   if constexpr (kLowerRow) score = _mm256_add_pd(score, f1[1]);
   __m256d j = _mm256_sub_pd(i, constant4(1.0));
@@ -792,11 +887,11 @@ POVCODEC_AVX2 inline void rowSide4(const Row* const q[4], __m256d lng, __m256d y
 }
 
 template <class Row>
-POVCODEC_AVX2 void blockKernel4(const Row* rows, const int32_t* bucketRow,
-                                const double* sinLatPadded, size_t m, Block4& o, uint32_t* codes) {
+POVCODEC_AVX2 void blockKernel4(const Row* rows, const int32_t* bucketRow, const double* stepKey,
+                                size_t m, Block4& o, uint32_t* codes) {
   for (size_t i = 0; i < m; ++i) {
     const int r = bucketRow[o.bucket[i]];
-    o.row[i] = r + (sinLatPadded[r + 1] <= o.y[i]);
+    o.row[i] = r + (stepKey[o.keyBase[i] + r + 1] <= o.key[i]);
   }
   for (size_t i = 0; i < m; i += 4) {
     const Row* qa[4] = {rows + o.row[i], rows + o.row[i + 1], rows + o.row[i + 2],
@@ -839,11 +934,13 @@ void RingCode::kernelMany(std::span<const Vec3> in, uint32_t* out, Declined decl
 #if POVCODEC_RING_AVX2
   if (haveAvx2()) {
     const KernelView k = kernelView();
+    const Buckets4 bk4{k.bucketScale, k.hBucketScale, kPolarY,
+                       k.northOffset, k.southOffset,  k.keyStride};
     Block4 o;
     for (size_t m; (m = std::min(Block4::kSize, (in.size() - first) & ~size_t{3})) > 0;
          first += m) {
-      blockInputs4(in.data() + first, m, k.bucketScale, kPolarY, o);
-      blockKernel4(k.rows, k.bucketRow, k.sinLatPadded, m, o, out + first);
+      blockInputs4(in.data() + first, m, bk4, o);
+      blockKernel4(k.rows, k.bucketRow, k.stepKey, m, o, out + first);
       for (size_t i = 0; i < m; i += 4) {
         const int decided = o.decided[i / 4];
         if (decided == 15) continue;

@@ -59,23 +59,37 @@
 // and >= 3e-10 at 2^24 codes, for every point whose nearest code is not a pole (those points
 // are at least 0.4 row gaps from the pole).
 //
-// The kernel, which decides about 98% of uniform directions before the general path (FS264)
-// and takes no data-dependent branch: for |y| < kPolarY = 0.98,
-//  K1. u as in step 1; r from the y bucket and exactly one step (the constructor doubles the
-//      buckets until none holds two row boundaries). Rounding can put r one row off only for
-//      a point within ~1e-15 of a row, for which the left-out row is a full gap away.
-//  K2. In each of rows r and r+1, the code round(t) (step 3's t; no row of fewer than
-//      kKernelMinCount = 64 codes, so no pole row). If either row's t is within kLngMargin of
-//      half-way, the general path decides. Otherwise round(t) is that row's nearest code, by a
-//      score margin of at least 0.037 h cos(lat)/n^2 over every other code of the row (the
-//      point is at most 1/2 - 1/1024 + 1/65536 cells from round(t), at least 1/2 + 1/1024 -
-//      1/65536 from the others; h >= 0.199 here), which the constructor requires to be
-//      >= 1e-12 (FS264: >= 3e-8), far beyond rounding.
-//  K3. Step 4's approximate score for both candidates, cos(dlng) by 1 - x^2/2 + x^4/24
-//      (|dlng| <= pi/64: error < 2e-11): each within 4e-11 of the definition's score (the
-//      arctangent moves dlng by < 2.5e-10, worth < 1.3e-11 with |sin dlng| <= 0.05). A lead
-//      of more than 1e-9 decides, by step 2's two-row argument without its band; closer calls
-//      go to the general path. A pair of rows the kernel must not decide (a row failing K2's
+// The kernel, which decides about 99.6% of uniform directions before the general path (FS264),
+// the polar caps included, and takes no data-dependent branch:
+//  K1. u as in step 1; r from a bucket and exactly one step: on y where |y| < kPolarY = 0.98,
+//      on h = sqrt(x^2 + z^2) in each polar cap (the constructor doubles either's buckets
+//      until none holds two row boundaries). The step compares a key ascending with the row:
+//      sin(lat) against y, -cos(lat) against -h (north), cos(lat) against h (south); it never
+//      steps onto a pole, so a point up to and on the pole has the pair (row below, pole).
+//      Rounding can put r one row off only for a point within ~1e-15 of a row, for which the
+//      left-out row is a full gap away.
+//  K2. In each of rows r and r+1, the code round(t) (step 3's t; a pole row, one code, has
+//      t = 0.25 by construction). A row is a pole or holds at least kKernelMinCount = 6 codes.
+//      If either row's t is within kLngMargin of half-way, the general path decides. Otherwise
+//      round(t) is that row's nearest code, by a score margin of at least
+//      0.036 h cos(lat)/n^2 over every other code of the row: the point is at most
+//      a = (1/2 - 1/1024 + 1/65536) cells from round(t), at least b = (1/2 + 1/1024 - 1/65536)
+//      from the others, and h cos(lat) (cos a - cos b) = 2 h cos(lat) sin(pi/n) sin((b-a) pi/n)
+//      >= 0.036 h cos(lat)/n^2 for n >= 6 (sin(pi/n) >= 0.954 pi/n). Only the winning row
+//      needs the margin (the losing row's every code scores below its round(t)); the
+//      constructor requires it >= 1e-12 (far beyond rounding) at the least h where the row can
+//      win: between two rows that are not poles, the point's latitude lies between theirs, so
+//      h >= min(cos(lat[r]), cos(lat[r+1])) (FS264: margin >= 8.3e-8); next to a pole,
+//      the row's code (score <= y s + h cos(lat), s = |sin(lat)|) beats the pole's (exactly
+//      |y| >= s) only where h > s (1 - s)/cos(lat) (FS264: 7.0e-3, margin 9.7e-8).
+//  K3. Step 4's approximate score for both candidates, y sin(lat) + h cos(lat) cos(dlng),
+//      cos(dlng) by Taylor to dlng^8 (|dlng| <= pi/n <= pi/6: error < (pi/n)^10/10!, below
+//      4.3e-10 and 3e-23 at n = 64). The arctangent moves dlng by < 2.5e-10, worth
+//      < 2.5e-10 sin(pi/n) h cos(lat), so each score is within e(q) = cos(lat)((pi/n)^10/10! +
+//      2.5e-10 sin(pi/n)) + 1e-15 of the definition's (a pole's is y sin(lat) exactly). The
+//      constructor requires e(r) + e(r+1) <= 1e-10 (FS264: <= 9.4e-12), so a lead of more
+//      than 1e-9 decides, by step 2's two-row argument without its band; closer calls go to
+//      the general path. A pair of rows the kernel must not decide (failing K2's or K3's
 //      conditions; tables of more than 2^31 codes) carries a NaN that makes the lead NaN.
 // encodeNearestMany() runs the kernel on four directions at a time with AVX2 where the CPU has
 // it (chosen at run time; each lane does the scalar kernel's operations in the same order), and
@@ -215,18 +229,20 @@ class RingCode {
   int rowBelow(Vec3 u) const;
   // Index of a code (< codeCount()) in the stored hemisphere, and the sign of its y there.
   uint32_t hemisphereIndex(uint32_t code, double* ySign) const;
-  // The kernel (ring_code.h): the code of u = d/|d| from y = u.y (|y| < kPolarY), its y bucket,
-  // h = sqrt(u.x^2 + u.z^2) and lng = fastAtan2(u.z, u.x); false leaves u to the general path.
+  // The kernel (ring_code.h): the code of u = d/|d| from y = u.y, its bucket (on y, or on
+  // h = sqrt(u.x^2 + u.z^2) in a polar cap), the step's key and its region's keys, h and
+  // lng = fastAtan2(u.z, u.x); false leaves u to the general path.
   struct KernelRow;
-  struct KernelView {  // what the kernel reads, out of the vectors (kept in registers)
-    const int32_t* bucketRow;
-    const double* sinLatPadded;
+  struct KernelView {          // what the kernel reads, out of the vectors (kept in registers)
+    const int32_t* bucketRow;  // y buckets, north h buckets, south h buckets
+    const double* stepKey;     // per region (y, north, south) keyStride keys
     const KernelRow* rows;
-    double bucketScale;
+    double bucketScale, hBucketScale;
+    int32_t northOffset, southOffset, keyStride;
   };
   KernelView kernelView() const;
-  static bool kernel(const KernelView& k, int32_t bucket, double y, double h, double lng,
-                     uint32_t* code);
+  static bool kernel(const KernelView& k, int32_t bucket, int32_t keyBase, double key, double y,
+                     double h, double lng, uint32_t* code);
   template <class Declined>
   void kernelMany(std::span<const Vec3> in, uint32_t* out, Declined declined) const;
   template <RingDecoder D, class T>
@@ -259,8 +275,11 @@ class RingCode {
     double pairNaN;      // 0 when rows r and r+1 both pass K2's conditions, else NaN
     double base, count;  // latBase and n, exactly (codes below 2^31)
   };
-  static constexpr uint32_t kKernelMinCount = 64;
+  static constexpr uint32_t kKernelMinCount = 6;
   std::vector<KernelRow> kernelRows_;
+  std::vector<int32_t> kernelBucketRow_;  // KernelView::bucketRow
+  std::vector<double> kernelStepKey_;     // KernelView::stepKey
+  int32_t kernelNorthOffset_ = 0, kernelSouthOffset_ = 0;
   int yRowSteps_ = 0;  // steps after the y bucket's row: at most 1 (the constructor sees to it)
   // Decoders: per row, code + hemisphereShift = index in the stored hemisphere, and the sign
   // of y; rowOf's steps after the bucket's row.
@@ -271,7 +290,7 @@ class RingCode {
   // General path: per row n/(2 pi) and n/2 - o, and a coarse table on y.
   std::vector<double> lngScale_, lngShift_;
   std::vector<double> yOnlyLower_, yOnlyUpper_;  // per gap r: below, only row r; above, only r+1
-  static constexpr double kPolarY = 0.98;
+  static constexpr double kPolarY = 0.98;        // |y| beyond: the h buckets
   std::vector<int32_t> yBucketRow_, hBucketNorth_, hBucketSouth_;
   std::vector<double> sinLatPadded_, cosLatPadded_;
   double yBucketScale_ = 0, hBucketScale_ = 0;
