@@ -236,6 +236,23 @@ nlohmann::ordered_json figures(const ErrorFigures& e) {
   return j;
 }
 
+// What was compared: the same three keys head every band row and every summary comparison.
+nlohmann::ordered_json comparisonJson(const Comparison& c) {
+  nlohmann::ordered_json j;
+  j["scheme"] = c.scheme;
+  j["measure"] = measureName(c.measure);
+  j["source"] = c.source;
+  return j;
+}
+
+// The scheme's own floor, null when the truth does not give it.
+nlohmann::ordered_json intrinsicJson(bool known, const IntrinsicError& e) {
+  nlohmann::ordered_json j;
+  j["intrinsic_mean_deg"] = known ? nlohmann::ordered_json(e.meanDeg) : nullptr;
+  j["intrinsic_max_deg"] = known ? nlohmann::ordered_json(e.maxDeg) : nullptr;
+  return j;
+}
+
 void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   using json = nlohmann::ordered_json;
   json j;
@@ -251,17 +268,13 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   for (const ComparisonStats& c : r.comparisons)
     for (size_t b = 0; b < c.bands.size(); ++b) {
       const BandStats& s = c.bands[b];
-      json row;
-      row["scheme"] = c.comparison.scheme;
-      row["measure"] = measureName(c.comparison.measure);
-      row["source"] = c.comparison.source;
+      json row = comparisonJson(c.comparison);
       row["lat_lo_deg"] = r.bands[b].loDeg;
       row["lat_hi_deg"] = r.bands[b].hiDeg;
       row.update(figures(s.error));
       row["codes_available"] = s.codesAvailable;
       row["codes_used"] = s.codesUsed;
-      row["intrinsic_mean_deg"] = c.intrinsicKnown ? json(s.intrinsic.meanDeg) : json(nullptr);
-      row["intrinsic_max_deg"] = c.intrinsicKnown ? json(s.intrinsic.maxDeg) : json(nullptr);
+      row.update(intrinsicJson(c.intrinsicKnown, s.intrinsic));
       rows.push_back(row);
     }
   j["rows"] = rows;
@@ -278,14 +291,11 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   for (const ComparisonStats& c : r.comparisons) {
     json x;
     x["label"] = c.comparison.label();
-    x["scheme"] = c.comparison.scheme;
-    x["measure"] = measureName(c.comparison.measure);
-    x["source"] = c.comparison.source;
+    x.update(comparisonJson(c.comparison));
     x.update(figures(c.overall));
     x["codes_defined"] = c.codesAvailable;
     x["codes_used"] = c.codesUsed;
-    x["intrinsic_mean_deg"] = c.intrinsicKnown ? json(c.intrinsic.meanDeg) : json(nullptr);
-    x["intrinsic_max_deg"] = c.intrinsicKnown ? json(c.intrinsic.maxDeg) : json(nullptr);
+    x.update(intrinsicJson(c.intrinsicKnown, c.intrinsic));
     comparisons.push_back(x);
   }
   summary["comparisons"] = comparisons;
