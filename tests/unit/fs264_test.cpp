@@ -357,6 +357,22 @@ TEST(Fs264Decode, VariantsAgainstTheTrigDecoder) {
   }
 }
 
+TEST(Fs264Decode, FloatTableIsTheSeedsFloats) {
+  // The float decoder stores x and z per code and y per row (ring_code.h); every code, one by
+  // one and in a batch, still decodes to exactly the seed's three floats of the trig centre.
+  const RingCode& c = fs264RingCode();
+  std::vector<uint32_t> codes(65536);
+  std::iota(codes.begin(), codes.end(), 0u);
+  std::vector<Vec3> batch(codes.size());
+  c.decodeMany(RingDecoder::tableF32, codes, batch);
+  for (uint32_t k = 0; k < 65536; ++k) {
+    const Vec3 t = c.decodeTrig(k);
+    const Vec3 seed{static_cast<float>(t.x), static_cast<float>(t.y), static_cast<float>(t.z)};
+    for (Vec3 v : {c.decodeF32(k), batch[k]})
+      ASSERT_TRUE(v.x == seed.x && v.y == seed.y && v.z == seed.z) << k;
+  }
+}
+
 TEST(Fs264Decode, SouthIsTheMirrorOfNorth) {
   // The hemisphere table's index mapping: row r's code j mirrors row 225-r's code j.
   const Fs264Table& t = fs264Table();

@@ -182,6 +182,11 @@ RingCode::RingCode(RingTable t) {
     hemisphereSign_[r] = south ? -1.0 : 1.0;
   }
 
+  decodeRows_.resize(L);
+  for (int r = 0; r < L; ++r)
+    decodeRows_[r] = {base_[r + 1], hemisphereShift_[r],
+                      static_cast<double>(static_cast<float>(sinLat_[r]))};
+
   // Fast encoder: t = lng * n/(2 pi) + (n/2 - o) per row.
   lngScale_.resize(L);
   lngShift_.resize(L);
@@ -238,48 +243,50 @@ RingCode::RingCode(RingTable t) {
   yBucketRow_[yBuckets] = yBucketRow_[yBuckets - 1];  // y just below kPolarY may round up to it
   rowSteps_ = yRowSteps_;
   // North: rows with lat >= 0 and cos(lat) >= h; south: rows with lat < 0 and cos(lat) <= h.
-  // Twice as many h buckets until none holds two row boundaries (the kernel takes one step
-  // here too; FS264 needs 16).
-  int hRowSteps = 0;
-  for (;;) {
-    hBucketScale_ = hBuckets / (polarH * 1.01);
-    hRowSteps = 0;
-    hBucketNorth_.resize(hBuckets);
-    hBucketSouth_.resize(hBuckets);
-    for (int b = 0; b < hBuckets; ++b) {
-      const double lo = b / hBucketScale_ - kTol, hi = (b + 1) / hBucketScale_ + kTol;
-      auto north = [&](double h) {
-        return below([&](int r) { return lat_[r] < 0 || cosLat_[r] >= h; });
-      };
-      auto south = [&](double h) {
-        return below([&](int r) { return lat_[r] < 0 && cosLat_[r] <= h; });
-      };
-      hBucketNorth_[b] = north(hi);
-      hBucketSouth_[b] = south(lo);
-      hRowSteps = std::max({hRowSteps, north(lo) - hBucketNorth_[b], south(hi) - hBucketSouth_[b]});
-    }
-    if (hRowSteps <= 1 || hBuckets >= (1 << 16)) break;
-    hBuckets *= 2;
+  hBucketNorth_.resize(hBuckets);
+  hBucketSouth_.resize(hBuckets);
+  for (int b = 0; b < hBuckets; ++b) {
+    const double lo = b / hBucketScale_ - kTol, hi = (b + 1) / hBucketScale_ + kTol;
+    auto north = [&](double h) {
+      return below([&](int r) { return lat_[r] < 0 || cosLat_[r] >= h; });
+    };
+    auto south = [&](double h) {
+      return below([&](int r) { return lat_[r] < 0 && cosLat_[r] <= h; });
+    };
+    hBucketNorth_[b] = north(hi);
+    hBucketSouth_[b] = south(lo);
+    rowSteps_ = std::max({rowSteps_, north(lo) - hBucketNorth_[b], south(hi) - hBucketSouth_[b]});
   }
-  rowSteps_ = std::max(yRowSteps_, hRowSteps);
-  // The kernel's row search (K1): the y buckets, then the north and the south h buckets in one
-  // array, and per region the key its one step compares (y against sin(lat); -h against
-  // -cos(lat) in the north, h against cos(lat) in the south: each ascending with the row).
-  // The north key of a pole row is +inf: the kernel never steps onto the pole, whose pair
-  // (the row below it, the pole) holds every point up to the pole itself.
-  kernelBucketRow_ = yBucketRow_;
-  kernelNorthOffset_ = static_cast<int32_t>(kernelBucketRow_.size());
-  kernelBucketRow_.insert(kernelBucketRow_.end(), hBucketNorth_.begin(), hBucketNorth_.end());
-  kernelSouthOffset_ = static_cast<int32_t>(kernelBucketRow_.size());
-  kernelBucketRow_.insert(kernelBucketRow_.end(), hBucketSouth_.begin(), hBucketSouth_.end());
+
+  // The kernel's row search (K1): one key, ascending with latitude, for points and rows
+  // alike: y where |y| < kPolarY, copysign(2 - h, y) in the polar caps (h = cos(lat); the caps'
+  // keys lie in [-2, -1.8] and [1.8, 2], beyond every other), buckets on the key over [-2, 2]
+  // (twice as many until none holds two row keys), and one step. The north pole's key is
+  // +inf: the kernel never steps onto the pole, whose pair (the row below it, the pole) holds
+  // every point up to the pole itself.
   {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    kernelStepKey_.assign(3 * size_t(L + 1), inf);
+    kernelKey_.assign(L + 1, inf);
     for (int r = 0; r < L; ++r) {
-      kernelStepKey_[r] = sinLat_[r];
-      kernelStepKey_[(L + 1) + r] = lat_[r] < 0 ? -inf : cosLat_[r] == 0 ? inf : -cosLat_[r];
-      kernelStepKey_[2 * (L + 1) + r] = lat_[r] < 0 ? cosLat_[r] : inf;
+      const bool pole = cosLat_[r] == 0 && lat_[r] > 0;
+      kernelKey_[r] = pole ? inf : kernelKeyOf(sinLat_[r], cosLat_[r]);
     }
+    int buckets = 256;
+    for (;;) {
+      kernelKeyScale_ = buckets / 4.0;
+      kernelKeySteps_ = 0;
+      kernelBucketRow_.resize(buckets + 1);
+      for (int b = 0; b < buckets; ++b) {
+        const double lo = b / kernelKeyScale_ - 2 - kTol, hi = (b + 1) / kernelKeyScale_ - 2 + kTol;
+        kernelBucketRow_[b] = below([&](int r) { return kernelKey_[r] <= lo; });
+        kernelKeySteps_ =
+            std::max(kernelKeySteps_,
+                     below([&](int r) { return kernelKey_[r] <= hi; }) - kernelBucketRow_[b]);
+      }
+      if (kernelKeySteps_ <= 1 || buckets >= (1 << 20)) break;
+      buckets *= 2;
+    }
+    kernelBucketRow_[buckets] = kernelBucketRow_[buckets - 1];  // key 2 (the north pole)
   }
 
   centreTableForEncoder_ = (codeCount_ - northBase_) <= (1u << 17);
@@ -291,7 +298,7 @@ RingCode::RingCode(RingTable t) {
   // the within-row margin of each row that is not a pole, 0.036 hLo cos(lat)/n^2 (K2), is
   // >= 1e-12 for the least h = hLo at which that row's code can win.
   kernelRows_.resize(L + 1);
-  const bool kernelUsable = yRowSteps_ <= 1 && hRowSteps <= 1 && codeCount_ <= (1u << 31);
+  const bool kernelUsable = kernelKeySteps_ <= 1 && codeCount_ <= (1u << 31);
   auto isPole = [&](int q) { return cosLat_[q] == 0; };
   auto rowOk = [&](int q) { return isPole(q) ? count_[q] == 1 : count_[q] >= kKernelMinCount; };
   auto scoreError = [&](int q) {  // K3: cos polynomial, arctangent, rounding
@@ -572,8 +579,7 @@ int RingCode::rowBelow(Vec3 u) const {
 // t is within kLngMargin of half-way, or the scores are within 1e-9 of each other. The batch
 // loop (kernelMany) does the same arithmetic four directions at a time.
 inline RingCode::KernelView RingCode::kernelView() const {
-  return {kernelBucketRow_.data(), kernelStepKey_.data(), kernelRows_.data(), yBucketScale_,
-          hBucketScale_,           kernelNorthOffset_,    kernelSouthOffset_, rowCount() + 1};
+  return {kernelBucketRow_.data(), kernelKey_.data(), kernelRows_.data(), kernelKeyScale_};
 }
 
 namespace {
@@ -597,10 +603,10 @@ inline uint32_t wrappedCode(int32_t i, double base, double count) {
 
 }  // namespace
 
-inline bool RingCode::kernel(const KernelView& k, int32_t bucket, int32_t keyBase, double key,
-                             double y, double h, double lng, uint32_t* code) {
-  int r = k.bucketRow[bucket];
-  r += k.stepKey[keyBase + r + 1] <= key;
+inline bool RingCode::kernel(const KernelView& k, double key, double y, double h, double lng,
+                             uint32_t* code) {
+  int r = k.bucketRow[static_cast<int32_t>((key + 2) * k.keyScale)];
+  r += k.key[r + 1] <= key;
   const KernelRow& a = k.rows[r];
   const KernelRow& b = k.rows[r + 1];
   // t + 1.5 > 0.5 (|lng| <= pi), so truncation is floor: i - 1 = floor(t + 1/2) = round(t),
@@ -724,16 +730,7 @@ bool RingCode::kernelDecides(Vec3 d, uint32_t* code) const {
   const double y = d.y * inv;
   const KernelView k = kernelView();
   const double h = std::sqrt(d.x * d.x + d.z * d.z) * inv;
-  // K1: a bucket on y, or on h in the polar caps; the key of the region's one step.
-  if (std::fabs(y) >= kPolarY) {
-    const bool north = y > 0;
-    const int32_t bucket =
-        static_cast<int32_t>(h * k.hBucketScale) + (north ? k.northOffset : k.southOffset);
-    return kernel(k, bucket, north ? k.keyStride : 2 * k.keyStride, north ? -h : h, y, h,
-                  atanOctants(d.z, d.x), code);
-  }
-  const int32_t bucket = static_cast<int32_t>((y + kPolarY) * k.bucketScale);
-  return kernel(k, bucket, 0, y, y, h, atanOctants(d.z, d.x), code);
+  return kernel(k, kernelKeyOf(y, h), y, h, atanOctants(d.z, d.x), code);
 }
 
 uint32_t RingCode::encodeNearest(Vec3 d) const {
@@ -762,28 +759,16 @@ POVCODEC_AVX2 inline __m256d constant4(double c) {
   return _mm256_set1_pd(c);
 }
 
-// A 64-bit lane mask as four 32-bit lane masks.
-POVCODEC_AVX2 inline __m128i mask32(__m256d m) {
-  return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
-      _mm256_castpd_si256(m), _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
-}
-
 struct alignas(32) Block4 {
   static constexpr size_t kSize = 64;  // directions; a multiple of 4
   double y[kSize], h[kSize], lng[kSize], ok[kSize], key[kSize];
-  int32_t bucket[kSize], keyBase[kSize], row[kSize];
+  int32_t bucket[kSize], row[kSize];
   int decided[kSize / 4];
 };
 
-// The kernel's bucket parameters (RingCode::KernelView's, which is private).
-struct Buckets4 {
-  double yScale, hScale, polarY;
-  int32_t northOffset, southOffset, keyStride;
-};
-
-POVCODEC_AVX2 void blockInputs4(const Vec3* d, size_t m, const Buckets4& bk4, Block4& o) {
+POVCODEC_AVX2 void blockInputs4(const Vec3* d, size_t m, double keyScale, double polarY,
+                                Block4& o) {
   const __m256d zero = _mm256_setzero_pd(), one = constant4(1.0);
-  const double polarY = bk4.polarY;
   for (size_t i = 0; i < m; i += 4) {
     const double* p = &d[i].x;
     // (x0 y0 x2 y2), (z0 x1 z2 x3), (y1 z1 y3 z3)
@@ -805,24 +790,16 @@ POVCODEC_AVX2 void blockInputs4(const Vec3* d, size_t m, const Buckets4& bk4, Bl
     _mm256_store_pd(o.y + i, uy);
     _mm256_store_pd(o.h + i, uh);
     _mm256_store_pd(o.ok + i, ok);
-    // kernelDecides' K1: bucket on y, or on h plus the cap's offset where |y| >= kPolarY; the
-    // step's key y, -h (north) or h (south). Failed lanes get bucket 0 of their region.
+    // kernelDecides' K1: key y, or copysign(2 - h, y) where |y| >= kPolarY; its bucket.
+    // Failed lanes get bucket 0.
     const __m256d polar = _mm256_cmp_pd(absolute4(uy), constant4(polarY), _CMP_GE_OQ);
-    const __m256d north = _mm256_cmp_pd(uy, zero, _CMP_GT_OQ);
-    const __m256d yIdx = _mm256_mul_pd(_mm256_add_pd(uy, constant4(polarY)), constant4(bk4.yScale));
-    const __m256d hIdx = _mm256_mul_pd(uh, constant4(bk4.hScale));
-    const __m128i idx = _mm256_cvttpd_epi32(_mm256_and_pd(ok, select4(polar, hIdx, yIdx)));
-    const __m128i north32 = mask32(north), polar32 = mask32(polar);
-    const __m128i capOffset = _mm_and_si128(
-        polar32,
-        _mm_blendv_epi8(_mm_set1_epi32(bk4.southOffset), _mm_set1_epi32(bk4.northOffset), north32));
-    const __m128i keyBase = _mm_and_si128(
-        polar32,
-        _mm_blendv_epi8(_mm_set1_epi32(2 * bk4.keyStride), _mm_set1_epi32(bk4.keyStride), north32));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(o.bucket + i), _mm_add_epi32(idx, capOffset));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(o.keyBase + i), keyBase);
-    _mm256_store_pd(o.key + i,
-                    select4(polar, select4(north, _mm256_xor_pd(uh, constant4(-0.0)), uh), uy));
+    const __m256d capKey =
+        _mm256_or_pd(_mm256_sub_pd(constant4(2.0), uh), _mm256_and_pd(uy, constant4(-0.0)));
+    const __m256d key = select4(polar, capKey, uy);
+    _mm256_store_pd(o.key + i, key);
+    const __m128i bk = _mm256_cvttpd_epi32(
+        _mm256_and_pd(ok, _mm256_mul_pd(_mm256_add_pd(key, constant4(2.0)), constant4(keyScale))));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(o.bucket + i), bk);
     const __m256d ax = absolute4(x), az = absolute4(z);
     const __m256d mx = _mm256_max_pd(ax, az), mn = _mm256_min_pd(ax, az);
     const __m256d at = _mm256_div_pd(mn, select4(_mm256_cmp_pd(mx, zero, _CMP_GT_OQ), mx, one));
@@ -887,11 +864,11 @@ POVCODEC_AVX2 inline void rowSide4(const Row* const q[4], __m256d lng, __m256d y
 }
 
 template <class Row>
-POVCODEC_AVX2 void blockKernel4(const Row* rows, const int32_t* bucketRow, const double* stepKey,
+POVCODEC_AVX2 void blockKernel4(const Row* rows, const int32_t* bucketRow, const double* key,
                                 size_t m, Block4& o, uint32_t* codes) {
   for (size_t i = 0; i < m; ++i) {
     const int r = bucketRow[o.bucket[i]];
-    o.row[i] = r + (stepKey[o.keyBase[i] + r + 1] <= o.key[i]);
+    o.row[i] = r + (key[r + 1] <= o.key[i]);
   }
   for (size_t i = 0; i < m; i += 4) {
     const Row* qa[4] = {rows + o.row[i], rows + o.row[i + 1], rows + o.row[i + 2],
@@ -934,13 +911,11 @@ void RingCode::kernelMany(std::span<const Vec3> in, uint32_t* out, Declined decl
 #if POVCODEC_RING_AVX2
   if (haveAvx2()) {
     const KernelView k = kernelView();
-    const Buckets4 bk4{k.bucketScale, k.hBucketScale, kPolarY,
-                       k.northOffset, k.southOffset,  k.keyStride};
     Block4 o;
     for (size_t m; (m = std::min(Block4::kSize, (in.size() - first) & ~size_t{3})) > 0;
          first += m) {
-      blockInputs4(in.data() + first, m, bk4, o);
-      blockKernel4(k.rows, k.bucketRow, k.stepKey, m, o, out + first);
+      blockInputs4(in.data() + first, m, k.keyScale, kPolarY, o);
+      blockKernel4(k.rows, k.bucketRow, k.key, m, o, out + first);
       for (size_t i = 0; i < m; i += 4) {
         const int decided = o.decided[i / 4];
         if (decided == 15) continue;
@@ -1004,8 +979,23 @@ const T* RingCode::storedTable(Hemisphere<T>& h, Convert convert) const {
 const double* RingCode::f64Table() const {
   return storedTable(tables().f64, [](double v) { return v; });
 }
+// The float table holds x and z of each stored code (8 bytes, 256 KiB for FS264 instead of the
+// seed's 384 KiB of x, y, z): y is the same float for a whole row, so it comes from
+// decodeRows_ (its float, as double, with the sign of the row's hemisphere: the very double
+// the three-float table gives, since a south row's sin(lat) is the north one's negated).
 const float* RingCode::f32Table() const {
-  return storedTable(tables().f32, [](double v) { return static_cast<float>(v); });
+  Hemisphere<float>& h = tables().f32;
+  if (const float* p = h.ready.load(std::memory_order_acquire)) return p;
+  std::lock_guard<std::mutex> lock(h.building);
+  if (const float* p = h.ready.load(std::memory_order_relaxed)) return p;
+  h.data.resize(2 * size_t(codeCount_ - northBase_));
+  for (uint32_t k = northBase_; k < codeCount_; ++k) {
+    const Vec3 c = decodeTrig(k);
+    h.data[2 * size_t(k - northBase_)] = static_cast<float>(c.x);
+    h.data[2 * size_t(k - northBase_) + 1] = static_cast<float>(c.z);
+  }
+  h.ready.store(h.data.data(), std::memory_order_release);
+  return h.data.data();
 }
 const int16_t* RingCode::i16Table() const {
   return storedTable(tables().i16,
@@ -1051,9 +1041,9 @@ Vec3 RingCode::decodeF64(uint32_t code) const {
 Vec3 RingCode::decodeF32(uint32_t code) const {
   const float* t = f32Table();
   if (code >= codeCount_) code = 0;
-  double sign;
-  const uint32_t k = hemisphereIndex(code, &sign);
-  return tableEntry<RingDecoder::tableF32>(t + 3 * size_t(k), sign);
+  const DecodeRow& row = decodeRows_[rowOf(code)];
+  const float* e = t + 2 * size_t(code + row.shift);
+  return {static_cast<double>(e[0]), row.yF32, static_cast<double>(e[1])};
 }
 
 Vec3 RingCode::decodeI16(uint32_t code) const {
@@ -1078,6 +1068,30 @@ Vec3 RingCode::decodeI8Renormalised(uint32_t code) const {
   double sign;
   const uint32_t k = hemisphereIndex(code, &sign);
   return tableEntry<RingDecoder::tableI8Renormalised>(t + 3 * size_t(k), sign);
+}
+
+void RingCode::decodeF32Many(std::span<const uint32_t> in, std::span<Vec3> out) const {
+  const float* table = f32Table();
+  const uint32_t count = codeCount_;
+  const DecodeRow* rows = decodeRows_.data();
+  auto decodeAll = [&](auto rowOf) {
+    for (size_t i = 0; i < in.size(); ++i) {
+      const uint32_t code = in[i] < count ? in[i] : 0;
+      const DecodeRow& row = rows[rowOf(code)];
+      const float* e = table + 2 * size_t(code + row.shift);
+      out[i] = {static_cast<double>(e[0]), row.yF32, static_cast<double>(e[1])};
+    }
+  };
+  if (codeSteps_ <= 1) {  // rowOf with its one step written out (FS264)
+    const int32_t* bucketRow = codeBucketRow_.data();
+    const int bucketShift = codeShift_;
+    decodeAll([&](uint32_t code) {
+      const int r = bucketRow[code >> bucketShift];
+      return r + (rows[r].nextBase <= code);
+    });
+  } else {
+    decodeAll([&](uint32_t code) { return rowOf(code); });
+  }
 }
 
 template <RingDecoder D, class T>
@@ -1115,7 +1129,7 @@ void RingCode::decodeMany(RingDecoder dec, std::span<const uint32_t> in,
     case RingDecoder::tableF64:
       return decodeTableMany<RingDecoder::tableF64>(f64Table(), in, out);
     case RingDecoder::tableF32:
-      return decodeTableMany<RingDecoder::tableF32>(f32Table(), in, out);
+      return decodeF32Many(in, out);
     case RingDecoder::tableI16:
       return decodeTableMany<RingDecoder::tableI16>(i16Table(), in, out);
     case RingDecoder::tableI8:

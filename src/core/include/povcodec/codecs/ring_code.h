@@ -61,13 +61,17 @@
 //
 // The kernel, which decides about 99.6% of uniform directions before the general path (FS264),
 // the polar caps included, and takes no data-dependent branch:
-//  K1. u as in step 1; r from a bucket and exactly one step: on y where |y| < kPolarY = 0.98,
-//      on h = sqrt(x^2 + z^2) in each polar cap (the constructor doubles either's buckets
-//      until none holds two row boundaries). The step compares a key ascending with the row:
-//      sin(lat) against y, -cos(lat) against -h (north), cos(lat) against h (south); it never
-//      steps onto a pole, so a point up to and on the pole has the pair (row below, pole).
-//      Rounding can put r one row off only for a point within ~1e-15 of a row, for which the
-//      left-out row is a full gap away.
+//  K1. u as in step 1; r from a bucket and exactly one step on a key ascending with
+//      latitude, the same function of (y, h = sqrt(x^2 + z^2)) for points and rows: y where
+//      |y| < kPolarY = 0.98, copysign(2 - h, y) in the polar caps, where y bunches the rows
+//      up (h = cos(lat) there; the caps' keys lie in [-2, -1.8] and [1.8, 2], beyond all
+//      others, so a point and a row in different regions compare as their latitudes do). The
+//      buckets are uniform in the key over [-2, 2], doubled by the constructor until none
+//      holds two row keys (FS264: 2048). The north pole's key is +inf, so the kernel never
+//      steps onto the pole: a point up to and on the pole has the pair (row below, pole).
+//      Rounding (of y, h and 2 - h: ~2e-16, worth ~2e-16 rad of latitude in the caps) can put
+//      r one row off only for a point within ~1e-15 of a row, for which the left-out row is a
+//      full gap away.
 //  K2. In each of rows r and r+1, the code round(t) (step 3's t; a pole row, one code, has
 //      t = 0.25 by construction). A row is a pole or holds at least kKernelMinCount = 6 codes.
 //      If either row's t is within kLngMargin of half-way, the general path decides. Otherwise
@@ -100,7 +104,9 @@
 //
 // Decoders: trig (the reference: cos/sin per call, double) and tables of the decoded directions
 // for one hemisphere (the seed's 2^15-entry list for FS264), the other hemisphere by mirroring y:
-// in double (bit-identical to trig), float, int16 scaled by 32767 and renormalised (unit length
+// in double (bit-identical to trig), float (x and z per code, 8 bytes, and y per row: the very
+// floats of the seed's three-float list in two thirds of its bytes, since y is one float per
+// row; 256 KiB for FS264), int16 scaled by 32767 and renormalised (unit length
 // within 1e-15, as codec.h asks), and int8 scaled by 127, with or without renormalisation (the
 // seed's "live with the consequences": length off by up to 6.2e-3). A mirrored code is not at a
 // fixed offset (rows are numbered from the south pole, so row r maps to row L-1-r with the same
@@ -119,6 +125,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -229,22 +236,25 @@ class RingCode {
   int rowBelow(Vec3 u) const;
   // Index of a code (< codeCount()) in the stored hemisphere, and the sign of its y there.
   uint32_t hemisphereIndex(uint32_t code, double* ySign) const;
-  // The kernel (ring_code.h): the code of u = d/|d| from y = u.y, its bucket (on y, or on
-  // h = sqrt(u.x^2 + u.z^2) in a polar cap), the step's key and its region's keys, h and
-  // lng = fastAtan2(u.z, u.x); false leaves u to the general path.
+  // The kernel (ring_code.h): the code of u = d/|d| from K1's key (kernelKeyOf), y = u.y,
+  // h = sqrt(u.x^2 + u.z^2) and lng = fastAtan2(u.z, u.x); false leaves u to the general path.
   struct KernelRow;
-  struct KernelView {          // what the kernel reads, out of the vectors (kept in registers)
-    const int32_t* bucketRow;  // y buckets, north h buckets, south h buckets
-    const double* stepKey;     // per region (y, north, south) keyStride keys
+  struct KernelView {  // what the kernel reads, out of the vectors (kept in registers)
+    const int32_t* bucketRow;
+    const double* key;  // per row, K1's key; +inf after the last
     const KernelRow* rows;
-    double bucketScale, hBucketScale;
-    int32_t northOffset, southOffset, keyStride;
+    double keyScale;
   };
+  // K1's key: y where |y| < kPolarY, copysign(2 - h, y) beyond.
+  static double kernelKeyOf(double y, double h) {
+    return std::fabs(y) < kPolarY ? y : std::copysign(2 - h, y);
+  }
   KernelView kernelView() const;
-  static bool kernel(const KernelView& k, int32_t bucket, int32_t keyBase, double key, double y,
-                     double h, double lng, uint32_t* code);
+  static bool kernel(const KernelView& k, double key, double y, double h, double lng,
+                     uint32_t* code);
   template <class Declined>
   void kernelMany(std::span<const Vec3> in, uint32_t* out, Declined declined) const;
+  void decodeF32Many(std::span<const uint32_t> in, std::span<Vec3> out) const;
   template <RingDecoder D, class T>
   void decodeTableMany(const T* table, std::span<const uint32_t> in, std::span<Vec3> out) const;
   HemisphereTables& tables() const;
@@ -277,15 +287,23 @@ class RingCode {
   };
   static constexpr uint32_t kKernelMinCount = 6;
   std::vector<KernelRow> kernelRows_;
-  std::vector<int32_t> kernelBucketRow_;  // KernelView::bucketRow
-  std::vector<double> kernelStepKey_;     // KernelView::stepKey
-  int32_t kernelNorthOffset_ = 0, kernelSouthOffset_ = 0;
+  std::vector<int32_t> kernelBucketRow_;  // KernelView::bucketRow, on the key over [-2, 2]
+  std::vector<double> kernelKey_;         // KernelView::key
+  double kernelKeyScale_ = 0;
+  int kernelKeySteps_ = 0;
   int yRowSteps_ = 0;  // steps after the y bucket's row: at most 1 (the constructor sees to it)
   // Decoders: per row, code + hemisphereShift = index in the stored hemisphere, and the sign
   // of y; rowOf's steps after the bucket's row.
   std::vector<uint32_t> hemisphereShift_;  // mod 2^32
   std::vector<double> hemisphereSign_;
   int codeSteps_ = 0;
+  // The float decoder's per-row data in one 16-byte entry: latBase[r+1] (rowOf's step), the
+  // hemisphere shift, and y as the table's float (signed).
+  struct DecodeRow {
+    uint32_t nextBase, shift;
+    double yF32;
+  };
+  std::vector<DecodeRow> decodeRows_;
 
   // General path: per row n/(2 pi) and n/2 - o, and a coarse table on y.
   std::vector<double> lngScale_, lngShift_;
