@@ -1,5 +1,6 @@
 #include "povcodec/map_reader.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <cstring>
 #include <limits>
 #include <utility>
+
+#include "povcodec/map_writer.h"
 
 namespace povcodec {
 
@@ -127,7 +130,12 @@ Result<MapReader> MapReader::open(const std::string& path, const ReadOptions& op
   std::unique_ptr<char[]> buffer(new char[kStdioBuffer]);  // large reads: fewer system calls
   std::setvbuf(f, buffer.get(), _IOFBF, kStdioBuffer);
   std::optional<uint64_t> size;
-  if (S_ISREG(st.st_mode)) size = static_cast<uint64_t>(st.st_size);
+  if (S_ISREG(st.st_mode)) {
+    size = static_cast<uint64_t>(st.st_size);
+    // One front-to-back pass: a larger readahead when the map is not already cached. Advice
+    // only; a failure changes nothing.
+    ::posix_fadvise(::fileno(f), 0, 0, POSIX_FADV_SEQUENTIAL);
+  }
   auto r = open(f, path, size, options);
   if (!r) {
     std::fclose(f);
@@ -199,7 +207,7 @@ Result<void> MapReader::readExact(void* dst, uint64_t n, const char* what) {
     if (std::ferror(file_)) return failAt(path_, offset_ + got, "cannot read: " + systemError());
     return failAt(path_, offset_ + got, std::string("file ends inside ") + what);
   }
-  if (checkCrc_) bodyCrc_ = crc32Update(bodyCrc_, dst, n);
+  if (checkCrc_) bodyCrc_ = crc32Fast(bodyCrc_, dst, n);
   offset_ += n;
   return {};
 }
@@ -248,7 +256,7 @@ Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
                       std::to_string(doneInSection_ + got) + " of " + std::to_string(total) +
                       " (truncated record)");
   }
-  if (checkCrc_) bodyCrc_ = crc32Update(bodyCrc_, out.data(), n * kRecordBytes);
+  if (checkCrc_) bodyCrc_ = crc32Fast(bodyCrc_, out.data(), n * kRecordBytes);
   offset_ += n * kRecordBytes;
   Chunk c{section_, doneInSection_, n};
   doneInSection_ += n;

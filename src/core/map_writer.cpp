@@ -1,8 +1,15 @@
 #include "povcodec/map_writer.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define POVCODEC_CLMUL 1
+#endif
+
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstring>
@@ -21,6 +28,88 @@ std::string systemError() {
   return std::strerror(errno);
 }
 
+// Writeback of the temporary file is started each time this much has been written since the
+// last start: large enough for big sequential requests, small enough that the disk starts
+// early and the final fsync has at most this much (plus what is still in flight) left.
+constexpr uint64_t kWritebackStep = 8u << 20;
+// Writes below this size are gathered (a caller writing record by record costs no system call
+// per record); larger ones go straight from the caller's buffer to write(2).
+constexpr size_t kGatherBytes = 64u << 10;
+
+#ifdef POVCODEC_CLMUL
+// One folding step: a (128 bits) multiplied forward by the constants k, added to next.
+__attribute__((target("pclmul,sse4.1"))) inline __m128i clmulFold(__m128i a, __m128i k,
+                                                                  __m128i next) {
+  const __m128i lo = _mm_clmulepi64_si128(a, k, 0x00);
+  return _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(a, k, 0x11), next), lo);
+}
+
+// CRC-32 (reflected, polynomial 0xEDB88320) of len bytes, len >= 64 and a multiple of 16, on
+// the bit-inverted running value: folding four 128-bit lanes by carry-less multiplication, then
+// a Barrett reduction (Gopal et al., "Fast CRC Computation for Generic Polynomials Using
+// PCLMULQDQ", Intel 2009; the same constants as Chromium's zlib and Linux's crc32-pclmul).
+__attribute__((target("pclmul,sse4.1"))) uint32_t crc32Clmul(const unsigned char* buf, uint64_t len,
+                                                             uint32_t crc) {
+  alignas(16) static const uint64_t k1k2[] = {0x0154442bd4, 0x01c6e41596};
+  alignas(16) static const uint64_t k3k4[] = {0x01751997d0, 0x00ccaa009e};
+  alignas(16) static const uint64_t k5k0[] = {0x0163cd6124, 0x0000000000};
+  alignas(16) static const uint64_t poly[] = {0x01db710641, 0x01f7011641};
+  auto load = [](const unsigned char* p) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  };
+  __m128i x1 = load(buf), x2 = load(buf + 16), x3 = load(buf + 32), x4 = load(buf + 48);
+  x1 = _mm_xor_si128(x1, _mm_cvtsi32_si128(static_cast<int>(crc)));
+  __m128i x0 = _mm_load_si128(reinterpret_cast<const __m128i*>(k1k2));
+  buf += 64;
+  len -= 64;
+  while (len >= 64) {
+    const __m128i x5 = _mm_clmulepi64_si128(x1, x0, 0x00);
+    const __m128i x6 = _mm_clmulepi64_si128(x2, x0, 0x00);
+    const __m128i x7 = _mm_clmulepi64_si128(x3, x0, 0x00);
+    const __m128i x8 = _mm_clmulepi64_si128(x4, x0, 0x00);
+    x1 = _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x1, x0, 0x11), x5), load(buf));
+    x2 = _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x2, x0, 0x11), x6), load(buf + 16));
+    x3 = _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x3, x0, 0x11), x7), load(buf + 32));
+    x4 = _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x4, x0, 0x11), x8), load(buf + 48));
+    buf += 64;
+    len -= 64;
+  }
+  // Fold the four lanes into one, then any remaining 16-byte blocks into it.
+  x0 = _mm_load_si128(reinterpret_cast<const __m128i*>(k3k4));
+
+  x1 = clmulFold(x1, x0, x2);
+  x1 = clmulFold(x1, x0, x3);
+  x1 = clmulFold(x1, x0, x4);
+  while (len >= 16) {
+    x1 = clmulFold(x1, x0, load(buf));
+    buf += 16;
+    len -= 16;
+  }
+  // 128 -> 64 bits.
+  x2 = _mm_clmulepi64_si128(x1, x0, 0x10);
+  x3 = _mm_setr_epi32(~0, 0, ~0, 0);
+  x1 = _mm_xor_si128(_mm_srli_si128(x1, 8), x2);
+  x0 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(k5k0));
+  x2 = _mm_srli_si128(x1, 4);
+  x1 = _mm_and_si128(x1, x3);
+  x1 = _mm_xor_si128(_mm_clmulepi64_si128(x1, x0, 0x00), x2);
+  // Barrett reduction to 32 bits.
+  x0 = _mm_load_si128(reinterpret_cast<const __m128i*>(poly));
+  x2 = _mm_and_si128(x1, x3);
+  x2 = _mm_clmulepi64_si128(x2, x0, 0x10);
+  x2 = _mm_and_si128(x2, x3);
+  x2 = _mm_clmulepi64_si128(x2, x0, 0x00);
+  x1 = _mm_xor_si128(x1, x2);
+  return static_cast<uint32_t>(_mm_extract_epi32(x1, 1));
+}
+
+bool haveClmul() {
+  static const bool yes =
+      __builtin_cpu_supports("pclmul") != 0 && __builtin_cpu_supports("sse4.1") != 0;
+  return yes;
+}
+#endif
+
 mode_t currentUmask() {
   const mode_t m = ::umask(0);
   ::umask(m);
@@ -38,8 +127,11 @@ MapWriter& MapWriter::operator=(MapWriter&& o) noexcept {
     discard();
     path_ = std::move(o.path_);
     tempPath_ = std::move(o.tempPath_);
-    file_ = std::exchange(o.file_, nullptr);
-    ownsFile_ = std::exchange(o.ownsFile_, false);
+    fd_ = std::exchange(o.fd_, -1);
+    ownsFd_ = std::exchange(o.ownsFd_, false);
+    pending_ = std::move(o.pending_);
+    written_ = o.written_;
+    writebackFrom_ = o.writebackFrom_;
     endian_ = o.endian_;
     bodyCrc_ = o.bodyCrc_;
     sectionsBegun_ = o.sectionsBegun_;
@@ -56,8 +148,8 @@ MapWriter::~MapWriter() {
 void MapWriter::discard() {
   if (finished_) return;
   finished_ = true;
-  if (file_ && ownsFile_) std::fclose(file_);
-  file_ = nullptr;
+  if (fd_ >= 0 && ownsFd_) ::close(fd_);
+  fd_ = -1;
   if (!tempPath_.empty()) ::unlink(tempPath_.c_str());
 }
 
@@ -67,7 +159,7 @@ Result<MapWriter> MapWriter::create(const std::string& path, Endian endian) {
   w.endian_ = endian;
   if (path == "-") {
     w.path_ = "(standard output)";
-    w.file_ = stdout;
+    w.fd_ = STDOUT_FILENO;
     return w;
   }
   struct stat st;
@@ -75,38 +167,75 @@ Result<MapWriter> MapWriter::create(const std::string& path, Endian endian) {
     if (S_ISDIR(st.st_mode)) return fail(path, "is a directory");
     if (!S_ISREG(st.st_mode)) {
       // A FIFO or device: write straight into it; a rename would replace it with a file.
-      w.file_ = std::fopen(path.c_str(), "wb");
-      if (!w.file_) return fail(path, "cannot open for writing: " + systemError());
-      w.ownsFile_ = true;
+      w.fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+      if (w.fd_ < 0) return fail(path, "cannot open for writing: " + systemError());
+      w.ownsFd_ = true;
       return w;
     }
   }
   const std::filesystem::path target(path);
   const std::filesystem::path dir =
       target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
-  std::string temp = (dir / ("." + target.filename().string() + ".povcodec-XXXXXX")).string();
-  const int fd = ::mkstemp(temp.data());
+  std::string name = target.filename().string();
+  name.insert(0, 1, '.');
+  name.append(".povcodec-XXXXXX");
+  std::string temp = (dir / name).string();
+  const int fd = ::mkostemp(temp.data(), O_CLOEXEC);
   if (fd < 0) return fail(path, "cannot create a file in " + dir.string() + ": " + systemError());
   ::fchmod(fd, 0666 & ~currentUmask());  // mkstemp makes 0600; give OUT the usual mode
   w.tempPath_ = temp;
-  w.file_ = ::fdopen(fd, "wb");
-  if (!w.file_) {
-    ::close(fd);
-    ::unlink(temp.c_str());
-    return fail(path, "cannot open for writing: " + systemError());
-  }
-  w.ownsFile_ = true;
+  w.fd_ = fd;
+  w.ownsFd_ = true;
   return w;
 }
 
-Result<void> MapWriter::put(const void* data, uint64_t n) {
-  if (std::fwrite(data, 1, n, file_) != n) {
-    const std::string why = systemError();
-    discard();
-    return fail(path_, "cannot write: " + why);
+Result<void> MapWriter::writeAll(const void* data, uint64_t n) {
+  auto* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::write(fd_, p, std::min<uint64_t>(n, 1u << 30));
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) {
+      if (k == 0) errno = ENOSPC;  // a regular file accepting nothing is out of space
+      const std::string why = systemError();
+      discard();
+      return fail(path_, "cannot write: " + why);
+    }
+    p += k;
+    n -= static_cast<uint64_t>(k);
+    written_ += static_cast<uint64_t>(k);
   }
-  bodyCrc_ = crc32Update(bodyCrc_, data, n);
+  if (written_ - writebackFrom_ >= kWritebackStep) startWriteback(false);
   return {};
+}
+
+void MapWriter::startWriteback(bool all) {
+  // Only the temporary file: the data has to reach the disk before the rename anyway, and
+  // starting now overlaps the disk with the conversion. Whole pages only, except at the end.
+  // SYNC_FILE_RANGE_WRITE starts I/O without waiting for it; its errors are not checked
+  // because fsync in finish() reports any that matter (a failure here changes nothing).
+  if (tempPath_.empty()) return;
+  const uint64_t end = all ? written_ : written_ & ~uint64_t{4095};
+  if (end <= writebackFrom_) return;
+  ::sync_file_range(fd_, static_cast<off_t>(writebackFrom_),
+                    static_cast<off_t>(end - writebackFrom_), SYNC_FILE_RANGE_WRITE);
+  writebackFrom_ = end;
+}
+
+Result<void> MapWriter::flushPending() {
+  if (pending_.empty()) return {};
+  std::string bytes;
+  bytes.swap(pending_);
+  return writeAll(bytes.data(), bytes.size());
+}
+
+Result<void> MapWriter::put(const void* data, uint64_t n) {
+  bodyCrc_ = crc32Fast(bodyCrc_, data, n);
+  if (pending_.size() + n <= kGatherBytes) {
+    pending_.append(static_cast<const char*>(data), n);
+    return {};
+  }
+  if (auto ok = flushPending(); !ok) return ok;
+  return writeAll(data, n);
 }
 
 Result<void> MapWriter::beginSection(Section s, uint64_t count) {
@@ -140,15 +269,16 @@ Result<void> MapWriter::finish(DirectionScheme scheme) {
   t.endian = endian_;
   const auto bytes = serializeTrailer(t);
   if (auto ok = put(bytes.data(), bytes.size()); !ok) return ok;
-  // Errors of buffered writes (a full disk) surface here, not in fwrite.
-  if (std::fflush(file_) != 0 || (!tempPath_.empty() && ::fsync(::fileno(file_)) != 0)) {
+  if (auto ok = flushPending(); !ok) return ok;
+  // Errors of delayed writeback (a full disk, an I/O error) surface in fsync or close.
+  if (!tempPath_.empty() && ::fsync(fd_) != 0) {
     const std::string why = systemError();
     discard();
     return fail(path_, "cannot write: " + why);
   }
-  if (ownsFile_) {
-    const int rc = std::fclose(file_);
-    file_ = nullptr;
+  if (ownsFd_) {
+    const int rc = ::close(fd_);
+    fd_ = -1;
     if (rc != 0) {
       const std::string why = systemError();
       discard();
@@ -162,6 +292,19 @@ Result<void> MapWriter::finish(DirectionScheme scheme) {
   }
   finished_ = true;
   return {};
+}
+
+uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size) {
+  auto* p = static_cast<const unsigned char*>(data);
+#ifdef POVCODEC_CLMUL
+  if (size >= 64 && haveClmul()) {
+    const uint64_t blocks = size & ~uint64_t{15};
+    crc = ~crc32Clmul(p, blocks, ~crc);
+    p += blocks;
+    size -= blocks;
+  }
+#endif
+  return crc32Update(crc, p, size);
 }
 
 bool sameFile(const std::string& a, const std::string& b) {

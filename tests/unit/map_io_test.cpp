@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cstring>
+#include <random>
 
 #include "povcodec/convert.h"
 #include "povcodec/map_reader.h"
@@ -245,6 +246,87 @@ TEST(Convert, KeepsEverythingButDirectionBytes) {
     ASSERT_EQ(x->size(), y->size());
     for (size_t i = 0; i < x->size(); ++i)
       ASSERT_EQ(std::memcmp(&(*x)[i], &(*y)[i], 17), 0) << "record " << i;
+  }
+}
+
+// The writer's and reader's CRC (PCLMUL folding where the CPU has it) is zlib's (crc32Update), for
+// every length around the 16- and 64-byte block edges, every alignment, and when continued.
+TEST(Crc32Fast, EqualsZlibAtEveryLengthAlignmentAndSplit) {
+  std::mt19937 rng(11);
+  std::vector<uint8_t> data((5u << 20) + 64);
+  for (auto& b : data) b = static_cast<uint8_t>(rng());
+  for (size_t offset = 0; offset < 16; ++offset)
+    for (size_t n = 0; n <= 1100; ++n)
+      ASSERT_EQ(crc32Fast(0, data.data() + offset, n), crc32Update(0, data.data() + offset, n))
+          << "offset " << offset << " length " << n;
+  const uint32_t whole = crc32Update(0, data.data(), data.size());  // zlib
+  EXPECT_EQ(crc32Fast(0, data.data(), data.size()), whole);
+  for (size_t split : {1u, 15u, 63u, 64u, 65u, 4097u, 1u << 20}) {
+    const uint32_t first = crc32Fast(0, data.data(), split);
+    EXPECT_EQ(crc32Fast(first, data.data() + split, data.size() - split), whole) << split;
+  }
+}
+
+// Small writes are gathered and large ones go straight to write(2), with writeback started
+// every few MiB: the file is the same bytes whichever way the records arrive.
+TEST(MapWriter, RecordByRecordAndLargeWritesGiveTheSameFile) {
+  TempDir dir;
+  const auto s = test::syntheticRecords(600000, 12), m = test::syntheticRecords(1000, 13);
+  for (bool oneByOne : {false, true}) {
+    auto w = MapWriter::create(dir.file(oneByOne ? "one.ph" : "big.ph"), Endian::little);
+    ASSERT_TRUE(w);
+    ASSERT_TRUE(w->beginSection(Section::surface, s.size()));
+    if (oneByOne) {
+      for (size_t i = 0; i < s.size(); ++i) ASSERT_TRUE(w->write(std::span(&s[i], 1)));
+    } else {
+      ASSERT_TRUE(w->write(s));
+    }
+    ASSERT_TRUE(w->beginSection(Section::media, m.size()));
+    ASSERT_TRUE(w->write(m));
+    ASSERT_TRUE(w->finish(DirectionScheme::fs264));
+  }
+  const auto one = test::readBytes(dir.file("one.ph")), big = test::readBytes(dir.file("big.ph"));
+  const auto plain = test::syntheticMapBytes(s, m);
+  ASSERT_EQ(one.size(), plain.size() + kTrailerBytes);
+  EXPECT_EQ(one, big);
+  EXPECT_TRUE(std::equal(plain.begin(), plain.end(), one.begin()));
+  auto r = readAll(dir.file("one.ph"));  // the trailer's body CRC holds
+  ASSERT_TRUE(r) << r.error().describe();
+  EXPECT_TRUE(sameRecords(r->media, m));
+}
+
+// convert's in-place translation loop gives exactly the bytes of the per-record reference
+// (readDirectionCode, the table, writeDirectionCode) for every 16-bit source code, and counts
+// the legacy codes POV-Ray never writes.
+TEST(Convert, TranslationLoopEqualsPerRecordReference) {
+  TempDir dir;
+  auto s = test::syntheticRecords(1 << 16, 14);
+  for (uint32_t c = 0; c < s.size(); ++c) {
+    writeDirectionCode(DirectionScheme::legacy, static_cast<uint16_t>(c), s[c]);
+    s[c].direction[2] = static_cast<uint8_t>(c * 7);  // padding POV-Ray leaves uninitialised
+  }
+  test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, {}));
+  uint64_t undefined = 0;
+  for (uint32_t c = 0; c < s.size(); ++c) undefined += isUndefinedLegacyCode(c);
+  for (auto [from, to, in, out] :
+       {std::tuple{DirectionScheme::legacy, DirectionScheme::fs264, "in.ph", "fs.ph"},
+        std::tuple{DirectionScheme::fs264, DirectionScheme::legacy, "fs.ph", "back.ph"}}) {
+    const auto before = readAll(dir.file(in));
+    ASSERT_TRUE(before);
+    ConvertOptions o;
+    o.to = to;
+    auto rep = convertMap(dir.file(in), dir.file(out), o);
+    ASSERT_TRUE(rep) << rep.error().describe();
+    EXPECT_EQ(rep->undefinedSourceCodes, from == DirectionScheme::legacy ? undefined : 0u);
+    const auto table = buildTranslation(from, to, o.legacyDecode, o.encoder);
+    const auto after = readAll(dir.file(out));
+    ASSERT_TRUE(after);
+    ASSERT_EQ(after->surface.size(), before->surface.size());
+    for (size_t i = 0; i < before->surface.size(); ++i) {
+      PhotonRecord expect = before->surface[i];
+      writeDirectionCode(to, table[readDirectionCode(from, expect)], expect);
+      ASSERT_EQ(std::memcmp(&expect, &after->surface[i], sizeof expect), 0) << "record " << i;
+    }
   }
 }
 

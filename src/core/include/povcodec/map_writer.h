@@ -2,10 +2,14 @@
 // existing) OUT is written to a temporary file in OUT's own folder, flushed, synced and renamed
 // over OUT; on any failure the temporary file is removed and OUT is untouched. A device, FIFO or
 // "-" (standard output) is written directly, since renaming over it would replace it.
+//
+// Speed (a 10M-photon map is 200 MB): records are written with write(2) straight from the
+// caller's buffer, and writeback of the temporary file is started every few MiB
+// (sync_file_range), so the disk works while the map is still being converted and the final
+// fsync only waits for the last stretch instead of the whole file.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <span>
 #include <string>
 
@@ -38,14 +42,26 @@ class MapWriter {
 
   std::string path_;
   std::string tempPath_;  // empty when writing directly
-  std::FILE* file_ = nullptr;
-  bool ownsFile_ = false;
+  Result<void> writeAll(const void* data, uint64_t n);
+  Result<void> flushPending();
+  void startWriteback(bool all);
+
+  int fd_ = -1;
+  bool ownsFd_ = false;
+  std::string pending_;         // small writes (counts, trailer) gathered into one write(2)
+  uint64_t written_ = 0;        // bytes handed to the kernel
+  uint64_t writebackFrom_ = 0;  // start of the range whose writeback is not yet started
   Endian endian_ = Endian::little;
   uint32_t bodyCrc_ = 0;
   int sectionsBegun_ = 0;
   uint64_t remaining_ = 0;
   bool finished_ = false;
 };
+
+// zlib's CRC-32 (crc32Update of trailer.h, same results), continued from `crc`: four-way
+// carry-less multiply folding when the CPU has PCLMULQDQ, zlib otherwise. zlib's table code
+// runs at about 4 GB/s here, a quarter of convert's CPU time on a 200 MB map.
+uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size);
 
 // True when a and b name the same existing file (same device and inode).
 bool sameFile(const std::string& a, const std::string& b);
