@@ -1079,7 +1079,14 @@ void RingCode::decodeF32Many(std::span<const uint32_t> in, std::span<Vec3> out) 
       const uint32_t code = in[i] < count ? in[i] : 0;
       const DecodeRow& row = rows[rowOf(code)];
       const float* e = table + 2 * size_t(code + row.shift);
+#if POVCODEC_RING_AVX2  // x86-64: both floats in one load and one conversion (SSE2)
+      const __m128d xz =
+          _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(e))));
+      _mm_storeu_pd(&out[i].x, _mm_unpacklo_pd(xz, _mm_set_sd(row.yF32)));
+      _mm_storeh_pd(&out[i].z, xz);
+#else
       out[i] = {static_cast<double>(e[0]), row.yF32, static_cast<double>(e[1])};
+#endif
     }
   };
   if (codeSteps_ <= 1) {  // rowOf with its one step written out (FS264)
