@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Benchmark (not a test): `povcodec convert` and `povcodec info` against `cp` of the same map.
 #
-#   tools/bench_convert.sh [POVCODEC] [RUNS]      (default build/povcodec, 5 runs)
+#   tools/bench_convert.sh [POVCODEC] [RUNS] [OLD_POVCODEC]   (default build/povcodec, 11 runs)
+#
+# With OLD_POVCODEC (another build, e.g. of the previous commit), its convert runs in the same
+# rounds as "convert-old", for a before/after measured side by side.
 #
 # Makes SYNTHETIC legacy maps (random locations, colours and POV-Ray-range direction codes; 90%
 # surface, 10% media photons; not a kd-tree, which convert does not need) of 1 and 10 million
@@ -11,13 +14,23 @@
 #                          its atomic rename)
 #   povcodec convert IN OUT --to fs264
 #   povcodec info IN
-# The input is read once before timing, so every run reads it from the page cache. Reports the
-# median wall time of each, speed ratios (cp time / tool time: 1 = as fast as cp) and peak RSS
-# from /usr/bin/time -v (Debian package `time`). Needs /usr/bin/python3 with numpy.
+# The input is read once before timing, so every run reads it from the page cache. Each round
+# runs every tool once, in an order rotated from round to round, so a load coming and going
+# (this VM is shared) hits all of them alike. Reports the best and the median wall time of
+# each, speed ratios from the best times (cp time / tool time: 1 = as fast as cp) against both
+# cp and cp + sync, and peak RSS from /usr/bin/time -v (Debian package `time`).
+#
+# The honest comparison is both ratios. Plain cp leaves its output in the page cache for the
+# kernel to write later; convert does not return before its output is on disk (it fsyncs before
+# the rename that makes OUT appear whole), so against cp it pays for the disk and cp does not.
+# cp + sync does the same work as convert minus the conversion. Needs /usr/bin/python3 with
+# numpy (tools/synthetic_map.py), bc.
 set -euo pipefail
 POVCODEC=${1:-build/povcodec}
-RUNS=${2:-5}
+RUNS=${2:-11}
+OLD=${3:-}
 [[ -x $POVCODEC ]] || { echo "bench_convert: $POVCODEC is not an executable" >&2; exit 2; }
+[[ -z $OLD || -x $OLD ]] || { echo "bench_convert: $OLD is not an executable" >&2; exit 2; }
 [[ -x /usr/bin/time ]] || { echo "bench_convert: /usr/bin/time missing (apt-get install time)" >&2; exit 2; }
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/povcodec-bench-convert.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
@@ -43,12 +56,15 @@ measure() {
   echo "$(((t1 - t0) / 1000000)) $rss" >>"$WORK/$name.times"
 }
 
+best() { cut -d' ' -f1 "$1" | sort -n | head -n 1; }
 median() {  # median of column $1 of file $2
   cut -d' ' -f"$1" "$2" | sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
 peak() { cut -d' ' -f2 "$1" | sort -n | tail -n 1; }
 
-echo "bench_convert: $(nproc) cores; load: $(cut -d' ' -f1-3 /proc/loadavg); $RUNS runs each"
+echo "bench_convert: $(nproc) cores; load before: $(cut -d' ' -f1-3 /proc/loadavg); $RUNS rounds"
+tools=(cp cpsync convert info)
+[[ -n $OLD ]] && tools+=(convert-old)
 for photons in 1000000 10000000; do
   map=$WORK/synthetic-$photons.ph
   synthetic_map "$photons" "$map"
@@ -56,32 +72,41 @@ for photons in 1000000 10000000; do
   cat "$map" >/dev/null  # into the page cache
   rm -f "$WORK"/*.times
   for ((run = 0; run < RUNS; ++run)); do
-    # Alternate the order so that a load coming and going does not favour one tool.
-    order=(cp cpsync convert info)
-    ((run % 2)) && order=(info convert cpsync cp)
+    # Rotate the order so that a load coming and going does not favour one tool.
+    order=()
+    for ((i = 0; i < ${#tools[@]}; ++i)); do order+=("${tools[(i + run) % ${#tools[@]}]}"); done
     for tool in "${order[@]}"; do
       case $tool in
         cp) measure cp cp "$map" "$WORK/out.cp" ;;
         cpsync) measure cpsync bash -c 'cp "$1" "$2" && sync "$2"' _ "$map" "$WORK/out.cp" ;;
         convert) measure convert "$POVCODEC" convert "$map" "$WORK/out.fs264" --to fs264 -q ;;
         info) measure info "$POVCODEC" info "$map" ;;
+        convert-old) measure convert-old "$OLD" convert "$map" "$WORK/out.fs264" --to fs264 -q ;;
       esac
       rm -f "$WORK/out.cp" "$WORK/out.fs264"
     done
   done
-  cp_ms=$(median 1 "$WORK/cp.times")
-  cpsync_ms=$(median 1 "$WORK/cpsync.times")
+  cp_ms=$(best "$WORK/cp.times")
+  cpsync_ms=$(best "$WORK/cpsync.times")
   echo
-  echo "SYNTHETIC map, $photons photons, $bytes bytes (median of $RUNS runs, wall time)"
-  printf "  %-22s %9s  %14s  %14s  %12s\n" tool ms "vs cp" "vs cp+sync" "peak RSS kB"
-  for tool in cp cpsync convert info; do
-    ms=$(median 1 "$WORK/$tool.times")
+  echo "SYNTHETIC map, $photons photons, $bytes bytes ($RUNS interleaved rounds, wall time; load now: $(cut -d' ' -f1-3 /proc/loadavg))"
+  printf "  %-12s %8s %10s  %9s  %12s  %12s\n" tool "best ms" "median ms" "vs cp" "vs cp+sync" "peak RSS kB"
+  for tool in "${tools[@]}"; do
+    ms=$(best "$WORK/$tool.times")
     label=$tool
     [[ $tool == cpsync ]] && label="cp + sync"
-    printf "  %-22s %9s  %13.2fx  %13.2fx  %12s\n" "$label" "$ms" \
+    printf "  %-12s %8s %10s  %8.2fx  %11.2fx  %12s\n" "$label" "$ms" "$(median 1 "$WORK/$tool.times")" \
       "$(echo "$cp_ms / $ms" | bc -l)" "$(echo "$cpsync_ms / $ms" | bc -l)" \
       "$(peak "$WORK/$tool.times")"
   done
+  conv_ms=$(best "$WORK/convert.times")
+  for pair in "cp:$cp_ms" "cp + sync:$cpsync_ms"; do
+    ref=${pair#*:}
+    ratio=$(echo "$ref / $conv_ms" | bc -l)
+    verdict="meets"
+    (($(echo "$ratio < 0.5" | bc -l))) && verdict="misses"
+    printf "  convert vs %-9s %.2fx: %s the target (at least 0.50x)\n" "${pair%%:*}" "$ratio" "$verdict"
+  done
 done
 echo
-echo "vs cp: cp's time / the tool's (1.00x = as fast as cp; 0.50x = half cp's speed)."
+echo "vs cp: cp's best time / the tool's best (1.00x = as fast as cp; 0.50x = half cp's speed)."
