@@ -649,6 +649,25 @@ TEST(RingCode, DISABLED_ManyRandom) {
   checkAgreement(fs264RingCode(), 300000, 100000000, 99);
 }
 
+TEST(RingCode, DISABLED_ManyRandomPolar) {
+  // 10^8 random directions with |y| > 0.98 (the kernel's polar caps), fast (one by one and in
+  // batches) against reference (about a minute).
+  const RingCode& c = fs264RingCode();
+  Rng rng(98);
+  std::vector<Vec3> chunk;
+  for (int i = 0; i < 100000000; ++i) {
+    const double y = (i % 2 ? 1 : -1) * (0.98 + 0.02 * rng.unit());
+    const double phi = 2 * kPi * rng.unit(), h = std::sqrt((1 - y) * (1 + y));
+    chunk.push_back({h * std::cos(phi), y, h * std::sin(phi)});
+    if (chunk.size() == 4096) {
+      checkFastEqualsReference(c, chunk);
+      if (testing::Test::HasFatalFailure()) return;
+      chunk.clear();
+    }
+  }
+  checkFastEqualsReference(c, chunk);
+}
+
 constexpr RingDecoder kDecoders[] = {RingDecoder::trig,     RingDecoder::tableF64,
                                      RingDecoder::tableF32, RingDecoder::tableI16,
                                      RingDecoder::tableI8,  RingDecoder::tableI8Renormalised};
