@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -12,6 +13,7 @@
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
+#include "povcodec/codecs/tuned16.h"
 #include "povcodec/latitude_bands.h"
 
 namespace povcodec {
@@ -218,10 +220,10 @@ std::pair<double, double> ringStrip(const RingCode& ring, int r) {
 }
 
 // Rows of a ring code with everything but the errors.
-CoderGeometry ringRows(const DirectionCodec& codec, const RingCode& ring) {
+CoderGeometry ringRows(const DirectionCodec& codec, const RingCode& ring, DirectionScheme scheme) {
   CoderGeometry g;
   g.codec = codec.name();
-  g.scheme = DirectionScheme::fs264;
+  g.scheme = scheme;
   g.codesDefined = ring.codeCount();
   for (int r = 0; r < ring.rowCount(); ++r) {
     const auto [lo, hi] = ringStrip(ring, r);
@@ -241,7 +243,7 @@ CoderGeometry ringRows(const DirectionCodec& codec, const RingCode& ring) {
 // codec's own decoder (which may differ from the cell's centre by table rounding); the mean is
 // one cell's, the row's cells being rotations of one another.
 CoderGeometry roundingGeometry(const DirectionCodec& codec, const RingCode& ring) {
-  CoderGeometry g = ringRows(codec, ring);
+  CoderGeometry g = ringRows(codec, ring, DirectionScheme::fs264);
   for (RowGeometry& row : g.rows) {
     const auto [lo, hi] = ringStrip(ring, row.row);
     const uint32_t n = row.lngCount;
@@ -263,10 +265,11 @@ CoderGeometry roundingGeometry(const DirectionCodec& codec, const RingCode& ring
 
 // The nearest encoder: Voronoi cells. As ring_code.h proves, their vertices are the
 // circumcentres of two codes adjacent in one row and a code of the next row within 2 Eseed,
-// kept when no code is nearer than the three. RingCode finds the sphere-wide worst case that
-// way (exactMaxError); this also keeps each vertex with its three cells, for each row's worst
-// case and for the cells' exact integrals (the test checks that the rows' largest equals
-// RingCode's and that the cells' areas add up to the sphere).
+// kept when no code is nearer than the three: forEachVoronoiVertex below, for any ring code
+// (FS264, tuned16, smith16). nearestGeometry keeps each vertex with its cells, for each row's
+// worst case and for the cells' exact integrals (the tests check that the rows' largest equals
+// RingCode::exactMaxError, that the cells' areas add up to the sphere, and both against an
+// independent construction of every cell by clipping).
 constexpr std::array<double, 8> kNode8 = {
     -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
     0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
@@ -323,53 +326,70 @@ std::pair<double, double> voronoiIntegrals(Vec3 site, std::span<const VertexSlot
   double error = 0, area = 0;
   for (size_t i = 0; i < m; ++i) {
     const Vec3 a = vertices[order[i]], b = vertices[order[(i + 1) % m]];
-    const double det = dot(site, cross(a, b));
-    for (size_t n = 0; n < kNode8.size(); ++n) {
-      const double s = (kNode8[n] + 1) / 2;
-      const Vec3 q = (1 - s) * a + s * b;
-      const double qq = dot(q, q), c = dot(site, q);
-      const double sinQ = std::sqrt(std::max(0.0, qq - c * c));  // |site x q|
-      const double R = smallAtan(sinQ / c);
-      const double invQ = 1 / std::sqrt(qq);
-      const double w = kWeight8[n] / 2 * det / (qq - c * c);
-      error += w * (sinQ * invQ - R * c * invQ);
-      area += w * (1 - c * invQ);
-    }
+    const Vec3 ab = cross(a, b);
+    const double det = dot(site, ab);
+    // The integrand varies along the edge on the scale of the edge's distance from the site
+    // (dtheta/ds peaks at the foot of the perpendicular): one Gauss block per piece no longer
+    // than that distance. A narrow cell (tuned16's 13 around each pole, 0.31 degrees wide)
+    // needs this: one block per edge left its rows 1 and 241 4.6e-7 deg (2.6e-6 of the mean)
+    // too high, FS264's rows up to 5.5e-9 (measured against the test's clipped cells).
+    const double dist = std::fabs(det) / std::max(length(ab), 1e-300);  // sine of it
+    const int pieces = static_cast<int>(std::clamp(std::ceil(length(b - a) / dist), 1.0, 64.0));
+    for (int p = 0; p < pieces; ++p)
+      for (size_t n = 0; n < kNode8.size(); ++n) {
+        const double s = (p + (kNode8[n] + 1) / 2) / pieces;
+        const Vec3 q = (1 - s) * a + s * b;
+        const double qq = dot(q, q), c = dot(site, q);
+        const double sinQ = std::sqrt(std::max(0.0, qq - c * c));  // |site x q|
+        const double R = smallAtan(sinQ / c);
+        const double invQ = 1 / std::sqrt(qq);
+        const double w = kWeight8[n] / (2 * pieces) * det / (qq - c * c);
+        error += w * (sinQ * invQ - R * c * invQ);
+        area += w * (1 - c * invQ);
+      }
   }
   return {error, area};
 }
 
-CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring) {
-  CoderGeometry g = ringRows(codec, ring);
+}  // namespace
+
+void forEachVoronoiVertex(const RingCode& ring,
+                          const std::function<void(Vec3 vertex, uint32_t code)>& visit) {
   const int L = ring.rowCount();
   const auto lat = ring.latitude();
   const auto count = ring.lngCount();
   const auto base = ring.latBase();
   auto offset = [&](int r) { return ring.lngOffset().empty() ? 0.0 : ring.lngOffset()[r]; };
-  // The sites: the nearest encoder's definition (ring_code.h) scores the trig centres.
-  std::vector<Vec3> sites(ring.codeCount());
-  for (uint32_t k = 0; k < ring.codeCount(); ++k) sites[k] = ring.decodeTrig(k);
-  auto centre = [&](int r, uint32_t j) { return sites[base[r] + j]; };
-  // Each cell's vertices, a fixed number of slots per cell (one allocation, not 65536).
-  const auto vertices =
-      std::make_unique_for_overwrite<VertexSlot[]>(size_t{ring.codeCount()} * kMaxVertices);
-  std::vector<uint8_t> vertexCount(ring.codeCount(), 0);
+  // The sites: the nearest encoder's definition (ring_code.h) scores the trig centres. Only
+  // rows r - 1 .. r + 1 are held (window[q - r + 1]), so memory stays a few rows' worth at any
+  // code count (fs24: 2^24 codes).
+  std::array<std::vector<Vec3>, 3> window;
+  auto fill = [&](std::vector<Vec3>& sites, int q) {
+    sites.clear();
+    if (q < 0 || q >= L) return;
+    for (uint32_t j = 0; j < count[q]; ++j) sites.push_back(ring.decodeTrig(base[q] + j));
+  };
+  fill(window[1], 0);
+  fill(window[2], 1);
+  int windowRow = 0;
+  auto centre = [&](int q, uint32_t j) { return window[q - windowRow + 1][j]; };
   const double limitCos = std::cos(2 * ring.roundingMaxErrorRad() + 1e-9);
   const double vertexCos = std::cos(ring.roundingMaxErrorRad() + 1e-9);
 
-  auto vertex = [&](Vec3 v, std::initializer_list<uint32_t> triple) {
+  // A circumcentre is a vertex of the cells of those of its codes that no code beats (ties
+  // within 1e-14 in score count as equal, for co-circular codes); otherwise of none.
+  auto vertex = [&](Vec3 v, std::array<uint32_t, 3> triple, std::array<Vec3, 3> sites) {
     const uint32_t nearest = ring.encodeNearest(v);
-    const double best = RingCode::score(v, sites[nearest]);
-    for (uint32_t k : triple) {
-      if (k != nearest && RingCode::score(v, sites[k]) < best - 1e-14) continue;
-      if (vertexCount[k] == kMaxVertices)
-        throw std::logic_error("Voronoi cell with too many vertices");
-      vertices[size_t{k} * kMaxVertices + vertexCount[k]++] = {v.x, v.y, v.z};
-      RowGeometry& row = g.rows[ring.rowOf(k)];
-      row.maxErrorDeg = std::max(row.maxErrorDeg, angleDeg(v, codec.decode(k)));
-    }
+    const double best = RingCode::score(v, ring.decodeTrig(nearest));
+    for (size_t i = 0; i < 3; ++i)
+      if (triple[i] == nearest || RingCode::score(v, sites[i]) >= best - 1e-14) visit(v, triple[i]);
   };
   for (int r = 0; r < L; ++r) {
+    if (r > 0) {
+      std::rotate(window.begin(), window.begin() + 1, window.end());
+      fill(window[2], r + 1);
+      windowRow = r;
+    }
     const uint32_t n = count[r];
     if (n < 2) continue;
     for (int q : {r - 1, r + 1}) {
@@ -379,7 +399,8 @@ CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring)
         const uint32_t jb = (j + 1) % n;
         const Vec3 a = centre(r, j), b = centre(r, jb);
         auto apex = [&](uint32_t k) {
-          const Vec3 nrm = cross(b - a, centre(q, k) - a);
+          const Vec3 c = centre(q, k);
+          const Vec3 nrm = cross(b - a, c - a);
           const double len = length(nrm);
           if (len == 0) return;
           Vec3 v = (1.0 / len) * nrm;
@@ -387,7 +408,7 @@ CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring)
           // A Voronoi vertex is at most Eseed from its codes (ring_code.h): most triples are
           // farther apart than that, and cost no search.
           if (dot(v, a) < vertexCos) return;
-          vertex(v, {base[r] + j, base[r] + jb, base[q] + k});
+          vertex(v, {base[r] + j, base[r] + jb, base[q] + k}, {a, b, c});
         };
         // Row q's codes by longitude distance from a, both ways, until beyond 2 Eseed.
         const double lngA = ((j + offset(r)) / n - 0.5) * 2 * kPi;
@@ -407,22 +428,35 @@ CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring)
       }
     }
   }
-  // A ring whose end row holds several codes has a vertex on the pole itself.
+  // A ring whose end row holds several codes has a vertex on the pole itself: the pole's score
+  // is -sin(lat) (south) or sin(lat) (north), highest for every code of the end row alike.
   for (int r : {0, L - 1}) {
     if (count[r] < 2) continue;
     const Vec3 pole{0, lat[r] > 0 ? 1.0 : -1.0, 0};
     const uint32_t nearest = ring.encodeNearest(pole);
-    const double best = RingCode::score(pole, sites[nearest]);
+    const double best = RingCode::score(pole, ring.decodeTrig(nearest));
     for (uint32_t j = 0; j < count[r]; ++j)
-      if (RingCode::score(pole, centre(r, j)) >= best - 1e-14) {
-        const uint32_t k = base[r] + j;
-        if (vertexCount[k] == kMaxVertices)
-          throw std::logic_error("Voronoi cell with too many vertices");
-        vertices[size_t{k} * kMaxVertices + vertexCount[k]++] = {pole.x, pole.y, pole.z};
-        RowGeometry& row = g.rows[r];
-        row.maxErrorDeg = std::max(row.maxErrorDeg, angleDeg(pole, codec.decode(base[r] + j)));
-      }
+      if (RingCode::score(pole, ring.decodeTrig(base[r] + j)) >= best - 1e-14)
+        visit(pole, base[r] + j);
   }
+}
+
+namespace {
+
+CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring,
+                              DirectionScheme scheme) {
+  CoderGeometry g = ringRows(codec, ring, scheme);
+  // Each cell's vertices, a fixed number of slots per cell (one allocation, not 65536).
+  const auto vertices =
+      std::make_unique_for_overwrite<VertexSlot[]>(size_t{ring.codeCount()} * kMaxVertices);
+  std::vector<uint8_t> vertexCount(ring.codeCount(), 0);
+  forEachVoronoiVertex(ring, [&](Vec3 v, uint32_t k) {
+    if (vertexCount[k] == kMaxVertices)
+      throw std::logic_error("Voronoi cell with too many vertices");
+    vertices[size_t{k} * kMaxVertices + vertexCount[k]++] = {v.x, v.y, v.z};
+    RowGeometry& row = g.rows[ring.rowOf(k)];
+    row.maxErrorDeg = std::max(row.maxErrorDeg, angleDeg(v, codec.decode(k)));
+  });
 
   finishGeometry(g);
   double errorSum = 0, areaSum = 0;
@@ -431,7 +465,7 @@ CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring)
     for (uint32_t j = 0; j < row.lngCount; ++j) {
       const uint32_t k = row.latBase + j;
       const auto [e, a] = voronoiIntegrals(
-          sites[k], std::span(vertices.get() + size_t{k} * kMaxVertices, vertexCount[k]));
+          ring.decodeTrig(k), std::span(vertices.get() + size_t{k} * kMaxVertices, vertexCount[k]));
       error += e;
       area += a;
     }
@@ -454,124 +488,124 @@ struct TabulatedRow {
   double maxErrorDeg, meanErrorDeg, cellAreaSr;
 };
 constexpr std::array<TabulatedRow, 113> kFs264NearestSouth = {{
-    {1, 0.461877714125, 0.280816065394, 0.000168834739881},
-    {6, 0.568874260221, 0.302201717243, 0.000191346134843},
-    {13, 0.568874222185, 0.301589060136, 0.00019014973193},
-    {19, 0.562900395322, 0.302489772784, 0.000192569843217},
-    {26, 0.556462821417, 0.300010646022, 0.000188977680899},
-    {32, 0.554773233724, 0.301446736886, 0.000191177857146},
-    {38, 0.558513473572, 0.302565916384, 0.000192787624372},
-    {45, 0.560318768496, 0.301066544578, 0.000190597118145},
-    {51, 0.562162523645, 0.301816420523, 0.000191723283636},
-    {57, 0.562162287447, 0.302446799902, 0.000192635433745},
-    {64, 0.559299275917, 0.301339243462, 0.000191022015771},
-    {70, 0.558027671051, 0.301803285029, 0.000191721023538},
-    {76, 0.559420577953, 0.302202886384, 0.000192306687926},
-    {83, 0.560282306694, 0.301298362288, 0.000190994323197},
-    {89, 0.561127949649, 0.301598541271, 0.000191453463772},
-    {95, 0.561820739531, 0.30200057766, 0.000191993000383},
-    {101, 0.561820745363, 0.302192259342, 0.000192287690501},
-    {108, 0.559836867115, 0.301402789709, 0.000191153094156},
-    {114, 0.553966393397, 0.301537618886, 0.000191376044074},
-    {120, 0.554654563435, 0.301761627482, 0.000191676629157},
-    {126, 0.555233935125, 0.301937762012, 0.000191912953085},
-    {132, 0.555714309956, 0.302071226176, 0.000192092043578},
-    {138, 0.556104329229, 0.302166329228, 0.000192219711417},
-    {144, 0.560103788594, 0.302129560013, 0.00019219741948},
-    {151, 0.560149916553, 0.301404601524, 0.000191171436248},
-    {157, 0.560188124535, 0.30133945695, 0.000191113631709},
-    {163, 0.560187873154, 0.301432713629, 0.00019121413745},
-    {168, 0.560151553679, 0.302085017361, 0.000192137327586},
-    {174, 0.556966630341, 0.302098771383, 0.000192130902498},
-    {180, 0.556960459734, 0.302000834609, 0.000192000007695},
-    {186, 0.556903062282, 0.301882167747, 0.000191841328109},
-    {192, 0.556797675565, 0.30174387451, 0.000191656329609},
-    {198, 0.560463460967, 0.301658790123, 0.00019152231689},
-    {203, 0.561460510397, 0.302041818043, 0.000192076090925},
-    {209, 0.561459825393, 0.30190282579, 0.000191869441986},
-    {215, 0.561034340672, 0.301740857659, 0.000191634125601},
-    {220, 0.560099799043, 0.302012756081, 0.000192035878254},
-    {226, 0.560099724876, 0.301805322893, 0.000191739161197},
-    {232, 0.560205269481, 0.30157809691, 0.000191417724155},
-    {237, 0.560755954595, 0.301814636024, 0.000191752730198},
-    {242, 0.560755948347, 0.302016379712, 0.000192039247475},
-    {248, 0.560534340885, 0.301779261838, 0.000191688417748},
-    {253, 0.560902173265, 0.301859911155, 0.000191829199601},
-    {259, 0.560902246884, 0.301582273781, 0.0001914253736},
-    {264, 0.560371249783, 0.301663500238, 0.000191550532118},
-    {269, 0.560555525331, 0.301769684978, 0.00019169272664},
-    {274, 0.560678161601, 0.301844602475, 0.000191793041081},
-    {279, 0.560745126924, 0.301889410082, 0.000191853038209},
-    {284, 0.560756131693, 0.301905192464, 0.000191874177769},
-    {289, 0.560756964983, 0.301892967849, 0.000191857825522},
-    {294, 0.560715464816, 0.301853693666, 0.000191805261359},
-    {299, 0.560621421411, 0.301788271632, 0.000191717686603},
-    {304, 0.560479841813, 0.30169755236, 0.000191596230591},
-    {309, 0.56092953887, 0.301628888415, 0.000191491165798},
-    {313, 0.560928844042, 0.301852401888, 0.00019181685426},
-    {318, 0.561149352425, 0.301775293874, 0.000191687618678},
-    {322, 0.56114974299, 0.301935919847, 0.000191928276976},
-    {327, 0.561150240142, 0.301805047533, 0.000191727820962},
-    {331, 0.561150641513, 0.301906173132, 0.000191888124355},
-    {336, 0.560663190021, 0.301724499234, 0.000191620300196},
-    {340, 0.559562275608, 0.301811597123, 0.000191749358416},
-    {344, 0.559742712299, 0.301912079192, 0.000191883871513},
-    {348, 0.560655805119, 0.301941171546, 0.000191934350221},
-    {353, 0.560709122536, 0.301659505833, 0.000191533836871},
-    {357, 0.560714211545, 0.301634838811, 0.000191512693155},
-    {361, 0.560714089725, 0.301664231586, 0.000191540730014},
-    {364, 0.560666029839, 0.301938417936, 0.000191930448028},
-    {368, 0.559822348212, 0.301909663852, 0.000191880622297},
-    {372, 0.559680515655, 0.30181425057, 0.000191752889867},
-    {376, 0.560694215877, 0.301731734978, 0.000191631588153},
-    {379, 0.561113040779, 0.301885471482, 0.000191859141701},
-    {383, 0.561114371837, 0.301787202475, 0.000191706055721},
-    {386, 0.561056814535, 0.301882569176, 0.000191855053988},
-    {390, 0.561056075753, 0.301731006031, 0.000191630989474},
-    {393, 0.560092743034, 0.301806857016, 0.00019174320256},
-    {396, 0.560234000422, 0.301891046506, 0.000191855904878},
-    {399, 0.560320080127, 0.301946247815, 0.000191929792604},
-    {402, 0.560351122349, 0.301972884113, 0.00019196544125},
-    {405, 0.56035185405, 0.30197137476, 0.000191963416464},
-    {408, 0.560329105939, 0.301942135436, 0.000191924274441},
-    {411, 0.560254821315, 0.301885578276, 0.000191848562327},
-    {414, 0.560128593502, 0.301802112007, 0.000191736818595},
-    {417, 0.561029911895, 0.30172694027, 0.000191626373352},
-    {419, 0.561030723067, 0.301862147362, 0.000191827020622},
-    {422, 0.560743940879, 0.301766968038, 0.000191680082783},
-    {424, 0.560662211401, 0.301845002424, 0.000191803948193},
-    {427, 0.560861708891, 0.301695711914, 0.000191584768808},
-    {429, 0.56100748594, 0.301751671142, 0.000191669403231},
-    {431, 0.561099038932, 0.301813391165, 0.000191752033791},
-    {433, 0.561136138571, 0.301846752521, 0.000191796693188},
-    {435, 0.561135800025, 0.30185200752, 0.000191803724588},
-    {437, 0.561119161933, 0.301829412553, 0.000191773472096},
-    {439, 0.561050119309, 0.301779227996, 0.000191706280763},
-    {441, 0.560926179273, 0.301734723041, 0.000191637393732},
-    {442, 0.560751278339, 0.301887491622, 0.000191860498652},
-    {444, 0.560862843697, 0.301820310304, 0.000191752054515},
-    {445, 0.561146986287, 0.301916209134, 0.000191898868567},
-    {447, 0.561147429583, 0.301793797135, 0.000191716610959},
-    {448, 0.560934758409, 0.301866040203, 0.000191822552604},
-    {449, 0.561056930223, 0.301910296739, 0.000191890858294},
-    {451, 0.561057199765, 0.30170573508, 0.000191598755977},
-    {452, 0.560526871435, 0.301694246452, 0.000191592553001},
-    {453, 0.560526833202, 0.301687335068, 0.000191583296528},
-    {454, 0.561001273314, 0.302561622657, 0.000191569450196},
-    {454, 0.56100178532, 0.302751658811, 0.000191842190648},
-    {455, 0.560853130348, 0.301814380589, 0.000191753380125},
-    {456, 0.5610034797, 0.302605206725, 0.000191627933072},
-    {456, 0.561003769532, 0.302710347498, 0.000191786715229},
-    {457, 0.560938232347, 0.30259856692, 0.000191620169395},
-    {457, 0.561126525763, 0.303558159081, 0.000191736723386},
-    {457, 0.561261211211, 0.303645822132, 0.000191848958573},
-    {457, 0.561261400498, 0.30279078401, 0.000191890117374},
-    {458, 0.560765880528, 0.302563206962, 0.000191575689623},
+    {1, 0.461877714125, 0.280816065389, 0.000168834739881},
+    {6, 0.568874260221, 0.302201717293, 0.000191346134843},
+    {13, 0.568874222185, 0.301589059681, 0.00019014973193},
+    {19, 0.562900395322, 0.302489772455, 0.000192569843217},
+    {26, 0.556462821417, 0.300010645427, 0.000188977680899},
+    {32, 0.554773233724, 0.301446736083, 0.000191177857146},
+    {38, 0.558513473572, 0.302565915885, 0.000192787624372},
+    {45, 0.560318768496, 0.301066543952, 0.000190597118145},
+    {51, 0.562162523645, 0.301816419647, 0.000191723283636},
+    {57, 0.562162287447, 0.302446799335, 0.000192635433745},
+    {64, 0.559299275917, 0.30133924282, 0.000191022015771},
+    {70, 0.558027671051, 0.301803284157, 0.000191721023538},
+    {76, 0.559420577953, 0.302202885784, 0.000192306687926},
+    {83, 0.560282306694, 0.301298361631, 0.000190994323196},
+    {89, 0.561127949649, 0.301598540374, 0.000191453463772},
+    {95, 0.561820739531, 0.302000576773, 0.000191993000383},
+    {101, 0.561820745363, 0.302192258717, 0.000192287690501},
+    {108, 0.559836867115, 0.301402789042, 0.000191153094156},
+    {114, 0.553966393397, 0.301537617991, 0.000191376044074},
+    {120, 0.554654563435, 0.301761626591, 0.000191676629157},
+    {126, 0.555233935125, 0.301937761124, 0.000191912953085},
+    {132, 0.555714309956, 0.30207122529, 0.000192092043578},
+    {138, 0.556104329229, 0.302166328342, 0.000192219711417},
+    {144, 0.560103788594, 0.302129559369, 0.00019219741948},
+    {151, 0.560149916553, 0.301404600848, 0.000191171436248},
+    {157, 0.560188124535, 0.301339456026, 0.000191113631709},
+    {163, 0.560187873154, 0.301432712949, 0.00019121413745},
+    {168, 0.560151553679, 0.302085016708, 0.000192137327586},
+    {174, 0.556966630341, 0.302098770487, 0.000192130902498},
+    {180, 0.556960459734, 0.30200083371, 0.000192000007695},
+    {186, 0.556903062282, 0.301882166843, 0.000191841328109},
+    {192, 0.556797675565, 0.301743873601, 0.000191656329609},
+    {198, 0.560463460967, 0.301658789445, 0.00019152231689},
+    {203, 0.561460510397, 0.302041817384, 0.000192076090925},
+    {209, 0.561459825393, 0.30190282488, 0.000191869441986},
+    {215, 0.561034340672, 0.301740856981, 0.000191634125601},
+    {220, 0.560099799043, 0.30201275542, 0.000192035878254},
+    {226, 0.560099724876, 0.30180532198, 0.000191739161197},
+    {232, 0.560205269481, 0.30157809623, 0.000191417724155},
+    {237, 0.560755954595, 0.301814635109, 0.000191752730198},
+    {242, 0.560755948347, 0.30201637905, 0.000192039247475},
+    {248, 0.560534340885, 0.30177926116, 0.000191688417748},
+    {253, 0.560902173265, 0.301859910491, 0.000191829199601},
+    {259, 0.560902246884, 0.3015822731, 0.0001914253736},
+    {264, 0.560371249783, 0.301663499317, 0.000191550532117},
+    {269, 0.560555525331, 0.30176968406, 0.00019169272664},
+    {274, 0.560678161601, 0.30184460156, 0.000191793041081},
+    {279, 0.560745126924, 0.301889409168, 0.000191853038209},
+    {284, 0.560756131693, 0.301905191551, 0.000191874177769},
+    {289, 0.560756964983, 0.301892966935, 0.000191857825522},
+    {294, 0.560715464816, 0.301853692751, 0.000191805261359},
+    {299, 0.560621421411, 0.301788270715, 0.000191717686603},
+    {304, 0.560479841813, 0.30169755144, 0.000191596230591},
+    {309, 0.56092953887, 0.301628887732, 0.000191491165798},
+    {313, 0.560928844042, 0.301852401219, 0.00019181685426},
+    {318, 0.561149352425, 0.301775293193, 0.000191687618678},
+    {322, 0.56114974299, 0.301935919178, 0.000191928276976},
+    {327, 0.561150240142, 0.301805046853, 0.000191727820962},
+    {331, 0.561150641513, 0.301906172462, 0.000191888124355},
+    {336, 0.560663190021, 0.301724498552, 0.000191620300196},
+    {340, 0.559562275608, 0.301811596205, 0.000191749358416},
+    {344, 0.559742712299, 0.301912078278, 0.000191883871513},
+    {348, 0.560655805119, 0.301941170877, 0.000191934350221},
+    {353, 0.560709122536, 0.301659505151, 0.000191533836871},
+    {357, 0.560714211545, 0.301634837888, 0.000191512693155},
+    {361, 0.560714089725, 0.301664230899, 0.000191540730014},
+    {364, 0.560666029839, 0.301938417261, 0.000191930448028},
+    {368, 0.559822348212, 0.301909662937, 0.000191880622297},
+    {372, 0.559680515655, 0.301814249653, 0.000191752889867},
+    {376, 0.560694215877, 0.301731734292, 0.000191631588153},
+    {379, 0.561113040779, 0.301885470807, 0.000191859141701},
+    {383, 0.561114371837, 0.30178720179, 0.000191706055721},
+    {386, 0.561056814535, 0.3018825685, 0.000191855053988},
+    {390, 0.561056075753, 0.301731005345, 0.000191630989474},
+    {393, 0.560092743034, 0.301806856098, 0.00019174320256},
+    {396, 0.560234000422, 0.30189104559, 0.000191855904878},
+    {399, 0.560320080127, 0.3019462469, 0.000191929792604},
+    {402, 0.560351122349, 0.3019728832, 0.00019196544125},
+    {405, 0.56035185405, 0.301971373847, 0.000191963416464},
+    {408, 0.560329105939, 0.301942134522, 0.000191924274441},
+    {411, 0.560254821315, 0.30188557736, 0.000191848562327},
+    {414, 0.560128593502, 0.301802111088, 0.000191736818595},
+    {417, 0.561029911895, 0.301726939568, 0.000191626373352},
+    {419, 0.561030723067, 0.301862146669, 0.000191827020622},
+    {422, 0.560743940879, 0.301766967336, 0.000191680082783},
+    {424, 0.560662211401, 0.301845001731, 0.000191803948193},
+    {427, 0.560861708891, 0.301695711211, 0.000191584768808},
+    {429, 0.56100748594, 0.301751670221, 0.000191669403231},
+    {431, 0.561099038932, 0.301813390246, 0.000191752033791},
+    {433, 0.561136138571, 0.301846751603, 0.000191796693188},
+    {435, 0.561135800025, 0.301852006603, 0.000191803724588},
+    {437, 0.561119161933, 0.301829411635, 0.000191773472096},
+    {439, 0.561050119309, 0.301779227076, 0.000191706280763},
+    {441, 0.560926179273, 0.301734722262, 0.000191637393732},
+    {442, 0.560751278339, 0.301887490854, 0.000191860498652},
+    {444, 0.560862843697, 0.301820309527, 0.000191752054515},
+    {445, 0.561146986287, 0.301916208367, 0.000191898868567},
+    {447, 0.561147429583, 0.301793796357, 0.000191716610959},
+    {448, 0.560934758409, 0.301866039286, 0.000191822552604},
+    {449, 0.561056930223, 0.301910295972, 0.000191890858294},
+    {451, 0.561057199765, 0.301705734301, 0.000191598755977},
+    {452, 0.560526871435, 0.30169424553, 0.000191592553001},
+    {453, 0.560526833202, 0.301687334146, 0.000191583296528},
+    {454, 0.561001273314, 0.302561620514, 0.000191569450196},
+    {454, 0.56100178532, 0.302751656689, 0.000191842190648},
+    {455, 0.560853130348, 0.30181437967, 0.000191753380125},
+    {456, 0.5610034797, 0.302605204583, 0.000191627933072},
+    {456, 0.561003769532, 0.302710345375, 0.000191786715229},
+    {457, 0.560938232347, 0.30259856478, 0.000191620169395},
+    {457, 0.561126525763, 0.303558153545, 0.000191736723386},
+    {457, 0.561261211211, 0.303645816601, 0.000191848958573},
+    {457, 0.561261400498, 0.302790781881, 0.000191890117374},
+    {458, 0.560765880528, 0.302563204825, 0.000191575689623},
 }};
 
 std::optional<CoderGeometry> tabulatedFs264Nearest(const DirectionCodec& codec,
                                                    const RingCode& ring) {
-  CoderGeometry g = ringRows(codec, ring);
+  CoderGeometry g = ringRows(codec, ring, DirectionScheme::fs264);
   const int L = ring.rowCount();
   if (L != 2 * static_cast<int>(kFs264NearestSouth.size()) || !ring.symmetric())
     return std::nullopt;
@@ -598,11 +632,14 @@ std::optional<CoderGeometry> tabulatedFs264Nearest(const DirectionCodec& codec,
 std::optional<CoderGeometry> computeCoderGeometry(std::string_view codecName) {
   if (codecName == "legacy-edge") return legacyGeometry(LegacyDecode::edge);
   if (codecName == "legacy-centre") return legacyGeometry(LegacyDecode::centre);
-  if (codecName != "fs264-seed" && codecName != "fs264-nearest") return std::nullopt;
+  if (codecName != "fs264-seed" && codecName != "fs264-nearest" && codecName != "tuned16")
+    return std::nullopt;
   const DirectionCodec* codec = findCodec(codecName);
   if (!codec) return std::nullopt;
   if (codecName == "fs264-seed") return roundingGeometry(*codec, fs264RingCode());
-  return nearestGeometry(*codec, fs264RingCode());
+  if (codecName == "tuned16")
+    return nearestGeometry(*codec, tuned16RingCode(), DirectionScheme::tuned16);
+  return nearestGeometry(*codec, fs264RingCode(), DirectionScheme::fs264);
 }
 
 const CoderGeometry* coderGeometry(std::string_view codecName) {

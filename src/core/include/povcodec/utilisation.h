@@ -5,13 +5,16 @@
 // Code space: a direction code is 16 bits, 65536 values.
 //  - legacy (legacy.h): 127 theta rows (-63..63) x 253 phi codes (-126..126) = 32131 codes
 //    POV-Ray writes, 49.0% of the space (+-127 only exactly on the -X seam, -128 never).
-//  - FS264 (fs264.h): every one of the 65536 codes is a direction.
+//  - FS264 (fs264.h) and tuned16 (tuned16.h): every one of the 65536 codes is a direction.
 //
 // A coder is a code space with one encoder and decoder, named as in the codec registry:
 // legacy-edge and legacy-centre (POV-Ray's truncating encoder, two decoders), fs264-seed (the
-// seed's rounding encoder) and fs264-nearest (the closest code). Its cell for a code is the set of
-// directions it encodes to that code; its intrinsic error at a direction is the angle between
-// the direction and the decoded code. For each row of the code space:
+// seed's rounding encoder), fs264-nearest (the closest code) and tuned16 (the closest code,
+// the only tuned16 coder in the registry and the one convert writes; its rounding encoder,
+// worst case Eseed = 0.5740 deg by tuned16.h, is no codec and nothing writes it). A coder's
+// cell for a code is the set of directions it encodes to that code; its intrinsic error at a
+// direction is the angle between the direction and the decoded code. For each row of the code
+// space:
 //  - strip: the latitudes the row's cells cover. Truncation and rounding cells are exact
 //    latitude/longitude rectangles; for the nearest encoder (Voronoi cells) the strip is the
 //    rounding encoder's, halfway between rows, and the figures below are over that strip.
@@ -25,9 +28,13 @@
 //    distance rho is the integral over the fan angle of sin R - R cos R, R the distance to the
 //    far edge (Gauss-Legendre in the angle, where everything is smooth). Distances are from the
 //    cell's site, the trig centre, which the codec's decoder matches to 5e-8 rad.
+//    The max, by contrast, is to the codec's own decoded direction: tuned16's float table
+//    gives 0.498411 where the trig centres give tuned16.h's 0.498409 (kTuned16MaxDeg), as
+//    RingCode::exactMaxError has it for each decoder.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -64,7 +71,8 @@ struct IntrinsicError {
 };
 
 struct CoderGeometry {
-  std::string codec;  // registry name: legacy-edge, legacy-centre, fs264-seed, fs264-nearest
+  std::string codec;  // registry name: legacy-edge, legacy-centre, fs264-seed, fs264-nearest,
+                      // tuned16
   DirectionScheme scheme = DirectionScheme::legacy;
   uint64_t codesDefined = 0;
   std::vector<RowGeometry> rows;
@@ -78,14 +86,28 @@ struct CoderGeometry {
 };
 
 // Built on first use (about 10 ms each; fs264-nearest's rows are tabulated from
-// computeCoderGeometry, see utilisation.cpp) and kept for the program's lifetime. nullptr for a
-// codec name without known cell geometry.
+// computeCoderGeometry, see utilisation.cpp; tuned16's are computed, about 0.2 s) and kept for
+// the program's lifetime. nullptr for a codec name without known cell geometry.
 const CoderGeometry* coderGeometry(std::string_view codecName);
 // The same computed from the cells every time (fs264-nearest: about 0.2 s).
 std::optional<CoderGeometry> computeCoderGeometry(std::string_view codecName);
 
-// The coder that reads and writes scheme `s` by default: legacy-centre, fs264-nearest.
+// The coder that reads and writes scheme `s` by default: legacy-centre, fs264-nearest, tuned16.
 std::string_view defaultCoder(DirectionScheme s);
+
+// --- Voronoi cells of a ring code's nearest encoder ------------------------------------------
+
+class RingCode;
+
+// Calls visit(v, k) for every vertex v of the Voronoi cell of every code k (ring_code.h's
+// nearest encoder: sites the trig centres, ties within 1e-14 in score). A vertex shared by
+// several cells is visited once for each, and a vertex of co-circular codes may be visited more
+// than once for one cell. This is the one search for those vertices: nearestGeometry takes each
+// row's worst case and each cell's polygon from it; the supremum over all of them of the angle
+// to decode(k) is RingCode::exactMaxError(nearest, decoder) (the test checks it for fs264,
+// tuned16 and smith16 with every decoder). About 0.04 s for 65536 codes (tuned16, fs264).
+void forEachVoronoiVertex(const RingCode& ring,
+                          const std::function<void(Vec3 vertex, uint32_t code)>& visit);
 
 // --- Rectangle cells, exposed for the tests -------------------------------------------------
 
