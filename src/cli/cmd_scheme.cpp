@@ -1,4 +1,4 @@
-// povcodec scheme: a direction scheme's row table (legacy or FS264) with each row's exact
+// povcodec scheme: a direction scheme's row table (legacy, FS264 or tuned16) with each row's exact
 // worst case, mean error and cell area, and how much of the 16-bit code space it uses.
 #include <cstdio>
 #include <iostream>
@@ -21,9 +21,11 @@ struct SchemeFlags {
 };
 
 // The scheme's coders, in column order: legacy's two decoders (POV-Ray's edge first), FS264's
-// two encoders (the default, nearest, first).
+// two encoders (the default, nearest, first), tuned16's one (nearest: the only tuned16 coder in
+// the registry and the one convert writes, utilisation.h).
 std::vector<std::string> codersOf(const std::string& scheme) {
   if (scheme == "legacy") return {"legacy-edge", "legacy-centre"};
+  if (scheme == "tuned16") return {"tuned16"};
   return {"fs264-nearest", "fs264-seed"};
 }
 
@@ -130,9 +132,9 @@ Command setupScheme(CLI::App& root) {
       "scheme",
       "Print a direction scheme's rows: latitude, LngCount, LatBase, each row's exact worst-case "
       "and mean error and cell area, and how much of the 16-bit code space the scheme uses");
-  app->add_option("scheme", f->scheme, "legacy or fs264")
+  app->add_option("scheme", f->scheme, "legacy, fs264 or tuned16")
       ->required()
-      ->check(CLI::IsMember({"legacy", "fs264"}));
+      ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}));
   app->add_flag("--csv", f->csv, "CSV on stdout (one line per row) instead of the table");
   app->add_option("--exr", f->exr,
                   std::string("Also write the intrinsic error over the sphere as an OpenEXR "

@@ -1,4 +1,5 @@
-# povcodec scheme: the row tables of legacy and FS264, their code-space use and exact errors.
+# povcodec scheme: the row tables of legacy, FS264 and tuned16, their code-space use and exact
+# errors.
 source "$SRC/tests/lib.sh"
 
 expect 0 "$POVCODEC" scheme fs264
@@ -7,6 +8,15 @@ contains "^  fs264-nearest: max 0.5688[0-9]+ deg \(exact: " "$TMP/out"
 contains "^  fs264-seed: max 0.6459[0-9]+ deg \(exact: " "$TMP/out"
 # Row 113, the first north of the equator: 458 codes from code 32768.
 contains "^  113   113    0.4000    0.0000    0.8000        458     32768" "$TMP/out"
+
+# tuned16 (tuned16.h): 243 rows, one coder (nearest, float table). Its exact max with that
+# table is 0.498411 (0.498409 with the trig centres, tuned16.h), mean 0.300243.
+expect 0 "$POVCODEC" scheme tuned16
+contains "^tuned16: 243 rows, 65536 of 65536 codes defined \(100.0% of the 16-bit code space\)$" "$TMP/out"
+contains "^  tuned16: max 0.498411 deg \(exact: .*mean 0.30024[0-9]+ deg over the sphere$" "$TMP/out"
+# Row 121, on the equator: 400 codes from code 32568, its worst case the sphere's (as in 111
+# of the 243 rows, to 6 decimals).
+contains "^  121   121    0.0000   -0.3563    0.3563        400     32568    0.6414[0-9]   0.4984[0-9]   0.3023[0-9]$" "$TMP/out"
 
 expect 0 "$POVCODEC" scheme legacy
 contains "^legacy: 127 rows, 32131 of 65536 codes defined \(49.0% of the 16-bit code space\)$" "$TMP/out"
@@ -18,10 +28,17 @@ expect 0 "$POVCODEC" scheme fs264 --csv
 cp "$TMP/out" "$TMP/fs.csv"
 expect 0 "$POVCODEC" scheme legacy --csv
 cp "$TMP/out" "$TMP/legacy.csv"
-"$PY" - "$TMP/fs.csv" "$TMP/legacy.csv" <<'PYEOF' || fail "scheme CSV"
+expect 0 "$POVCODEC" scheme tuned16 --csv
+cp "$TMP/out" "$TMP/tuned16.csv"
+"$PY" - "$TMP/fs.csv" "$TMP/legacy.csv" "$TMP/tuned16.csv" <<'PYEOF' || fail "scheme CSV"
 import csv, sys
+base_columns = ["row", "row_code", "lat_deg", "lat_lo_deg", "lat_hi_deg", "lng_count", "lat_base",
+                "cell_area_deg2"]
 for path, rows_, codes, coders in ((sys.argv[1], 226, 65536, ("fs264-nearest", "fs264-seed")),
-                                   (sys.argv[2], 127, 32131, ("legacy-edge", "legacy-centre"))):
+                                   (sys.argv[2], 127, 32131, ("legacy-edge", "legacy-centre")),
+                                   (sys.argv[3], 243, 65536, ("tuned16",))):
+    header = open(path).readline().strip().split(",")
+    assert header == base_columns + [c + s for c in coders for s in ("_max_deg", "_mean_deg")], header
     rows = list(csv.DictReader(open(path)))
     assert len(rows) == rows_, (path, len(rows))
     base = 0
@@ -38,8 +55,13 @@ PYEOF
 expect 0 "$POVCODEC" scheme fs264 --csv --exr "$TMP/fs.exr" --exr-height 64
 [[ $(od -An -tx1 -N4 "$TMP/fs.exr" | tr -d ' ') == 762f3101 ]] || fail "not an EXR file"
 grep -aq "fs264-nearest.error_deg" "$TMP/fs.exr" || fail "no fs264-nearest.error_deg channel"
+expect 0 "$POVCODEC" scheme tuned16 --exr "$TMP/t16.exr" --exr-height 64
+[[ $(od -An -tx1 -N4 "$TMP/t16.exr" | tr -d ' ') == 762f3101 ]] || fail "tuned16: not an EXR file"
+grep -aq "tuned16.error_deg" "$TMP/t16.exr" || fail "no tuned16.error_deg channel"
 
+# An unknown scheme is a usage error, one line naming the ones there are.
 expect_error 2 "scheme" "$POVCODEC" scheme octahedral
+expect_error 2 "tuned17 not in \{legacy,fs264,tuned16\}" "$POVCODEC" scheme tuned17
 expect_error 3 "cannot write EXR" "$POVCODEC" scheme legacy --exr "$TMP/no/such/dir/x.exr"
 
 finish
