@@ -196,7 +196,7 @@ Vec3 latLng(double lat, double lng) {
 
 // K2's and K3's conditions on the pair of rows r, r + 1 (ring_code.h), written out again: each
 // row a pole or of >= 6 codes, the two score errors e(q) within 1e-10 together, and the
-// within-row margin 0.036 hLo cos(lat)/n^2 >= 1e-12 of each row that is not a pole.
+// within-row margin 0.0017 hLo cos(lat)/n^2 >= 1e-12 of each row that is not a pole.
 bool kernelPairAllowed(const RingCode& c, int r) {
   const auto lat = c.latitude();
   const auto n = c.lngCount();
@@ -208,7 +208,7 @@ bool kernelPairAllowed(const RingCode& c, int r) {
                    : cosLat(q) * (std::pow(x, 10) / 3628800 + 2.5e-10 * std::sin(x)) + 1e-15;
   };
   auto margin = [&](int q, double hLo) {
-    return pole(q) || 0.036 * hLo * cosLat(q) / (double(n[q]) * n[q]) >= 1e-12;
+    return pole(q) || 0.0017 * hLo * cosLat(q) / (double(n[q]) * n[q]) >= 1e-12;
   };
   if (r + 1 >= c.rowCount()) return false;
   for (int q : {r, r + 1})

@@ -295,7 +295,7 @@ RingCode::RingCode(RingTable t) {
   // bounds; a pair the kernel must not decide gets pairNaN = NaN, which makes its lead NaN.
   // A pair decides when each row is a pole (one code) or holds >= kKernelMinCount codes, the
   // two rows' approximate scores are within 1e-10 of the definition's together (K3: e(q)), and
-  // the within-row margin of each row that is not a pole, 0.036 hLo cos(lat)/n^2 (K2), is
+  // the within-row margin of each row that is not a pole, 0.0017 hLo cos(lat)/n^2 (K2), is
   // >= 1e-12 for the least h = hLo at which that row's code can win.
   kernelRows_.resize(L + 1);
   const bool kernelUsable = kernelKeySteps_ <= 1 && codeCount_ <= (1u << 31);
@@ -308,7 +308,7 @@ RingCode::RingCode(RingTable t) {
   };
   auto marginOk = [&](int q, double hLo) {
     const double n = count_[q];
-    return isPole(q) || 0.036 * hLo * cosLat_[q] / (n * n) >= 1e-12;
+    return isPole(q) || 0.0017 * hLo * cosLat_[q] / (n * n) >= 1e-12;
   };
   auto pairOk = [&](int r) {
     if (!kernelUsable || r + 1 >= L || !rowOk(r) || !rowOk(r + 1)) return false;
@@ -576,7 +576,7 @@ int RingCode::rowBelow(Vec3 u) const {
 // The kernel (ring_code.h, "The kernel"): rows r and r+1 from the y bucket and one step, the
 // rounded code of each row, and the better of the two by approximate score, without a branch.
 // False (the general path decides) when the pair is not the kernel's (pairNaN), either row's
-// t is within kLngMargin of half-way, or the scores are within 1e-9 of each other. The batch
+// t is within kKernelLngMargin of half-way, or the scores are within 1e-9 of each other. The batch
 // loop (kernelMany) does the same arithmetic four directions at a time.
 inline RingCode::KernelView RingCode::kernelView() const {
   return {kernelBucketRow_.data(), kernelKey_.data(), kernelRows_.data(), kernelKeyScale_};
@@ -614,7 +614,8 @@ inline bool RingCode::kernel(const KernelView& k, double key, double y, double h
   const double ta = lng * a.lngScale + a.lngShift, tb = lng * b.lngScale + b.lngShift;
   const int32_t ia = static_cast<int32_t>(ta), ib = static_cast<int32_t>(tb);
   const double fa = (ta - ia) - 0.5, fb = (tb - ib) - 0.5;
-  const bool halfway = (std::fabs(fa) > 0.5 - kLngMargin) | (std::fabs(fb) > 0.5 - kLngMargin);
+  const bool halfway =
+      (std::fabs(fa) > 0.5 - kKernelLngMargin) | (std::fabs(fb) > 0.5 - kKernelLngMargin);
   const double sa = (y * a.sinLat + h * a.cosLat * cosHalfCell(fa * a.cellRad)) + a.pairNaN;
   const double sb = y * b.sinLat + h * b.cosLat * cosHalfCell(fb * b.cellRad);
   const double lead = sb - sa;
@@ -848,7 +849,7 @@ POVCODEC_AVX2 inline void rowSide4(const Row* const q[4], __m256d lng, __m256d y
   const __m256d t = _mm256_add_pd(_mm256_mul_pd(lng, f0[0]), f0[1]);
   const __m256d i = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(t));
   const __m256d f = _mm256_sub_pd(_mm256_sub_pd(t, i), constant4(0.5));
-  halfway = _mm256_cmp_pd(absolute4(f), constant4(0.5 - RingCode::kLngMargin), _CMP_GT_OQ);
+  halfway = _mm256_cmp_pd(absolute4(f), constant4(0.5 - RingCode::kKernelLngMargin), _CMP_GT_OQ);
   const __m256d x = _mm256_mul_pd(f, f1[0]), x2 = _mm256_mul_pd(x, x);
   // cosHalfCell, Horner in the same order.
   __m256d c = _mm256_add_pd(constant4(-1.0 / 720), _mm256_mul_pd(x2, constant4(1.0 / 40320)));

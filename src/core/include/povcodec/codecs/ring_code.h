@@ -59,7 +59,7 @@
 // and >= 3e-10 at 2^24 codes, for every point whose nearest code is not a pole (those points
 // are at least 0.4 row gaps from the pole).
 //
-// The kernel, which decides about 99.6% of uniform directions before the general path (FS264),
+// The kernel, which decides about 99.97% of uniform directions before the general path (FS264),
 // the polar caps included, and takes no data-dependent branch:
 //  K1. u as in step 1; r from a bucket and exactly one step on a key ascending with
 //      latitude, the same function of (y, h = sqrt(x^2 + z^2)) for points and rows: y where
@@ -74,18 +74,21 @@
 //      full gap away.
 //  K2. In each of rows r and r+1, the code round(t) (step 3's t; a pole row, one code, has
 //      t = 0.25 by construction). A row is a pole or holds at least kKernelMinCount = 6 codes.
-//      If either row's t is within kLngMargin of half-way, the general path decides. Otherwise
-//      round(t) is that row's nearest code, by a score margin of at least
-//      0.036 h cos(lat)/n^2 over every other code of the row: the point is at most
-//      a = (1/2 - 1/1024 + 1/65536) cells from round(t), at least b = (1/2 + 1/1024 - 1/65536)
-//      from the others, and h cos(lat) (cos a - cos b) = 2 h cos(lat) sin(pi/n) sin((b-a) pi/n)
-//      >= 0.036 h cos(lat)/n^2 for n >= 6 (sin(pi/n) >= 0.954 pi/n). Only the winning row
-//      needs the margin (the losing row's every code scores below its round(t)); the
-//      constructor requires it >= 1e-12 (far beyond rounding) at the least h where the row can
-//      win: between two rows that are not poles, the point's latitude lies between theirs, so
-//      h >= min(cos(lat[r]), cos(lat[r+1])) (FS264: margin >= 8.3e-8); next to a pole,
+//      If either row's t is within kKernelLngMargin = 1/16384 cell of half-way (16 times
+//      closer than the general path's kLngMargin: the kernel leaves only 0.025% of points to
+//      it), the general path decides. Otherwise round(t) is that row's nearest code, by a
+//      score margin of at least 0.0017 h cos(lat)/n^2 over every other code of the row: the
+//      arctangent moves t by < 1/65536 cell (the constructor checks it: kLngMargin / 64), so
+//      the point is at most a = (1/2 - 1/16384 + 1/65536) cells from round(t), at least
+//      b = (1/2 + 1/16384 - 1/65536) from the others, and h cos(lat) (cos a - cos b) =
+//      2 h cos(lat) sin(pi/n) sin((b-a) pi/n) >= 0.0017 h cos(lat)/n^2 for n >= 6
+//      (sin(pi/n) >= 0.954 pi/n). Only the winning row needs the margin (the losing row's
+//      every code scores below its round(t)); the constructor requires it >= 1e-12 (far
+//      beyond rounding) at the least h where the row can win: between two rows that are not
+//      poles, the point's latitude lies between theirs, so h >= min(cos(lat[r]),
+//      cos(lat[r+1])) (FS264: margin >= 3.9e-9); next to a pole,
 //      the row's code (score <= y s + h cos(lat), s = |sin(lat)|) beats the pole's (exactly
-//      |y| >= s) only where h > s (1 - s)/cos(lat) (FS264: 7.0e-3, margin 9.7e-8).
+//      |y| >= s) only where h > s (1 - s)/cos(lat) (FS264: 7.0e-3, margin 4.6e-9).
 //  K3. Step 4's approximate score for both candidates, y sin(lat) + h cos(lat) cos(dlng),
 //      cos(dlng) by Taylor to dlng^8 (|dlng| <= pi/n <= pi/6: error < (pi/n)^10/10!, below
 //      4.3e-10 and 3e-23 at n = 64). The arctangent moves dlng by < 2.5e-10, worth
@@ -99,8 +102,10 @@
 // it (chosen at run time; each lane does the scalar kernel's operations in the same order), and
 // the general path on the directions it leaves. Tests check fast == reference == all-codes
 // search, one by one and in batches, on every code centre, every cell edge and one ulp either
-// side, Voronoi vertices, special inputs and millions of random directions, and that the
-// kernel declines each case it must.
+// side, Voronoi vertices, special inputs and millions of random directions (the polar caps
+// separately: their code centres, cell edges and corners, Voronoi vertices, the exact poles and
+// one ulp off, 10^6 random directions; 10^8 in DISABLED_ManyRandomPolar), and that the kernel
+// declines each case it must.
 //
 // Decoders: trig (the reference: cos/sin per call, double) and tables of the decoded directions
 // for one hemisphere (the seed's 2^15-entry list for FS264), the other hemisphere by mirroring y:
@@ -225,6 +230,8 @@ class RingCode {
   // The polynomial arctangent the fast encoder uses, exposed for its test: |error| < 2.4e-10 rad.
   static double fastAtan2(double z, double x);
   static constexpr double kLngMargin = 1.0 / 1024;  // cells, see the header comment
+  // The kernel's (K2): the arctangent moves t by < kLngMargin / 64 (the constructor checks it).
+  static constexpr double kKernelLngMargin = 1.0 / 16384;
 
  private:
   struct HemisphereTables;  // lazily built decode tables
