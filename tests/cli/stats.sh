@@ -70,6 +70,21 @@ for r in rows:
         assert float(r["max_deg"]) >= float(r["mean_deg"]) > 0, r
 PYEOF
 
+# A tuned16 map (converted here from the real mirror map): stats knows tuned16's own floor per
+# band: every band's worst case within 3e-6 of the scheme's 0.498411 (float table) and none
+# above it, band means 0.28 to 0.31 (the polar bands lowest).
+expect 0 "$POVCODEC" convert --to tuned16 "$MIRROR" "$TMP/mirror16.ph"
+expect 0 "$POVCODEC" stats "$TMP/mirror16.ph" --truth "$TRUTH" --format csv
+"$PY" - "$TMP/out" <<'PYEOF' || fail "tuned16 intrinsic figures"
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["measure"] == "stored"]
+assert len(rows) == 18 and all(r["scheme"] == "tuned16" for r in rows), rows
+for r in rows:
+    assert r["intrinsic_max_deg"] and r["intrinsic_mean_deg"], r
+    assert 0.498408 <= float(r["intrinsic_max_deg"]) <= 0.4984115, r
+    assert 0.28 < float(r["intrinsic_mean_deg"]) < 0.31, r
+PYEOF
+
 # Bands of 5 degrees and one per FS264 row.
 expect 0 "$POVCODEC" stats "$MIRROR" --against fs264 --bands 5 --format csv
 [[ $(($(wc -l <"$TMP/out") - 1)) -eq 36 ]] || fail "--bands 5: $(wc -l <"$TMP/out") lines"
