@@ -118,7 +118,8 @@ Command setupConvert(CLI::App& root) {
   auto f = std::make_shared<ConvertFlags>();
   CLI::App* app = root.add_subcommand(
       "convert",
-      "Re-encode photon directions (legacy <-> FS264), keeping record order, locations, colours "
+      "Re-encode photon directions (legacy, FS264, tuned16), keeping record order, locations, "
+      "colours "
       "and info bytes bit for bit. IN OUT, or IN... -o DIR. '-' is standard input or output.");
   app->add_option("files", f->files, "IN OUT, or the inputs when -o DIR is given")->required();
   app->add_option("-o,--output-dir", f->outDir, "Write each IN to DIR/basename(IN)");

@@ -17,14 +17,14 @@ inline const std::map<std::string, DirectionScheme> kSchemeNames = {
     {"fs264", DirectionScheme::fs264},
     {"tuned16", DirectionScheme::tuned16}};
 
-// --from auto|legacy|fs264 and --endian auto|little|big, filling ReadOptions.
+// --from auto|legacy|fs264|tuned16 and --endian auto|little|big, filling ReadOptions.
 struct ReadFlags {
   std::string from = "auto";
   std::string endian = "auto";
   void add(CLI::App* app) {
     app->add_option("--from", from,
                     "Direction scheme of the input: auto reads povcodec's trailer (a map without "
-                    "one is legacy); legacy or fs264 override it")
+                    "one is legacy); a scheme named here overrides it")
         ->check(CLI::IsMember({"auto", "legacy", "fs264", "tuned16"}))
         ->capture_default_str();
     app->add_option("--endian", endian,
@@ -55,7 +55,7 @@ inline void addLegacyDecode(CLI::App* app, LegacyDecode& target) {
 inline void addEncoder(CLI::App* app, Fs264Encoder& target) {
   app->add_option("--encoder", target,
                   "FS264 encoder: nearest (the closest code; default) or seed (FS264's formulas "
-                  "to the letter)")
+                  "to the letter); tuned16 always encodes to the nearest code")
       ->transform(CLI::CheckedTransformer(
           std::map<std::string, Fs264Encoder>{{"nearest", Fs264Encoder::nearest},
                                               {"seed", Fs264Encoder::seed}},
