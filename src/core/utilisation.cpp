@@ -265,7 +265,7 @@ CoderGeometry roundingGeometry(const DirectionCodec& codec, const RingCode& ring
 
 // The nearest encoder: Voronoi cells. As ring_code.h proves, their vertices are the
 // circumcentres of two codes adjacent in one row and a code of the next row within 2 Eseed,
-// kept when no code is nearer than the three: forEachVoronoiVertex below, for any ring code
+// kept when no code is nearer than the three: RingCode::forEachVoronoiVertex, for any ring code
 // (FS264, tuned16, smith16). nearestGeometry keeps each vertex with its cells, for each row's
 // worst case and for the cells' exact integrals (the tests check that the rows' largest equals
 // RingCode::exactMaxError, that the cells' areas add up to the sphere, and both against an
@@ -351,98 +351,6 @@ std::pair<double, double> voronoiIntegrals(Vec3 site, std::span<const VertexSlot
   return {error, area};
 }
 
-}  // namespace
-
-void forEachVoronoiVertex(const RingCode& ring,
-                          const std::function<void(Vec3 vertex, uint32_t code)>& visit) {
-  const int L = ring.rowCount();
-  const auto lat = ring.latitude();
-  const auto count = ring.lngCount();
-  const auto base = ring.latBase();
-  auto offset = [&](int r) { return ring.lngOffset().empty() ? 0.0 : ring.lngOffset()[r]; };
-  // The sites: the nearest encoder's definition (ring_code.h) scores the trig centres. Only
-  // rows r - 1 .. r + 1 are held (window[q - r + 1]), so memory stays a few rows' worth at any
-  // code count (fs24: 2^24 codes).
-  std::array<std::vector<Vec3>, 3> window;
-  auto fill = [&](std::vector<Vec3>& sites, int q) {
-    sites.clear();
-    if (q < 0 || q >= L) return;
-    for (uint32_t j = 0; j < count[q]; ++j) sites.push_back(ring.decodeTrig(base[q] + j));
-  };
-  fill(window[1], 0);
-  fill(window[2], 1);
-  int windowRow = 0;
-  auto centre = [&](int q, uint32_t j) { return window[q - windowRow + 1][j]; };
-  const double limitCos = std::cos(2 * ring.roundingMaxErrorRad() + 1e-9);
-  const double vertexCos = std::cos(ring.roundingMaxErrorRad() + 1e-9);
-
-  // A circumcentre is a vertex of the cells of those of its codes that no code beats (ties
-  // within 1e-14 in score count as equal, for co-circular codes); otherwise of none.
-  auto vertex = [&](Vec3 v, std::array<uint32_t, 3> triple, std::array<Vec3, 3> sites) {
-    const uint32_t nearest = ring.encodeNearest(v);
-    const double best = RingCode::score(v, ring.decodeTrig(nearest));
-    for (size_t i = 0; i < 3; ++i)
-      if (triple[i] == nearest || RingCode::score(v, sites[i]) >= best - 1e-14) visit(v, triple[i]);
-  };
-  for (int r = 0; r < L; ++r) {
-    if (r > 0) {
-      std::rotate(window.begin(), window.begin() + 1, window.end());
-      fill(window[2], r + 1);
-      windowRow = r;
-    }
-    const uint32_t n = count[r];
-    if (n < 2) continue;
-    for (int q : {r - 1, r + 1}) {
-      if (q < 0 || q >= L) continue;
-      const int64_t nq = count[q];
-      for (uint32_t j = 0; j < n; ++j) {
-        const uint32_t jb = (j + 1) % n;
-        const Vec3 a = centre(r, j), b = centre(r, jb);
-        auto apex = [&](uint32_t k) {
-          const Vec3 c = centre(q, k);
-          const Vec3 nrm = cross(b - a, c - a);
-          const double len = length(nrm);
-          if (len == 0) return;
-          Vec3 v = (1.0 / len) * nrm;
-          if (dot(v, a) < 0) v = -1.0 * v;
-          // A Voronoi vertex is at most Eseed from its codes (ring_code.h): most triples are
-          // farther apart than that, and cost no search.
-          if (dot(v, a) < vertexCos) return;
-          vertex(v, {base[r] + j, base[r] + jb, base[q] + k}, {a, b, c});
-        };
-        // Row q's codes by longitude distance from a, both ways, until beyond 2 Eseed.
-        const double lngA = ((j + offset(r)) / n - 0.5) * 2 * kPi;
-        const int64_t k0 =
-            static_cast<int64_t>(std::floor(nq * (lngA / (2 * kPi) + 0.5) - offset(q) + 0.5));
-        auto wrapped = [&](int64_t k) { return static_cast<uint32_t>(((k % nq) + nq) % nq); };
-        for (int64_t s = 0; s < nq; ++s) {
-          const uint32_t k = wrapped(k0 + s);
-          if (s >= 2 && dot(a, centre(q, k)) < limitCos) break;
-          apex(k);
-        }
-        for (int64_t s = 1; s < nq; ++s) {
-          const uint32_t k = wrapped(k0 - s);
-          if (s >= 2 && dot(a, centre(q, k)) < limitCos) break;
-          apex(k);
-        }
-      }
-    }
-  }
-  // A ring whose end row holds several codes has a vertex on the pole itself: the pole's score
-  // is -sin(lat) (south) or sin(lat) (north), highest for every code of the end row alike.
-  for (int r : {0, L - 1}) {
-    if (count[r] < 2) continue;
-    const Vec3 pole{0, lat[r] > 0 ? 1.0 : -1.0, 0};
-    const uint32_t nearest = ring.encodeNearest(pole);
-    const double best = RingCode::score(pole, ring.decodeTrig(nearest));
-    for (uint32_t j = 0; j < count[r]; ++j)
-      if (RingCode::score(pole, ring.decodeTrig(base[r] + j)) >= best - 1e-14)
-        visit(pole, base[r] + j);
-  }
-}
-
-namespace {
-
 CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring,
                               DirectionScheme scheme) {
   CoderGeometry g = ringRows(codec, ring, scheme);
@@ -450,7 +358,7 @@ CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring,
   const auto vertices =
       std::make_unique_for_overwrite<VertexSlot[]>(size_t{ring.codeCount()} * kMaxVertices);
   std::vector<uint8_t> vertexCount(ring.codeCount(), 0);
-  forEachVoronoiVertex(ring, [&](Vec3 v, uint32_t k) {
+  ring.forEachVoronoiVertex([&](Vec3 v, uint32_t k) {
     if (vertexCount[k] == kMaxVertices)
       throw std::logic_error("Voronoi cell with too many vertices");
     vertices[size_t{k} * kMaxVertices + vertexCount[k]++] = {v.x, v.y, v.z};

@@ -238,9 +238,9 @@ TEST(Utilisation, TabulatedFs264NearestRowsAreTheExactOnes) {
 }
 
 // An independent construction of a ring code's nearest-encoder Voronoi cells, to check
-// forEachVoronoiVertex and the figures built on it: no circumcentres and no argument about
-// which triples can meet. Each code's cell is clipped, Sutherland-Hodgman, from a square on the
-// plane tangent at its site, in the central (gnomonic) projection p = site + x e1 + y e2, where
+// RingCode::forEachVoronoiVertex and the figures built on it: no circumcentres and no argument
+// about which triples can meet. Each code's cell is clipped, Sutherland-Hodgman, from a square on
+// the plane tangent at its site, in the central (gnomonic) projection p = site + x e1 + y e2, where
 // great circles are straight lines: the directions closer to the site than to code t are the
 // half-plane p . (t - site) <= 0. Every code within 2 Eseed of the site clips (a cell lies
 // within Eseed of its site, ring_code.h, so no farther code can share an edge with it). The
@@ -393,9 +393,10 @@ TEST(Utilisation, NearestRowsAgreeWithClippedCells) {
   }
 }
 
-// forEachVoronoiVertex is a drop-in for RingCode::exactMaxError's own search (the duplicate
-// ring_code.cpp still holds): over its vertices, the largest angle to each decoder's direction
-// is exactMaxError(nearest, decoder), for three ring codes and every decoder.
+// RingCode::exactMaxError(nearest, decoder) is the largest angle over forEachVoronoiVertex's
+// vertices to each decoder's direction, for three ring codes and every decoder: exactMaxError
+// runs that search once for all six decoders and caches each, so this checks its bookkeeping
+// (the search itself is checked against the clipped cells above and by sampling below).
 TEST(Utilisation, VoronoiVerticesGiveExactMaxError) {
   constexpr std::array decoders = {RingDecoder::trig,     RingDecoder::tableF64,
                                    RingDecoder::tableF32, RingDecoder::tableI16,
@@ -403,7 +404,7 @@ TEST(Utilisation, VoronoiVerticesGiveExactMaxError) {
   for (const RingCode* ring : {&fs264RingCode(), &tuned16RingCode(), &smith16RingCode()}) {
     std::array<double, decoders.size()> worst{};
     uint64_t visits = 0;
-    forEachVoronoiVertex(*ring, [&](Vec3 v, uint32_t k) {
+    ring->forEachVoronoiVertex([&](Vec3 v, uint32_t k) {
       ++visits;
       for (size_t i = 0; i < decoders.size(); ++i)
         worst[i] = std::max(worst[i], angleDeg(v, ring->decode(decoders[i], k)));

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -1214,6 +1215,93 @@ double RingCode::computeRoundingMaxError() const {
   return worst;
 }
 
+void RingCode::forEachVoronoiVertex(
+    const std::function<void(Vec3 vertex, uint32_t code)>& visit) const {
+  const int L = rowCount();
+  const auto lat = latitude();
+  const auto count = lngCount();
+  const auto base = latBase();
+  auto offset = [&](int r) { return lngOffset().empty() ? 0.0 : lngOffset()[r]; };
+  // The sites: the nearest encoder's definition (ring_code.h) scores the trig centres. Only
+  // rows r - 1 .. r + 1 are held (window[q - r + 1]), so memory stays a few rows' worth at any
+  // code count (fs24: 2^24 codes).
+  std::array<std::vector<Vec3>, 3> window;
+  auto fill = [&](std::vector<Vec3>& sites, int q) {
+    sites.clear();
+    if (q < 0 || q >= L) return;
+    for (uint32_t j = 0; j < count[q]; ++j) sites.push_back(decodeTrig(base[q] + j));
+  };
+  fill(window[1], 0);
+  fill(window[2], 1);
+  int windowRow = 0;
+  auto centre = [&](int q, uint32_t j) { return window[q - windowRow + 1][j]; };
+  const double limitCos = std::cos(2 * roundingMaxErrorRad() + 1e-9);
+  const double vertexCos = std::cos(roundingMaxErrorRad() + 1e-9);
+
+  // A circumcentre is a vertex of the cells of those of its codes that no code beats (ties
+  // within 1e-14 in score count as equal, for co-circular codes); otherwise of none.
+  auto vertex = [&](Vec3 v, std::array<uint32_t, 3> triple, std::array<Vec3, 3> sites) {
+    const uint32_t nearest = encodeNearest(v);
+    const double best = score(v, decodeTrig(nearest));
+    for (size_t i = 0; i < 3; ++i)
+      if (triple[i] == nearest || score(v, sites[i]) >= best - 1e-14) visit(v, triple[i]);
+  };
+  for (int r = 0; r < L; ++r) {
+    if (r > 0) {
+      std::rotate(window.begin(), window.begin() + 1, window.end());
+      fill(window[2], r + 1);
+      windowRow = r;
+    }
+    const uint32_t n = count[r];
+    if (n < 2) continue;
+    for (int q : {r - 1, r + 1}) {
+      if (q < 0 || q >= L) continue;
+      const int64_t nq = count[q];
+      for (uint32_t j = 0; j < n; ++j) {
+        const uint32_t jb = (j + 1) % n;
+        const Vec3 a = centre(r, j), b = centre(r, jb);
+        auto apex = [&](uint32_t k) {
+          const Vec3 c = centre(q, k);
+          const Vec3 nrm = cross(b - a, c - a);
+          const double len = length(nrm);
+          if (len == 0) return;
+          Vec3 v = (1.0 / len) * nrm;
+          if (dot(v, a) < 0) v = -1.0 * v;
+          // A Voronoi vertex is at most Eseed from its codes (ring_code.h): most triples are
+          // farther apart than that, and cost no search.
+          if (dot(v, a) < vertexCos) return;
+          vertex(v, {base[r] + j, base[r] + jb, base[q] + k}, {a, b, c});
+        };
+        // Row q's codes by longitude distance from a, both ways, until beyond 2 Eseed.
+        const double lngA = ((j + offset(r)) / n - 0.5) * 2 * kPi;
+        const int64_t k0 =
+            static_cast<int64_t>(std::floor(nq * (lngA / (2 * kPi) + 0.5) - offset(q) + 0.5));
+        auto wrapped = [&](int64_t k) { return static_cast<uint32_t>(((k % nq) + nq) % nq); };
+        for (int64_t s = 0; s < nq; ++s) {
+          const uint32_t k = wrapped(k0 + s);
+          if (s >= 2 && dot(a, centre(q, k)) < limitCos) break;
+          apex(k);
+        }
+        for (int64_t s = 1; s < nq; ++s) {
+          const uint32_t k = wrapped(k0 - s);
+          if (s >= 2 && dot(a, centre(q, k)) < limitCos) break;
+          apex(k);
+        }
+      }
+    }
+  }
+  // A ring whose end row holds several codes has a vertex on the pole itself: the pole's score
+  // is -sin(lat) (south) or sin(lat) (north), highest for every code of the end row alike.
+  for (int r : {0, L - 1}) {
+    if (count[r] < 2) continue;
+    const Vec3 pole{0, lat[r] > 0 ? 1.0 : -1.0, 0};
+    const uint32_t nearest = encodeNearest(pole);
+    const double best = score(pole, decodeTrig(nearest));
+    for (uint32_t j = 0; j < count[r]; ++j)
+      if (score(pole, decodeTrig(base[r] + j)) >= best - 1e-14) visit(pole, base[r] + j);
+  }
+}
+
 RingWorstCase RingCode::exactMaxError(RingEncoder e, RingDecoder dec) const {
   const bool nearest = e != RingEncoder::rounding;
   const size_t slot = (nearest ? kDecoders : 0) + static_cast<size_t>(dec);
@@ -1257,58 +1345,7 @@ RingWorstCase RingCode::exactMaxError(RingEncoder e, RingDecoder dec) const {
       }
     }
   } else {
-    const double limitCos = std::cos(2 * eseed_ + 1e-9);
-    std::vector<uint32_t> sites;
-    auto vertex = [&](Vec3 v) {
-      const uint32_t nearestCode = encodeNearest(v);
-      const double best = score(v, decodeTrig(nearestCode));
-      track.add(*this, v, nearestCode);
-      for (uint32_t k : sites)
-        if (k != nearestCode && score(v, decodeTrig(k)) >= best - 1e-14) track.add(*this, v, k);
-    };
-    // The poles: the circumcentre of three codes of one row (only matters without pole rows).
-    for (int side : {0, 1}) {
-      sites.clear();
-      const int r0 = side == 0 ? 0 : L - 2;
-      for (uint32_t k = base_[r0]; k < base_[r0 + 2]; ++k) sites.push_back(k);
-      vertex({0.0, side == 0 ? -1.0 : 1.0, 0.0});
-    }
-    // Two codes adjacent in row r and one of row q = r +- 1 within 2 Eseed of them.
-    for (int r = 0; r < L; ++r) {
-      const uint32_t n = count_[r];
-      if (n < 2) continue;
-      for (int q : {r - 1, r + 1}) {
-        if (q < 0 || q >= L) continue;
-        const uint32_t nq = count_[q];
-        for (uint32_t j = 0; j < n; ++j) {
-          const uint32_t jb = (j + 1) % n;
-          const Vec3 a = centreOf(r, j), b = centreOf(r, jb);
-          const double lngA = ((j + offset_[r]) / n - 0.5) * kTwoPi;
-          const uint32_t k0 = lngRound(q, lngA);
-          auto apex = [&](uint32_t k) {
-            const Vec3 c = centreOf(q, k);
-            Vec3 nrm = cross(b - a, c - a);
-            const double len = length(nrm);
-            if (len == 0) return;
-            Vec3 v = (1.0 / len) * nrm;
-            if (dot(v, a) < 0) v = -1.0 * v;
-            sites = {base_[r] + j, base_[r] + jb, base_[q] + k};
-            vertex(v);
-          };
-          // Distance from a grows with the longitude difference: scan out both ways.
-          for (uint32_t s = 0; s < nq; ++s) {
-            const uint32_t k = (k0 + s) % nq;
-            if (s >= 2 && dot(a, centreOf(q, k)) < limitCos) break;
-            apex(k);
-          }
-          for (uint32_t s = 1; s < nq; ++s) {
-            const uint32_t k = wrap(int64_t(k0) - s, nq);
-            if (s >= 2 && dot(a, centreOf(q, k)) < limitCos) break;
-            apex(k);
-          }
-        }
-      }
-    }
+    forEachVoronoiVertex([&](Vec3 v, uint32_t k) { track.add(*this, v, k); });
   }
   track.finish();
   for (size_t i = 0; i < track.decoders.size(); ++i)

@@ -34,7 +34,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -94,20 +93,6 @@ std::optional<CoderGeometry> computeCoderGeometry(std::string_view codecName);
 
 // The coder that reads and writes scheme `s` by default: legacy-centre, fs264-nearest, tuned16.
 std::string_view defaultCoder(DirectionScheme s);
-
-// --- Voronoi cells of a ring code's nearest encoder ------------------------------------------
-
-class RingCode;
-
-// Calls visit(v, k) for every vertex v of the Voronoi cell of every code k (ring_code.h's
-// nearest encoder: sites the trig centres, ties within 1e-14 in score). A vertex shared by
-// several cells is visited once for each, and a vertex of co-circular codes may be visited more
-// than once for one cell. This is the one search for those vertices: nearestGeometry takes each
-// row's worst case and each cell's polygon from it; the supremum over all of them of the angle
-// to decode(k) is RingCode::exactMaxError(nearest, decoder) (the test checks it for fs264,
-// tuned16 and smith16 with every decoder). About 0.04 s for 65536 codes (tuned16, fs264).
-void forEachVoronoiVertex(const RingCode& ring,
-                          const std::function<void(Vec3 vertex, uint32_t code)>& visit);
 
 // --- Rectangle cells, exposed for the tests -------------------------------------------------
 

@@ -132,6 +132,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -219,9 +220,19 @@ class RingCode {
 
   // Exact supremum of the error of encoder `e` followed by decoder `dec` (rounding, or either
   // nearest encoder), computed from the cell geometry as the header comment says, and cached.
-  // The nearest encoder's takes about 0.2 s per 65536 codes (all six decoders at once up to
-  // 2^16 codes; fs24 74 s), the rounding encoder's a fifth of that.
+  // The nearest encoder's is forEachVoronoiVertex's search, about 0.2 s for 65536 codes with
+  // all six decoders at once (done up to 2^16 codes; beyond, `dec` alone: fs18 0.35 s, fs24
+  // 22 s), the rounding encoder's a fifth of that.
   RingWorstCase exactMaxError(RingEncoder e, RingDecoder dec) const;
+  // Calls visit(v, k) for every vertex v of the Voronoi cell of every code k (the nearest
+  // encoder: sites the trig centres, ties within 1e-14 in score). A vertex shared by several
+  // cells is visited once for each, and a vertex of co-circular codes may be visited more than
+  // once for one cell. This is the one search for those vertices: exactMaxError(nearest, ...)
+  // takes the supremum over all of them of the angle to decode(k), and utilisation.cpp's
+  // nearestGeometry each row's worst case and each cell's polygon (its test checks the search
+  // against an independent construction of the cells by clipping, for fs264, tuned16 and
+  // smith16). Memory a few rows; about 0.04 s for 65536 codes (tuned16, fs264).
+  void forEachVoronoiVertex(const std::function<void(Vec3 vertex, uint32_t code)>& visit) const;
   // Eseed with the trig decoder: cheap, computed by the constructor.
   double roundingMaxErrorRad() const { return eseed_; }
   // Smallest latitude gap between adjacent rows, radians.
