@@ -518,7 +518,7 @@ TEST(Fs264Registry, Entries) {
 }
 
 TEST(Fs264Registry, DISABLED_TabulatedFamilyBounds) {
-  // Recomputes the fs20, fs22 and fs24 bounds tabulated in fs264.cpp (about 90 s).
+  // Recomputes the fs20, fs22 and fs24 bounds tabulated in fs264.cpp (about 40 s).
   for (int bits : {20, 22, 24}) {
     const RingCode c(fsRingTable(fsLatCount(bits), uint64_t{1} << bits));
     const double exact = c.exactMaxError(RingEncoder::nearest, RingDecoder::trig).maxDeg;
