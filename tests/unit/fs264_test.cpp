@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "povcodec/codec.h"
+#include "random_directions.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -23,25 +24,8 @@
 namespace povcodec {
 namespace {
 
-struct Rng {
-  uint64_t s;
-  explicit Rng(uint64_t seed) : s(seed) {}
-  uint64_t next() {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    uint64_t z = s;
-    z = (z ^ (z >> 33)) * 0xff51afd7ed558ccdULL;
-    return z ^ (z >> 33);
-  }
-  double unit() { return (next() >> 11) * 0x1p-53; }
-  Vec3 direction() {
-    const double y = 2 * unit() - 1, phi = 2 * kPi * unit(), r = std::sqrt(1 - y * y);
-    return {r * std::cos(phi), y, r * std::sin(phi)};
-  }
-};
-
-Vec3 latLng(double lat, double lng) {
-  return {std::cos(lat) * std::cos(lng), std::sin(lat), std::cos(lat) * std::sin(lng)};
-}
+using test::latLng;
+using test::Rng;
 
 // v and its six one-ulp neighbours (each component up and down).
 std::vector<Vec3> withUlps(Vec3 v) {

@@ -17,26 +17,13 @@
 
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/smith.h"
+#include "random_directions.h"
 
 namespace povcodec {
 namespace {
 
-// A small deterministic generator (the same numbers on every platform).
-struct Rng {
-  uint64_t s;
-  explicit Rng(uint64_t seed) : s(seed) {}
-  uint64_t next() {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    uint64_t z = s;
-    z = (z ^ (z >> 33)) * 0xff51afd7ed558ccdULL;
-    return z ^ (z >> 33);
-  }
-  double unit() { return (next() >> 11) * 0x1p-53; }  // [0, 1)
-  Vec3 direction() {                                  // uniform on the sphere
-    const double y = 2 * unit() - 1, phi = 2 * kPi * unit(), r = std::sqrt(1 - y * y);
-    return {r * std::cos(phi), y, r * std::sin(phi)};
-  }
-};
+using test::latLng;
+using test::Rng;
 
 // The nearest-code definition, written out again here: every code scored as ring_code.h says.
 uint32_t allCodesNearest(const std::vector<Vec3>& centres, Vec3 d) {
@@ -187,11 +174,6 @@ TEST(RingCode, GeneralPathAgreesWithReference) {
       }
     }
   }
-}
-
-// A direction at latitude lat (radians) and longitude lng.
-Vec3 latLng(double lat, double lng) {
-  return {std::cos(lat) * std::cos(lng), std::sin(lat), std::cos(lat) * std::sin(lng)};
 }
 
 // K2's and K3's conditions on the pair of rows r, r + 1 (ring_code.h), written out again: each

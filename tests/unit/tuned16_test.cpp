@@ -15,27 +15,14 @@
 
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
+#include "random_directions.h"
 
 namespace povcodec {
 namespace {
 
-constexpr int kEquatorRow = kTuned16RowCount / 2;
+using test::Rng;
 
-struct Rng {
-  uint64_t s;
-  explicit Rng(uint64_t seed) : s(seed) {}
-  uint64_t next() {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    uint64_t z = s;
-    z = (z ^ (z >> 33)) * 0xff51afd7ed558ccdULL;
-    return z ^ (z >> 33);
-  }
-  double unit() { return (next() >> 11) * 0x1p-53; }
-  Vec3 direction() {
-    const double y = 2 * unit() - 1, phi = 2 * kPi * unit(), r = std::sqrt(1 - y * y);
-    return {r * std::cos(phi), y, r * std::sin(phi)};
-  }
-};
+constexpr int kEquatorRow = kTuned16RowCount / 2;
 
 TEST(Tuned16, TableFillsTheCodeSpaceAndIsSymmetric) {
   const Tuned16Table& t = tuned16Table();
