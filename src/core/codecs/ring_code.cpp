@@ -1032,12 +1032,18 @@ inline Vec3 tableEntry(const T* e, double ySign) {
 
 }  // namespace
 
-Vec3 RingCode::decodeF64(uint32_t code) const {
-  const double* t = f64Table();
+// One code from a stored hemisphere table (f64, i16, i8; f32 keeps y per row and has its own):
+// its index there and the sign of its y.
+template <RingDecoder D, class T>
+inline Vec3 RingCode::decodeTable(const T* table, uint32_t code) const {
   if (code >= codeCount_) code = 0;
   double sign;
   const uint32_t k = hemisphereIndex(code, &sign);
-  return tableEntry<RingDecoder::tableF64>(t + 3 * size_t(k), sign);
+  return tableEntry<D>(table + 3 * size_t(k), sign);
+}
+
+Vec3 RingCode::decodeF64(uint32_t code) const {
+  return decodeTable<RingDecoder::tableF64>(f64Table(), code);
 }
 
 Vec3 RingCode::decodeF32(uint32_t code) const {
@@ -1049,27 +1055,15 @@ Vec3 RingCode::decodeF32(uint32_t code) const {
 }
 
 Vec3 RingCode::decodeI16(uint32_t code) const {
-  const int16_t* t = i16Table();
-  if (code >= codeCount_) code = 0;
-  double sign;
-  const uint32_t k = hemisphereIndex(code, &sign);
-  return tableEntry<RingDecoder::tableI16>(t + 3 * size_t(k), sign);
+  return decodeTable<RingDecoder::tableI16>(i16Table(), code);
 }
 
 Vec3 RingCode::decodeI8(uint32_t code) const {
-  const int8_t* t = i8Table();
-  if (code >= codeCount_) code = 0;
-  double sign;
-  const uint32_t k = hemisphereIndex(code, &sign);
-  return tableEntry<RingDecoder::tableI8>(t + 3 * size_t(k), sign);
+  return decodeTable<RingDecoder::tableI8>(i8Table(), code);
 }
 
 Vec3 RingCode::decodeI8Renormalised(uint32_t code) const {
-  const int8_t* t = i8Table();
-  if (code >= codeCount_) code = 0;
-  double sign;
-  const uint32_t k = hemisphereIndex(code, &sign);
-  return tableEntry<RingDecoder::tableI8Renormalised>(t + 3 * size_t(k), sign);
+  return decodeTable<RingDecoder::tableI8Renormalised>(i8Table(), code);
 }
 
 void RingCode::decodeF32Many(std::span<const uint32_t> in, std::span<Vec3> out) const {

@@ -274,6 +274,8 @@ class RingCode {
   void kernelMany(std::span<const Vec3> in, uint32_t* out, Declined declined) const;
   void decodeF32Many(std::span<const uint32_t> in, std::span<Vec3> out) const;
   template <RingDecoder D, class T>
+  Vec3 decodeTable(const T* table, uint32_t code) const;
+  template <RingDecoder D, class T>
   void decodeTableMany(const T* table, std::span<const uint32_t> in, std::span<Vec3> out) const;
   HemisphereTables& tables() const;
   template <class T, class Convert>
