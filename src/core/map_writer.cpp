@@ -153,6 +153,22 @@ void MapWriter::discard() {
   if (!tempPath_.empty()) ::unlink(tempPath_.c_str());
 }
 
+namespace {
+
+// The rename is an entry in OUT's folder: until the folder reaches the disk a crash can undo it
+// (OUT whole but old, or absent) although the data is durable. Best effort: OUT is already in
+// place and whole, and some file systems refuse fsync on a folder (EINVAL), so a failure here is
+// not an error of the conversion.
+void syncDirectoryOf(const std::string& file) {
+  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  const int dfd = ::open(parent.empty() ? "." : parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0) return;
+  (void)::fsync(dfd);
+  ::close(dfd);
+}
+
+}  // namespace
+
 Result<MapWriter> MapWriter::create(const std::string& path, Endian endian) {
   MapWriter w;
   w.path_ = path;
@@ -290,6 +306,7 @@ Result<void> MapWriter::finish(DirectionScheme scheme) {
     discard();
     return fail(path_, "cannot move the finished file into place: " + why);
   }
+  if (!tempPath_.empty()) syncDirectoryOf(tempPath_);
   finished_ = true;
   return {};
 }
