@@ -169,8 +169,8 @@ std::vector<std::unique_ptr<DirectionCodec>> makeFs264Codecs() {
 }
 
 // Exact worst cases of the nearest encoder beyond 2^18 codes, from RingCode::exactMaxError
-// (3 s, 11 s and 74 s here, too slow for a first call of maxError()); the disabled test
-// Fs264Registry.DISABLED_TabulatedFamilyBounds recomputes them.
+// (about 1.4 s, 5 s and 22 s here since the one vertex search, too slow for a first call of
+// maxError()); the disabled test Fs264Registry.DISABLED_TabulatedFamilyBounds recomputes them.
 constexpr double kFs20MaxDeg = 0.141245039, kFs22MaxDeg = 0.070662534, kFs24MaxDeg = 0.035302193;
 
 std::vector<std::unique_ptr<DirectionCodec>> makeFsFamilyCodecs() {
