@@ -40,27 +40,8 @@ synthetic_map() {
   /usr/bin/python3 "$(dirname "$0")/synthetic_map.py" "$1" "$2" 20260101
 }
 
-# measure NAME CMD...: appends "seconds peak_kB" to $WORK/NAME.times
-measure() {
-  local name=$1
-  shift
-  local t0 t1
-  t0=$(date +%s%N)
-  if ! /usr/bin/time -v -o "$WORK/time.txt" "$@" >/dev/null 2>"$WORK/stderr.txt"; then
-    echo "bench_convert: $name failed: $(head -c 300 "$WORK/stderr.txt")" >&2
-    exit 1
-  fi
-  t1=$(date +%s%N)
-  local rss
-  rss=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$WORK/time.txt")
-  echo "$(((t1 - t0) / 1000000)) $rss" >>"$WORK/$name.times"
-}
-
-best() { cut -d' ' -f1 "$1" | sort -n | head -n 1; }
-median() {  # median of column $1 of file $2
-  cut -d' ' -f"$1" "$2" | sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
-peak() { cut -d' ' -f2 "$1" | sort -n | tail -n 1; }
+BENCH=bench_convert
+source "$(dirname "$0")/bench_lib.sh"
 
 echo "bench_convert: $(nproc) cores; load before: $(cut -d' ' -f1-3 /proc/loadavg); $RUNS rounds"
 tools=(cp cpsync convert info)

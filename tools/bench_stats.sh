@@ -32,26 +32,8 @@ MAP=$WORK/synthetic-$PHOTONS.ph
 /usr/bin/python3 "$(dirname "$0")/synthetic_map.py" "$PHOTONS" "$MAP" 20261213
 cat "$MAP" >/dev/null  # into the page cache
 
-# measure NAME CMD...: appends "wall_ms user_s peak_kB" to $WORK/NAME.times
-measure() {
-  local name=$1
-  shift
-  local t0 t1
-  t0=$(date +%s%N)
-  if ! /usr/bin/time -v -o "$WORK/time.txt" "$@" >/dev/null 2>"$WORK/stderr.txt"; then
-    echo "bench_stats: $name failed: $(head -c 300 "$WORK/stderr.txt")" >&2
-    exit 1
-  fi
-  t1=$(date +%s%N)
-  local user rss
-  user=$(awk -F: '/User time/ { gsub(/ /, "", $2); print $2 }' "$WORK/time.txt")
-  rss=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$WORK/time.txt")
-  echo "$(((t1 - t0) / 1000000)) $user $rss" >>"$WORK/$name.times"
-}
-median() {  # median of column $1 of file $2
-  cut -d' ' -f"$1" "$2" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
-peak() { cut -d' ' -f3 "$1" | sort -n | tail -n 1; }
+BENCH=bench_stats
+source "$(dirname "$0")/bench_lib.sh"
 
 TOOLS=(cp stats stats_rows stats_exr info)
 echo "bench_stats: $(nproc) cores; load: $(cut -d' ' -f1-3 /proc/loadavg); $RUNS runs each"
