@@ -169,6 +169,12 @@ Result<BenchReport> runBench(const BenchOptions& o) {
       for (size_t s = 0; s < nSets; ++s) {
         const std::span<const Vec3> in(directions[s].data(), batch);
         for (size_t c = 0; c < codecs.size(); ++c) {
+          // One untimed pass first: each codec is timed with its own tables in cache, as in a
+          // long loop over one map (convert, a renderer's gather), not cold after the other
+          // codecs of the round evicted them, which made a 256 KiB decode table look several
+          // times slower than it is in use (0.36x oct8 here against 1.6-1.9x warm).
+          codecs[c]->encodeMany(in);
+          codecs[c]->decodeMany(out);
           const auto t0 = Clock::now();
           codecs[c]->encodeMany(in);
           const auto t1 = Clock::now();
