@@ -16,6 +16,9 @@ option(POVCODEC_FUZZ "Build the libFuzzer target (clang) and run it briefly unde
 # Every dependency comes from a Debian package (tools/dev.sh installs them); nothing is downloaded.
 find_package(ZLIB REQUIRED)  # crc32 for the converted-map trailer
 find_package(Threads REQUIRED)
+# Intel ISA-L (libisal-dev): zlib's CRC-32 by carry-less multiply over whole map bodies.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 if(POVCODEC_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)

@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev libpng-dev nlohmann-json3-dev
-          libgtest-dev zlib1g-dev python3 python3-matplotlib clang-format clang libclang-rt-14-dev)
+          libgtest-dev zlib1g-dev libisal-dev python3 python3-matplotlib clang-format clang libclang-rt-14-dev)
 BUILD=build  # the release preset's binaryDir (CMakePresets.json)
 
 deps() {

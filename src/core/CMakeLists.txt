@@ -5,7 +5,7 @@ add_library(povcodec_core STATIC ${POVCODEC_CORE_SOURCES})
 add_library(povcodec::core ALIAS povcodec_core)
 target_include_directories(povcodec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                 $<INSTALL_INTERFACE:include>)
-target_link_libraries(povcodec_core PRIVATE ZLIB::ZLIB PUBLIC Threads::Threads)
+target_link_libraries(povcodec_core PRIVATE ZLIB::ZLIB PkgConfig::ISAL PUBLIC Threads::Threads)
 set_target_properties(povcodec_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(POVCODEC_FUZZ)
   # Coverage feedback from the library itself, not only from the fuzz target's own file.

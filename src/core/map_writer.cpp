@@ -1,13 +1,9 @@
 #include "povcodec/map_writer.h"
 
 #include <fcntl.h>
+#include <isa-l/crc.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#define POVCODEC_CLMUL 1
-#endif
 
 #include <algorithm>
 #include <bit>
@@ -35,80 +31,6 @@ constexpr uint64_t kWritebackStep = 8u << 20;
 // Writes below this size are gathered (a caller writing record by record costs no system call
 // per record); larger ones go straight from the caller's buffer to write(2).
 constexpr size_t kGatherBytes = 64u << 10;
-
-#ifdef POVCODEC_CLMUL
-// One folding step: a (128 bits) multiplied forward by the constants k, added to next.
-__attribute__((target("pclmul,sse4.1"))) inline __m128i clmulFold(__m128i a, __m128i k,
-                                                                  __m128i next) {
-  const __m128i lo = _mm_clmulepi64_si128(a, k, 0x00);
-  return _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(a, k, 0x11), next), lo);
-}
-
-// CRC-32 (reflected, polynomial 0xEDB88320) of len bytes, len >= 64 and a multiple of 16, on
-// the bit-inverted running value: folding four 128-bit lanes by carry-less multiplication, then
-// a Barrett reduction (Gopal et al., "Fast CRC Computation for Generic Polynomials Using
-// PCLMULQDQ", Intel 2009; the same constants as Chromium's zlib and Linux's crc32-pclmul).
-__attribute__((target("pclmul,sse4.1"))) uint32_t crc32Clmul(const unsigned char* buf, uint64_t len,
-                                                             uint32_t crc) {
-  alignas(16) static const uint64_t k1k2[] = {0x0154442bd4, 0x01c6e41596};
-  alignas(16) static const uint64_t k3k4[] = {0x01751997d0, 0x00ccaa009e};
-  alignas(16) static const uint64_t k5k0[] = {0x0163cd6124, 0x0000000000};
-  alignas(16) static const uint64_t poly[] = {0x01db710641, 0x01f7011641};
-  auto load = [](const unsigned char* p) {
-    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-  };
-  __m128i x1 = load(buf), x2 = load(buf + 16), x3 = load(buf + 32), x4 = load(buf + 48);
-  x1 = _mm_xor_si128(x1, _mm_cvtsi32_si128(static_cast<int>(crc)));
-  __m128i x0 = _mm_load_si128(reinterpret_cast<const __m128i*>(k1k2));
-  buf += 64;
-  len -= 64;
-  while (len >= 64) {
-    const __m128i x5 = _mm_clmulepi64_si128(x1, x0, 0x00);
-    const __m128i x6 = _mm_clmulepi64_si128(x2, x0, 0x00);
-    const __m128i x7 = _mm_clmulepi64_si128(x3, x0, 0x00);
-    const __m128i x8 = _mm_clmulepi64_si128(x4, x0, 0x00);
-    x1 = _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x1, x0, 0x11), x5), load(buf));
-    x2 = _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x2, x0, 0x11), x6), load(buf + 16));
-    x3 = _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x3, x0, 0x11), x7), load(buf + 32));
-    x4 = _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(x4, x0, 0x11), x8), load(buf + 48));
-    buf += 64;
-    len -= 64;
-  }
-  // Fold the four lanes into one, then any remaining 16-byte blocks into it.
-  x0 = _mm_load_si128(reinterpret_cast<const __m128i*>(k3k4));
-
-  x1 = clmulFold(x1, x0, x2);
-  x1 = clmulFold(x1, x0, x3);
-  x1 = clmulFold(x1, x0, x4);
-  while (len >= 16) {
-    x1 = clmulFold(x1, x0, load(buf));
-    buf += 16;
-    len -= 16;
-  }
-  // 128 -> 64 bits.
-  x2 = _mm_clmulepi64_si128(x1, x0, 0x10);
-  x3 = _mm_setr_epi32(~0, 0, ~0, 0);
-  x1 = _mm_xor_si128(_mm_srli_si128(x1, 8), x2);
-  x0 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(k5k0));
-  x2 = _mm_srli_si128(x1, 4);
-  x1 = _mm_and_si128(x1, x3);
-  x1 = _mm_xor_si128(_mm_clmulepi64_si128(x1, x0, 0x00), x2);
-  // Barrett reduction to 32 bits.
-  x0 = _mm_load_si128(reinterpret_cast<const __m128i*>(poly));
-  x2 = _mm_and_si128(x1, x3);
-  x2 = _mm_clmulepi64_si128(x2, x0, 0x10);
-  x2 = _mm_and_si128(x2, x3);
-  x2 = _mm_clmulepi64_si128(x2, x0, 0x00);
-  x1 = _mm_xor_si128(x1, x2);
-  return static_cast<uint32_t>(_mm_extract_epi32(x1, 1));
-}
-
-bool haveClmul() {
-  static const bool yes =
-      __builtin_cpu_supports("pclmul") != 0 && __builtin_cpu_supports("sse4.1") != 0;
-  return yes;
-}
-#endif
 
 mode_t currentUmask() {
   const mode_t m = ::umask(0);
@@ -312,16 +234,9 @@ Result<void> MapWriter::finish(DirectionScheme scheme) {
 }
 
 uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size) {
-  auto* p = static_cast<const unsigned char*>(data);
-#ifdef POVCODEC_CLMUL
-  if (size >= 64 && haveClmul()) {
-    const uint64_t blocks = size & ~uint64_t{15};
-    crc = ~crc32Clmul(p, blocks, ~crc);
-    p += blocks;
-    size -= blocks;
-  }
-#endif
-  return crc32Update(crc, p, size);
+  // ISA-L's reflected CRC-32 is zlib's (same polynomial, same pre- and post-inversion, so a
+  // running value chains the same way); it picks its PCLMUL/AVX-512 code at run time.
+  return crc32_gzip_refl(crc, static_cast<const unsigned char*>(data), size);
 }
 
 bool sameFile(const std::string& a, const std::string& b) {

@@ -249,8 +249,9 @@ TEST(Convert, KeepsEverythingButDirectionBytes) {
   }
 }
 
-// The writer's and reader's CRC (PCLMUL folding where the CPU has it) is zlib's (crc32Update), for
-// every length around the 16- and 64-byte block edges, every alignment, and when continued.
+// The writer's and reader's CRC (ISA-L: PCLMUL folding where the CPU has it) is zlib's
+// (crc32Update), for every length around the 16- and 64-byte block edges, every alignment, and when
+// continued.
 TEST(Crc32Fast, EqualsZlibAtEveryLengthAlignmentAndSplit) {
   std::mt19937 rng(11);
   std::vector<uint8_t> data((5u << 20) + 64);

@@ -58,9 +58,9 @@ class MapWriter {
   bool finished_ = false;
 };
 
-// zlib's CRC-32 (crc32Update of trailer.h, same results), continued from `crc`: four-way
-// carry-less multiply folding when the CPU has PCLMULQDQ, zlib otherwise. zlib's table code
-// runs at about 4 GB/s here, a quarter of convert's CPU time on a 200 MB map.
+// zlib's CRC-32 (crc32Update of trailer.h, same results), continued from `crc`, by Intel's
+// ISA-L (carry-less multiply folding where the CPU has it). zlib 1.2.13's table code runs at
+// about 4 GB/s here, a quarter of convert's CPU time on a 200 MB map.
 uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size);
 
 // True when a and b name the same existing file (same device and inode).
