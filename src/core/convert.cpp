@@ -60,16 +60,14 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     return povcodec::unexpected(ok.error());
 
   // One lookup per record: bits 0-15 the target code, bit 16 set for a legacy source code
-  // POV-Ray never writes. The direction bytes are read and patched in place, without the
-  // per-record calls of readDirectionCode/writeDirectionCode (the loop runs 10 million times
-  // on a 10M-photon map; this keeps it a few instructions).
+  // POV-Ray never writes (the loop runs 10 million times on a 10M-photon map; with the inline
+  // byte accessors of photon_map.h it is a few instructions).
   std::vector<uint32_t> lookup(table.size());
   const bool fromLegacy = report.from == DirectionScheme::legacy;
   for (uint32_t c = 0; c < table.size(); ++c) {
     const bool undefined = fromLegacy && isUndefinedLegacyCode(static_cast<uint16_t>(c));
     lookup[c] = table[c] | (undefined ? 1u << 16 : 0u);
   }
-  const bool toLegacy = report.to == DirectionScheme::legacy;
 
   std::vector<PhotonRecord> buffer(kChunkRecords);
   for (;;) {
@@ -82,21 +80,10 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     }
     uint64_t undefined = 0;
     for (size_t i = 0; i < chunk->count; ++i) {
-      uint8_t* d = buffer[i].direction;
-      // The byte layouts of photon_map.cpp's readDirectionCode/writeDirectionCode.
-      const uint32_t code =
-          fromLegacy ? (uint32_t{d[0]} << 8) | d[1] : d[1] | (uint32_t{d[2]} << 8);
-      const uint32_t t = lookup[code];
+      PhotonRecord& r = buffer[i];
+      const uint32_t t = lookup[readDirectionCode(report.from, r)];
       undefined += t >> 16;
-      if (toLegacy) {
-        d[0] = static_cast<uint8_t>(t >> 8);
-        d[1] = static_cast<uint8_t>(t);
-        d[2] = 0;  // POV-Ray's uninitialised padding; zero so output is reproducible
-      } else {
-        d[0] = 0;
-        d[1] = static_cast<uint8_t>(t);
-        d[2] = static_cast<uint8_t>(t >> 8);
-      }
+      writeDirectionCode(report.to, static_cast<uint16_t>(t), r);
     }
     report.undefinedSourceCodes += undefined;
     (chunk->section == Section::surface ? report.surface : report.media) += chunk->count;

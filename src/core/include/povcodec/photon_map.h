@@ -39,8 +39,24 @@ enum class DirectionScheme : uint32_t { legacy = 0, fs264 = 1, tuned16 = 2 };
 std::string_view schemeName(DirectionScheme s);
 bool parseScheme(std::string_view name, DirectionScheme* out);
 
-uint16_t readDirectionCode(DirectionScheme s, const PhotonRecord& r);
-void writeDirectionCode(DirectionScheme s, uint16_t code, PhotonRecord& r);
+// Inline: convert runs them once per record (10 million times on a 10M-photon map).
+inline uint16_t readDirectionCode(DirectionScheme s, const PhotonRecord& r) {
+  if (s == DirectionScheme::legacy)
+    return static_cast<uint16_t>((r.direction[0] << 8) | r.direction[1]);
+  return static_cast<uint16_t>(r.direction[1] | (r.direction[2] << 8));
+}
+
+inline void writeDirectionCode(DirectionScheme s, uint16_t code, PhotonRecord& r) {
+  if (s == DirectionScheme::legacy) {
+    r.direction[0] = static_cast<uint8_t>(code >> 8);  // theta
+    r.direction[1] = static_cast<uint8_t>(code);       // phi
+    r.direction[2] = 0;  // POV-Ray's uninitialised padding; zero so output is reproducible
+  } else {
+    r.direction[0] = 0;
+    r.direction[1] = static_cast<uint8_t>(code);
+    r.direction[2] = static_cast<uint8_t>(code >> 8);
+  }
+}
 
 // The map's byte order. POV-Ray writes native order; a map from a big-endian machine has
 // byte-swapped counts and floats.
