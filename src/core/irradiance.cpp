@@ -378,24 +378,23 @@ PreviewImage makePreview(const IrradianceImage& image) {
   canvas.text(x0 + pw / 2 - kCharAdvance / 2, y, "0");
   canvas.text(x0 + pw - static_cast<int>(hi.size()) * kCharAdvance, y, hi);
   y += kLineHeight;
-  canvas.text(x0, y, "of the truth mean");
-  y += kLineHeight + 8;
-  canvas.text(x0, y, "orange: brighter", {255, 150, 80});
-  y += kLineHeight;
-  canvas.text(x0, y, "blue: darker", {110, 180, 255});
-  y += kLineHeight + 8;
-  canvas.text(x0, y, "one scale for all");
-  y += kLineHeight;
-  canvas.text(x0, y, "error panels, one");
-  y += kLineHeight;
-  canvas.text(x0, y, "for all estimates");
-  y += kLineHeight + 8;
-  canvas.text(x0, y, "rmse, max: over");
-  y += kLineHeight;
-  canvas.text(x0, y, "lit pixels, of");
-  y += kLineHeight;
-  canvas.text(x0, y, "the truth mean");
-  y += kLineHeight + 8;
+  // The legend's text: paragraphs of (line, colour), a small gap after each.
+  using Line = std::pair<const char*, std::array<uint8_t, 3>>;
+  constexpr std::array<uint8_t, 3> kText = {235, 235, 235};
+  for (const auto& paragraph :
+       {std::vector<Line>{{"of the truth mean", kText}},
+        std::vector<Line>{{"orange: brighter", {255, 150, 80}}, {"blue: darker", {110, 180, 255}}},
+        std::vector<Line>{{"one scale for all", kText},
+                          {"error panels, one", kText},
+                          {"for all estimates", kText}},
+        std::vector<Line>{
+            {"rmse, max: over", kText}, {"lit pixels, of", kText}, {"the truth mean", kText}}}) {
+    for (const auto& [text, colour] : paragraph) {
+      canvas.text(x0, y, text, colour);
+      y += kLineHeight;
+    }
+    y += 8;
+  }
   std::vector<double> radii;
   for (double r : image.radius)
     if (r > 0) radii.push_back(r);
