@@ -40,19 +40,36 @@ LegacyAngles legacyEncodeAngles(Vec3 d) {
   return {truncateToChar(theta * 127.0 / kPi), truncateToChar(phi * 127.0 / kPi)};
 }
 
+namespace {
+
+// The decoded angle of one byte, radians; -128 (never written) reads as -127.
+double decodedTheta(int8_t code, LegacyDecode how) {
+  const int t = std::max<int>(code, -127);
+  return how == LegacyDecode::edge ? t * kStep : cellCentre(t, 63.5) * kStep;
+}
+
+double decodedPhi(int8_t code, LegacyDecode how) {
+  const int p = std::max<int>(code, -127);
+  return how == LegacyDecode::edge ? p * kStep : cellCentre(p, 127.0) * kStep;
+}
+
+}  // namespace
+
 Vec3 legacyDecodeAngles(LegacyAngles a, LegacyDecode how) {
-  const int t = std::max<int>(a.theta, -127);
-  const int p = std::max<int>(a.phi, -127);
-  double theta, phi;
-  if (how == LegacyDecode::edge) {
-    theta = t * kStep;
-    phi = p * kStep;
-  } else {
-    theta = cellCentre(t, 63.5) * kStep;
-    phi = cellCentre(p, 127.0) * kStep;
-  }
+  const double theta = decodedTheta(a.theta, how), phi = decodedPhi(a.phi, how);
   const double c = std::cos(theta);
   return {c * std::cos(phi), std::sin(theta), c * std::sin(phi)};
+}
+
+LegacyCodec::LegacyCodec(LegacyDecode how) : how_(how) {
+  for (int b = 0; b < 256; ++b) {
+    const auto code = static_cast<int8_t>(static_cast<uint8_t>(b));
+    const double theta = decodedTheta(code, how), phi = decodedPhi(code, how);
+    cosTheta_[b] = std::cos(theta);
+    sinTheta_[b] = std::sin(theta);
+    cosPhi_[b] = std::cos(phi);
+    sinPhi_[b] = std::sin(phi);
+  }
 }
 
 bool LegacyCodec::producesCode(uint32_t code) const {

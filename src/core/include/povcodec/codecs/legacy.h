@@ -27,6 +27,7 @@
 // acos(cos^2 d) = 2.0044 degrees away (a supremum: the corners are not in the cell).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "povcodec/codec.h"
@@ -57,9 +58,13 @@ inline LegacyAngles legacyAngles(uint32_t code) {
 // accepts them).
 inline constexpr uint64_t kLegacyCodesDefined = 127 * 253;
 
+// The codec decodes by table: theta and phi are separate bytes, so the cos and sin of the 256
+// values of each are computed once (legacyDecodeAngles' own expressions) and a decode is two
+// products; the result is legacyDecodeAngles' bit for bit (a test compares all 65536 codes).
+// convert tabulates the whole code space per run, 65536 trigonometric decodes otherwise.
 class LegacyCodec final : public CodecBase<LegacyCodec> {
  public:
-  explicit LegacyCodec(LegacyDecode how) : how_(how) {}
+  explicit LegacyCodec(LegacyDecode how);
 
   std::string name() const override;
   std::string summary() const override;
@@ -69,10 +74,16 @@ class LegacyCodec final : public CodecBase<LegacyCodec> {
   ErrorBound maxError() const override;
 
   uint32_t encodeOne(Vec3 d) const { return legacyCode(legacyEncodeAngles(d)); }
-  Vec3 decodeOne(uint32_t code) const { return legacyDecodeAngles(legacyAngles(code), how_); }
+  Vec3 decodeOne(uint32_t code) const {
+    const uint8_t t = static_cast<uint8_t>(code >> 8), p = static_cast<uint8_t>(code);
+    const double c = cosTheta_[t];
+    return {c * cosPhi_[p], sinTheta_[t], c * sinPhi_[p]};
+  }
 
  private:
   LegacyDecode how_;
+  // Indexed by the byte as stored (uint8 of the signed value).
+  std::array<double, 256> cosTheta_, sinTheta_, cosPhi_, sinPhi_;
 };
 
 }  // namespace povcodec
