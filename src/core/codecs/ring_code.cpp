@@ -220,10 +220,19 @@ RingCode::RingCode(RingTable t) {
   sinLatPadded_.push_back(std::numeric_limits<double>::infinity());
   cosLatPadded_ = cosLat_;
   cosLatPadded_.push_back(std::numeric_limits<double>::quiet_NaN());  // every comparison false
-  auto below = [&](auto pass) {  // highest r with pass(r), rows ascending; 0 if none
-    int r = 0;
-    while (r + 1 < L && pass(r + 1)) ++r;
-    return r;
+  // Highest r with pass(r), 0 if none; every pass below holds on a prefix of the ascending rows,
+  // so a bisection finds it (a scan per bucket was about 0.6 ms of FS264's construction here,
+  // paid by every convert; the same rows for every registered ring code, checked when changed).
+  auto below = [&](auto pass) {
+    int lo = 1, hi = L;  // the first r >= 1 without pass(r) is in [lo, hi]
+    while (lo < hi) {
+      const int mid = lo + (hi - lo) / 2;
+      if (pass(mid))
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    return lo - 1;
   };
   constexpr double kTol = 1e-12;
   // Twice as many y buckets until none holds two row boundaries: the kernel takes one step.
@@ -709,7 +718,11 @@ uint32_t RingCode::encodeNearestGeneral(Vec3 d) const {
   // far inside every margin above), when d.d neither overflows nor loses precision.
   const double dd = dot(d, d);
   const Vec3 u = (dd > 1e-200 && dd < 1e200) ? (1.0 / std::sqrt(dd)) * d : normalized(d);
-  if (centreTableForEncoder_) {
+  // The candidates' centres from the double table when a decoder has built it, else by
+  // centreOf: the same doubles (decodeTrig is centreOf; Fs264Decode.VariantsAgainstTheTrigDecoder),
+  // and the exact path is rare (0.023% of uniform directions) while building the table costs 786 KB
+  // of sin/cos and page faults, 3 ms of a short convert whose translation would otherwise build it.
+  if (centreTableForEncoder_ && tables().f64.ready.load(std::memory_order_acquire)) {
     const double* f64 = f64Table();
     const int last = rowCount() - 1;
     return nearestFast(d, u, [&](int q, uint32_t j) -> Vec3 {
