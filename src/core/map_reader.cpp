@@ -16,7 +16,12 @@ namespace povcodec {
 
 namespace {
 
-constexpr size_t kStdioBuffer = 1 << 20;
+// glibc's fread reads a large request straight into the caller's buffer in whole multiples of
+// the stream's buffer size and copies only the rest through that buffer. Callers read records
+// in chunks of 2^k records, 20 * 2^k bytes, a multiple of 64 KiB from k = 14: with this size
+// they bypass the copy (a 1 MiB buffer sent most bytes through an extra memmove, 5-7% of
+// convert's CPU time on a 200 MB map).
+constexpr size_t kStdioBuffer = 1 << 16;
 constexpr Endian kNative =
     std::endian::native == std::endian::little ? Endian::little : Endian::big;
 
@@ -127,7 +132,7 @@ Result<MapReader> MapReader::open(const std::string& path, const ReadOptions& op
   if (S_ISDIR(st.st_mode)) return fail(path, "is a directory, not a photon map");
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return fail(path, "cannot open: " + systemError());
-  std::unique_ptr<char[]> buffer(new char[kStdioBuffer]);  // large reads: fewer system calls
+  std::unique_ptr<char[]> buffer(new char[kStdioBuffer]);
   std::setvbuf(f, buffer.get(), _IOFBF, kStdioBuffer);
   std::optional<uint64_t> size;
   if (S_ISREG(st.st_mode)) {
