@@ -33,8 +33,9 @@ std::string kdSummary(const KdTreeReport& k) {
     return "ok (every split on its range's widest axis, as POV-Ray builds it; " +
            std::to_string(k.inexactNodes) + " nodes with a record on the wrong side, as " +
            "POV-Ray's inexact median selection leaves them)";
-  return "NOT as POV-Ray builds it: " + std::to_string(k.axisMismatches) + " axis mismatches, " + std::to_string(k.infoAbove2) +
-         " bad info bytes, " + std::to_string(k.leafNonZero) + " non-zero leaves";
+  return "NOT as POV-Ray builds it: " + std::to_string(k.axisMismatches) + " axis mismatches, " +
+         std::to_string(k.infoAbove2) + " bad info bytes, " + std::to_string(k.leafNonZero) +
+         " non-zero leaves";
 }
 
 void printSection(std::ostream& out, const char* name, const SectionInfo& s) {
