@@ -24,6 +24,7 @@ struct ConvertFlags {
   Fs264Encoder encoder = Fs264Encoder::nearest;
   unsigned jobs = 0;
   bool quiet = false;
+  bool noSync = false;
 };
 
 std::string describe(const std::string& in, const std::string& out, const ConvertReport& r) {
@@ -42,6 +43,7 @@ int run(const ConvertFlags& f) {
   options.read = f.read.options();
   options.legacyDecode = f.legacyDecode;
   options.encoder = f.encoder;
+  options.durability = f.noSync ? Durability::none : Durability::sync;
 
   // Pairs of (input, output).
   std::vector<std::pair<std::string, std::string>> work;
@@ -131,6 +133,10 @@ Command setupConvert(CLI::App& root) {
   addEncoder(app, f->encoder);
   app->add_option("-j,--jobs", f->jobs, "Parallel conversions (default: one per core)")
       ->check(CLI::Range(1u, 1024u));
+  app->add_flag("--no-sync", f->noSync,
+                "Do not wait for OUT to reach the disk (no fsync). Faster; OUT still appears "
+                "whole or not at all to other programs, but an operating system crash soon "
+                "after can leave it empty or damaged. For batches followed by one `sync`.");
   app->add_flag("-q,--quiet", f->quiet, "No per-file report on stderr (errors are still printed)");
   return {app, [f] { return run(*f); }};
 }

@@ -55,6 +55,7 @@ MapWriter& MapWriter::operator=(MapWriter&& o) noexcept {
     written_ = o.written_;
     writebackFrom_ = o.writebackFrom_;
     endian_ = o.endian_;
+    durability_ = o.durability_;
     bodyCrc_ = o.bodyCrc_;
     sectionsBegun_ = o.sectionsBegun_;
     remaining_ = o.remaining_;
@@ -91,10 +92,11 @@ void syncDirectoryOf(const std::string& file) {
 
 }  // namespace
 
-Result<MapWriter> MapWriter::create(const std::string& path, Endian endian) {
+Result<MapWriter> MapWriter::create(const std::string& path, Endian endian, Durability durability) {
   MapWriter w;
   w.path_ = path;
   w.endian_ = endian;
+  w.durability_ = durability;
   if (path == "-") {
     w.path_ = "(standard output)";
     w.fd_ = STDOUT_FILENO;
@@ -151,7 +153,7 @@ void MapWriter::startWriteback(bool all) {
   // starting now overlaps the disk with the conversion. Whole pages only, except at the end.
   // SYNC_FILE_RANGE_WRITE starts I/O without waiting for it; its errors are not checked
   // because fsync in finish() reports any that matter (a failure here changes nothing).
-  if (tempPath_.empty()) return;
+  if (tempPath_.empty() || durability_ == Durability::none) return;
   const uint64_t end = all ? written_ : written_ & ~uint64_t{4095};
   if (end <= writebackFrom_) return;
   ::sync_file_range(fd_, static_cast<off_t>(writebackFrom_),
@@ -209,7 +211,8 @@ Result<void> MapWriter::finish(DirectionScheme scheme) {
   if (auto ok = put(bytes.data(), bytes.size()); !ok) return ok;
   if (auto ok = flushPending(); !ok) return ok;
   // Errors of delayed writeback (a full disk, an I/O error) surface in fsync or close.
-  if (!tempPath_.empty() && ::fsync(fd_) != 0) {
+  const bool sync = !tempPath_.empty() && durability_ == Durability::sync;
+  if (sync && ::fsync(fd_) != 0) {
     const std::string why = systemError();
     discard();
     return fail(path_, "cannot write: " + why);
@@ -228,7 +231,7 @@ Result<void> MapWriter::finish(DirectionScheme scheme) {
     discard();
     return fail(path_, "cannot move the finished file into place: " + why);
   }
-  if (!tempPath_.empty()) syncDirectoryOf(tempPath_);
+  if (sync) syncDirectoryOf(tempPath_);
   finished_ = true;
   return {};
 }

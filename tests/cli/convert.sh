@@ -67,6 +67,24 @@ wait
 [[ -p "$TMP/fifo" ]] || fail "the FIFO was replaced"
 cmp -s "$TMP/fs.ph" "$TMP/from-fifo.ph" || fail "map written through a FIFO differs"
 
+# --no-sync writes the same bytes; only the waiting for the disk differs. The default fsyncs the
+# temporary file before the rename (and OUT's folder after it); --no-sync makes no sync call.
+expect 0 "$POVCODEC" convert "$TMP/in.ph" "$TMP/nosync.ph" --to fs264 --no-sync -q
+cmp -s "$TMP/fs.ph" "$TMP/nosync.ph" || fail "--no-sync wrote other bytes than the default"
+if command -v strace >/dev/null; then
+  syncs() {  # the sync system calls of one conversion: a count and a name per line
+    rm -f "$TMP/traced.ph"
+    strace -f -qq -e trace=fsync,fdatasync,sync_file_range,syncfs,sync -o "$TMP/strace" \
+      "$POVCODEC" convert "$TMP/in.ph" "$TMP/traced.ph" --to fs264 -q "$@" || fail "strace convert $*"
+    grep -oE '^[0-9]+ +[a-z_]+\(' "$TMP/strace" | sed -E 's/^[0-9]+ +//; s/\($//' | sort | uniq -c
+  }
+  syncs | grep -qE '^ +2 fsync$' || fail "default convert: not two fsyncs (file, folder): $(syncs)"
+  [[ -z "$(syncs --no-sync)" ]] || fail "--no-sync still syncs: $(syncs --no-sync)"
+  cmp -s "$TMP/fs.ph" "$TMP/traced.ph" || fail "convert under strace wrote other bytes"
+else
+  echo "note: no strace: the sync calls of convert were not checked" >&2
+fi
+
 # Usage errors: exit 2, one line.
 expect_error 2 "^povcodec: " "$POVCODEC" convert
 expect_error 2 "^povcodec: .*--to" "$POVCODEC" convert "$TMP/in.ph" "$TMP/o.ph" --to bogus
@@ -107,6 +125,9 @@ if [[ $(id -u) -eq 0 ]] && mkdir "$TMP/full" && mount -t tmpfs -o size=64k tmpfs
     expect_error 3 "^povcodec: $TMP/full/o.ph: cannot write: No space left on device$" \
       "$POVCODEC" convert "$TMP/in.ph" "$TMP/full/o.ph" --to fs264
     [[ -z "$(ls -A "$TMP/full")" ]] || fail "full disk: files left behind: $(ls -A "$TMP/full")"
+    expect_error 3 "^povcodec: $TMP/full/o.ph: cannot write: No space left on device$" \
+      "$POVCODEC" convert "$TMP/in.ph" "$TMP/full/o.ph" --to fs264 --no-sync
+    [[ -z "$(ls -A "$TMP/full")" ]] || fail "full disk, --no-sync: files left behind: $(ls -A "$TMP/full")"
   else
     fail "mirror.ph is only $size bytes: too small to fill the 64 KiB tmpfs"
   fi

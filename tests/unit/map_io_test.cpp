@@ -5,6 +5,7 @@
 #include <cstring>
 #include <random>
 
+#include "povcodec/codec.h"
 #include "povcodec/convert.h"
 #include "povcodec/map_reader.h"
 #include "povcodec/map_writer.h"
@@ -329,6 +330,79 @@ TEST(Convert, TranslationLoopEqualsPerRecordReference) {
       ASSERT_EQ(std::memcmp(&expect, &after->surface[i], sizeof expect), 0) << "record " << i;
     }
   }
+}
+
+// The translation table (built through the codecs' batch forms) is, code for code, the scalar
+// encode(decode(c)) of the codecs convert names, for every pair of schemes and option.
+TEST(Convert, TranslationTableIsEncodeOfDecodeForEveryCode) {
+  struct Pair {
+    DirectionScheme from, to;
+    LegacyDecode legacyDecode;
+    Fs264Encoder encoder;
+    const char *source, *target;
+  };
+  using S = DirectionScheme;
+  const Pair pairs[] = {
+      {S::legacy, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest, "legacy-centre",
+       "fs264-nearest"},
+      {S::legacy, S::fs264, LegacyDecode::edge, Fs264Encoder::nearest, "legacy-edge",
+       "fs264-nearest"},
+      {S::legacy, S::fs264, LegacyDecode::centre, Fs264Encoder::seed, "legacy-centre",
+       "fs264-seed"},
+      {S::legacy, S::tuned16, LegacyDecode::centre, Fs264Encoder::nearest, "legacy-centre",
+       "tuned16"},
+      {S::fs264, S::legacy, LegacyDecode::centre, Fs264Encoder::nearest, "fs264-nearest",
+       "legacy-centre"},
+      {S::tuned16, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest, "tuned16",
+       "fs264-nearest"},
+      {S::fs264, S::tuned16, LegacyDecode::centre, Fs264Encoder::nearest, "fs264-nearest",
+       "tuned16"},
+  };
+  for (const Pair& p : pairs) {
+    const auto table = buildTranslation(p.from, p.to, p.legacyDecode, p.encoder);
+    const DirectionCodec* source = findCodec(p.source);
+    const DirectionCodec* target = findCodec(p.target);
+    ASSERT_TRUE(source && target);
+    ASSERT_EQ(table.size(), 1u << 16);
+    for (uint32_t c = 0; c < table.size(); ++c)
+      ASSERT_EQ(table[c], target->encode(source->decode(c)))
+          << p.source << " -> " << p.target << ", code " << c;
+  }
+  const auto same =
+      buildTranslation(S::fs264, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest);
+  for (uint32_t c = 0; c < same.size(); ++c) ASSERT_EQ(same[c], c);
+}
+
+// A map of many chunks in both sections, the surface ending inside a chunk: every record comes
+// out translated in order (the writes run behind the reads on a second thread, in buffers that
+// are reused), both counts and the trailer's body CRC hold.
+TEST(Convert, ManyChunksInBothSections) {
+  TempDir dir;
+  const auto s = test::syntheticRecords(70001, 21), m = test::syntheticRecords(40003, 22);
+  test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, m));
+  for (const Durability d : {Durability::sync, Durability::none}) {
+    ConvertOptions o;
+    o.durability = d;
+    const std::string out = d == Durability::sync ? "sync.ph" : "none.ph";
+    auto rep = convertMap(dir.file("in.ph"), dir.file(out), o);
+    ASSERT_TRUE(rep) << rep.error().describe();
+    EXPECT_EQ(rep->surface, s.size());
+    EXPECT_EQ(rep->media, m.size());
+    const auto after = readAll(dir.file(out));  // checks the body CRC
+    ASSERT_TRUE(after) << after.error().describe();
+    const auto table = buildTranslation(DirectionScheme::legacy, DirectionScheme::fs264,
+                                        o.legacyDecode, o.encoder);
+    for (const auto& [in, got] : {std::pair{&s, &after->surface}, std::pair{&m, &after->media}}) {
+      ASSERT_EQ(got->size(), in->size());
+      for (size_t i = 0; i < in->size(); ++i) {
+        PhotonRecord expect = (*in)[i];
+        writeDirectionCode(DirectionScheme::fs264,
+                           table[readDirectionCode(DirectionScheme::legacy, expect)], expect);
+        ASSERT_EQ(std::memcmp(&expect, &(*got)[i], sizeof expect), 0) << "record " << i;
+      }
+    }
+  }
+  EXPECT_EQ(test::readBytes(dir.file("sync.ph")), test::readBytes(dir.file("none.ph")));
 }
 
 }  // namespace

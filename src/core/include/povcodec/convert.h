@@ -12,6 +12,7 @@
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/error.h"
 #include "povcodec/map_reader.h"
+#include "povcodec/map_writer.h"
 
 namespace povcodec {
 
@@ -22,6 +23,7 @@ struct ConvertOptions {
   ReadOptions read;
   LegacyDecode legacyDecode = LegacyDecode::centre;  // how legacy codes are read
   Fs264Encoder encoder = Fs264Encoder::nearest;      // how FS264 codes are made
+  Durability durability = Durability::sync;          // wait for the disk (map_writer.h)
 };
 
 struct ConvertReport {

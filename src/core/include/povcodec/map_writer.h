@@ -7,6 +7,12 @@
 // caller's buffer, and writeback of the temporary file is started every few MiB
 // (sync_file_range), so the disk works while the map is still being converted and the final
 // fsync only waits for the last stretch instead of the whole file.
+//
+// Durability::none (convert --no-sync) keeps the temporary file and the rename, so OUT still
+// appears whole or not at all to every other process, but does not wait for the disk: a crash
+// of the operating system soon after can leave OUT empty or partly written (the kernel writes
+// it later), as with cp. For batches followed by one `sync`, or scratch output; the same
+// trade and wording as PostgreSQL's pg_dump --no-sync.
 #pragma once
 
 #include <cstdint>
@@ -19,9 +25,15 @@
 
 namespace povcodec {
 
+enum class Durability {
+  sync,  // OUT is on the disk when finish() returns (fsync before the rename, then its folder)
+  none,  // no fsync: OUT is whole for other processes, on the disk when the kernel gets to it
+};
+
 class MapWriter {
  public:
-  static Result<MapWriter> create(const std::string& path, Endian endian);
+  static Result<MapWriter> create(const std::string& path, Endian endian,
+                                  Durability durability = Durability::sync);
 
   MapWriter(MapWriter&&) noexcept;
   MapWriter& operator=(MapWriter&&) noexcept;
@@ -30,7 +42,8 @@ class MapWriter {
   // Sections in order: surface then media; exactly `count` records must follow each.
   Result<void> beginSection(Section s, uint64_t count);
   Result<void> write(std::span<const PhotonRecord> records);
-  // Appends the trailer naming `scheme`, flushes, syncs and puts the file in place.
+  // Appends the trailer naming `scheme`, flushes, syncs (unless Durability::none) and puts
+  // the file in place.
   Result<void> finish(DirectionScheme scheme);
 
   const std::string& path() const { return path_; }
@@ -52,6 +65,7 @@ class MapWriter {
   uint64_t written_ = 0;        // bytes handed to the kernel
   uint64_t writebackFrom_ = 0;  // start of the range whose writeback is not yet started
   Endian endian_ = Endian::little;
+  Durability durability_ = Durability::sync;
   uint32_t bodyCrc_ = 0;
   int sectionsBegun_ = 0;
   uint64_t remaining_ = 0;
