@@ -14,13 +14,8 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   const std::vector<Command> commands = {
-      setupConvert(app),
-      setupInfo(app),
-      setupCompare(app),
-      setupScheme(app),
-      setupStats(app),
-      setupBench(app),
-      setupRender(app),
+      setupConvert(app), setupInfo(app),  setupCompare(app), setupScheme(app),
+      setupStats(app),   setupBench(app), setupRender(app),
   };
 
   // CLI11 would only say that a subcommand is required; name the word it did not know.

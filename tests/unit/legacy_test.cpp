@@ -39,7 +39,7 @@ TEST(LegacyCodec, DecodesKnownCodes) {
     EXPECT_EQ(x.y, 0);
     EXPECT_EQ(x.z, 0);
   }
-  const Vec3 seam = edge.decode(legacyCode({0, 127}));            // phi = pi: -X
+  const Vec3 seam = edge.decode(legacyCode({0, 127}));  // phi = pi: -X
   EXPECT_NEAR(seam.x, -1, 1e-15);
   EXPECT_NEAR(seam.z, 0, 1e-15);
   EXPECT_EQ(edge.decode(legacyCode({0, -128})).z, edge.decode(legacyCode({0, -127})).z);

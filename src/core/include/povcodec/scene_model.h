@@ -12,10 +12,10 @@
 // have come that way; trueDirection() then says why instead of returning a direction.
 #pragma once
 
-#include "povcodec/expected.h"
 #include <optional>
 #include <string_view>
 
+#include "povcodec/expected.h"
 #include "povcodec/vec3.h"
 
 namespace povcodec {
