@@ -12,7 +12,8 @@
 #   cp IN OUT              plain copy (the output stays in the page cache)
 #   cp IN OUT; sync OUT    copy and flush the output to disk, as convert does (it fsyncs before
 #                          its atomic rename)
-#   povcodec convert IN OUT --to fs264
+#   povcodec convert IN OUT --to fs264              (fsyncs OUT before the rename)
+#   povcodec convert IN OUT --to fs264 --no-sync    (does not wait for the disk, like cp)
 #   povcodec info IN
 # The input is read once before timing, so every run reads it from the page cache. Each round
 # runs every tool once, in an order rotated from round to round, so a load coming and going
@@ -20,10 +21,10 @@
 # each, speed ratios from the best times (cp time / tool time: 1 = as fast as cp) against both
 # cp and cp + sync, and peak RSS from /usr/bin/time -v (Debian package `time`).
 #
-# The honest comparison is both ratios. Plain cp leaves its output in the page cache for the
-# kernel to write later; convert does not return before its output is on disk (it fsyncs before
-# the rename that makes OUT appear whole), so against cp it pays for the disk and cp does not.
-# cp + sync does the same work as convert minus the conversion. Needs /usr/bin/python3 with
+# Like is compared with like. Plain cp leaves its output in the page cache for the kernel to
+# write later, as convert --no-sync does; convert by default does not return before its output
+# is on disk (it fsyncs before the rename that makes OUT appear whole), as cp + sync. The target
+# (at least half cp's speed) is checked for both pairs. Needs /usr/bin/python3 with
 # numpy (tools/synthetic_map.py), bc.
 set -euo pipefail
 POVCODEC=${1:-build/povcodec}
@@ -44,7 +45,7 @@ BENCH=bench_convert
 source "$(dirname "$0")/bench_lib.sh"
 
 echo "bench_convert: $(nproc) cores; load before: $(cut -d' ' -f1-3 /proc/loadavg); $RUNS rounds"
-tools=(cp cpsync convert info)
+tools=(cp cpsync convert nosync info)
 [[ -n $OLD ]] && tools+=(convert-old)
 for photons in 1000000 10000000; do
   map=$WORK/synthetic-$photons.ph
@@ -61,6 +62,7 @@ for photons in 1000000 10000000; do
         cp) measure cp cp "$map" "$WORK/out.cp" ;;
         cpsync) measure cpsync bash -c 'cp "$1" "$2" && sync "$2"' _ "$map" "$WORK/out.cp" ;;
         convert) measure convert "$POVCODEC" convert "$map" "$WORK/out.fs264" --to fs264 -q ;;
+        nosync) measure nosync "$POVCODEC" convert "$map" "$WORK/out.fs264" --to fs264 -q --no-sync ;;
         info) measure info "$POVCODEC" info "$map" ;;
         convert-old) measure convert-old "$OLD" convert "$map" "$WORK/out.fs264" --to fs264 -q ;;
       esac
@@ -76,17 +78,22 @@ for photons in 1000000 10000000; do
     ms=$(best "$WORK/$tool.times")
     label=$tool
     [[ $tool == cpsync ]] && label="cp + sync"
+    [[ $tool == nosync ]] && label="--no-sync"
     printf "  %-12s %8s %10s  %8.2fx  %11.2fx  %12s\n" "$label" "$ms" "$(median 1 "$WORK/$tool.times")" \
       "$(echo "$cp_ms / $ms" | bc -l)" "$(echo "$cpsync_ms / $ms" | bc -l)" \
       "$(peak "$WORK/$tool.times")"
   done
-  conv_ms=$(best "$WORK/convert.times")
-  for pair in "cp:$cp_ms" "cp + sync:$cpsync_ms"; do
-    ref=${pair#*:}
-    ratio=$(echo "$ref / $conv_ms" | bc -l)
+  # (convert's variant, what it is compared with, that one's best time)
+  for pair in "nosync:cp:$cp_ms" "convert:cp + sync:$cpsync_ms"; do
+    tool=${pair%%:*}
+    rest=${pair#*:}
+    ref=${rest#*:}
+    ratio=$(echo "$ref / $(best "$WORK/$tool.times")" | bc -l)
     verdict="meets"
     (($(echo "$ratio < 0.5" | bc -l))) && verdict="misses"
-    printf "  convert vs %-9s %.2fx: %s the target (at least 0.50x)\n" "${pair%%:*}" "$ratio" "$verdict"
+    label="convert"
+    [[ $tool == nosync ]] && label="convert --no-sync"
+    printf "  %-17s vs %-9s %.2fx: %s the target (at least 0.50x)\n" "$label" "${rest%%:*}" "$ratio" "$verdict"
   done
 done
 echo
