@@ -1,5 +1,6 @@
 #include "povcodec/map_info.h"
 
+#include <algorithm>
 #include <bitset>
 #include <cmath>
 #include <limits>
@@ -37,12 +38,16 @@ struct SectionScan {
       ++info.zeroFlux;
       if (r.rgbe[0] | r.rgbe[1] | r.rgbe[2]) ++info.zeroExponentWithMantissa;
     } else {
-      for (int c = 0; c < 3; ++c) {
-        const double v = rgbeChannel(r.rgbe[c], r.rgbe[3]);
-        if (!anyFlux || v < info.fluxMin) info.fluxMin = v;
-        if (!anyFlux || v > info.fluxMax) info.fluxMax = v;
-        anyFlux = true;
-      }
+      // The three channels share the exponent, and m * 2^(e - 258) is exact and strictly
+      // increasing in m (photon_map.h), so the smallest and largest mantissa give the smallest
+      // and largest channel: two scalings per photon instead of three, same doubles.
+      const uint8_t lo = std::min({r.rgbe[0], r.rgbe[1], r.rgbe[2]});
+      const uint8_t hi = std::max({r.rgbe[0], r.rgbe[1], r.rgbe[2]});
+      const double vmin = rgbeChannel(lo, r.rgbe[3]);
+      const double vmax = rgbeChannel(hi, r.rgbe[3]);
+      if (!anyFlux || vmin < info.fluxMin) info.fluxMin = vmin;
+      if (!anyFlux || vmax > info.fluxMax) info.fluxMax = vmax;
+      anyFlux = true;
     }
     const uint16_t code = readDirectionCode(scheme, r);
     codes->set(code);

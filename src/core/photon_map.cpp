@@ -1,7 +1,5 @@
 #include "povcodec/photon_map.h"
 
-#include <cmath>
-
 namespace povcodec {
 
 std::string_view sectionName(Section s) {
@@ -32,11 +30,6 @@ bool parseScheme(std::string_view name, DirectionScheme* out) {
 
 std::string_view endianName(Endian e) {
   return e == Endian::little ? "little" : "big";
-}
-
-double rgbeChannel(uint8_t mantissa, uint8_t exponent) {
-  if (exponent == 0) return 0;
-  return std::ldexp(static_cast<double>(mantissa), static_cast<int>(exponent) - 258);
 }
 
 }  // namespace povcodec

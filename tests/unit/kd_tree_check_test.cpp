@@ -1,15 +1,18 @@
 // The streaming kd-tree check against real POV-Ray maps, a tree built here with an exact median,
-// and the same records shuffled.
+// and the same records shuffled; and rgbeChannel's table, which info's flux range relies on.
 #include "povcodec/kd_tree_check.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <random>
 
 #include "povcodec/map_reader.h"
+#include "povcodec/photon_map.h"
 
 namespace povcodec {
 namespace {
@@ -118,6 +121,16 @@ TEST(KdTreeCheck, RealPovRayMapsAreTreesAsPovRayBuildsThem) {
     ++maps;
   }
   EXPECT_GE(maps, 5);
+}
+
+// The table must give the very doubles of the std::ldexp it replaced, for all 65536 inputs.
+TEST(RgbeChannel, TableEqualsLdexpBitForBit) {
+  for (int e = 0; e < 256; ++e)
+    for (int m = 0; m < 256; ++m) {
+      const double want = e == 0 ? 0.0 : std::ldexp(static_cast<double>(m), e - 258);
+      const double got = rgbeChannel(static_cast<uint8_t>(m), static_cast<uint8_t>(e));
+      ASSERT_EQ(std::bit_cast<uint64_t>(got), std::bit_cast<uint64_t>(want)) << m << " " << e;
+    }
 }
 
 }  // namespace

@@ -63,7 +63,22 @@ inline void writeDirectionCode(DirectionScheme s, uint16_t code, PhotonRecord& r
 enum class Endian { little, big };
 std::string_view endianName(Endian e);
 
+// 2^(e - 258) for e = 1..255, and 0 for e = 0 (POV-Ray's photonRgbe2colour: an exponent of 0
+// is black, otherwise channel * ldexp(1, e - (250 + 8))). Every entry is exact: the exponents
+// -257..-3 are far inside the normal range of a double, so m * kRgbeScale[e] is the very double
+// std::ldexp(m, e - 258) gives (an ldexp by a power of two of a small integer is exact), and m * 0
+// is +0 as before. The table replaces the libm call: info needs three per photon (20% of its time
+// on a 10M-photon map).
+inline constexpr std::array<double, 256> kRgbeScale = [] {
+  std::array<double, 256> t{};
+  double p = 0x1p-257;  // e = 1
+  for (int e = 1; e < 256; ++e, p *= 2) t[e] = p;
+  return t;
+}();
+
 // Flux of one channel from RGBE (FORMAT.md: m * 2^(e - 258), 0 when e == 0).
-double rgbeChannel(uint8_t mantissa, uint8_t exponent);
+inline double rgbeChannel(uint8_t mantissa, uint8_t exponent) {
+  return static_cast<double>(mantissa) * kRgbeScale[exponent];
+}
 
 }  // namespace povcodec
