@@ -160,7 +160,7 @@ TEST(MapReader, HostileFilesGetOneLineErrorsWithOffsets) {
   }
   {
     auto b = good;
-    b.insert(b.end(), {1, 2, 3, 4, 5});  // junk where a trailer would be
+    for (uint8_t junk = 1; junk <= 5; ++junk) b.push_back(junk);  // where a trailer would be
     cases.push_back(
         {"junk", b, "byte 68: 5 bytes after the media section are not a povcodec trailer"});
   }
@@ -171,7 +171,11 @@ TEST(MapReader, HostileFilesGetOneLineErrorsWithOffsets) {
     cases.push_back({"negmedia", b, "byte 4: negative media photon count -1"});
   }
   for (size_t i = 0; i < cases.size(); ++i) {
-    const std::string path = dir.file("h" + std::to_string(i) + ".ph");
+    // Built by appends: GCC 12 warns (-Wrestrict, a false positive) on "h" + to_string + ".ph".
+    std::string name = "h";
+    name += std::to_string(i);
+    name += ".ph";
+    const std::string path = dir.file(name);
     test::writeBytes(path, cases[i].bytes);
     const std::string e = errorOf(path);
     EXPECT_NE(e.find(cases[i].expect), std::string::npos) << cases[i].name << ": " << e;

@@ -67,6 +67,9 @@ inline void appendCount(std::vector<uint8_t>& out, int32_t n, bool bigEndian = f
 inline std::vector<uint8_t> syntheticMapBytes(const std::vector<PhotonRecord>& surface,
                                               const std::vector<PhotonRecord>& media) {
   std::vector<uint8_t> b;
+  // Reserved up front: one allocation, and GCC 12 then sees no reallocating insert to warn
+  // about (-Wstringop-overflow, a false positive on vector::insert after a 4-byte insert).
+  b.reserve(8 + (surface.size() + media.size()) * sizeof(PhotonRecord));
   appendCount(b, static_cast<int32_t>(surface.size()));
   auto add = [&](const std::vector<PhotonRecord>& v) {
     const uint8_t* p = reinterpret_cast<const uint8_t*>(v.data());
