@@ -5,6 +5,21 @@
 
 namespace povcodec {
 
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// The axis POV-Ray would have chosen over this extent (PhotonMap::sortAndSubdivide: X unless Y
+// is strictly wider, then Z unless strictly wider still; same float arithmetic).
+inline int widestAxis(const float mn[3], const float mx[3]) {
+  int axis = 0;
+  if ((mx[1] - mn[1]) > (mx[axis] - mn[axis])) axis = 1;
+  if ((mx[2] - mn[2]) > (mx[axis] - mn[axis])) axis = 2;
+  return axis;
+}
+
+}  // namespace
+
 KdTreeCheck::KdTreeCheck(uint64_t count) : count_(count) {
   if (count > 0) pushLeftSpine(0, count - 1);
 }
@@ -12,62 +27,84 @@ KdTreeCheck::KdTreeCheck(uint64_t count) : count_(count) {
 void KdTreeCheck::pushLeftSpine(uint64_t lo, uint64_t hi) {
   // In-order traversal: the first record of a range is reached by going left to the end.
   for (;;) {
-    Frame f;
-    f.lo = lo;
+    if (lo == hi) {  // a leaf: no frame, add() takes it from here
+      leafNext_ = true;
+      return;
+    }
+    Frame& f = stack_[depth_++];
     f.hi = hi;
-    f.mid = (lo + hi) >> 1;
-    std::fill(f.mn, f.mn + 3, std::numeric_limits<float>::infinity());
-    std::fill(f.mx, f.mx + 3, -std::numeric_limits<float>::infinity());
-    stack_.push_back(f);
-    if (f.mid == lo) break;
+    // (lo + hi) >> 1 as POV-Ray computes it, written so that it cannot overflow.
+    f.mid = lo + ((hi - lo) >> 1);
+    f.hasLeft = lo < f.mid;
+    f.nodeSeen = false;
+    for (int a = 0; a < 3; ++a) f.mn[a] = kInf, f.mx[a] = -kInf;
+    if (!f.hasLeft) return;  // the next record is this frame's node
     hi = f.mid - 1;
   }
 }
 
-void KdTreeCheck::close(Frame& f) {
-  // The axis POV-Ray would have chosen over this range's extent (same float arithmetic).
-  int axis = 0;
-  if ((f.mx[1] - f.mn[1]) > (f.mx[axis] - f.mn[axis])) axis = 1;
-  if ((f.mx[2] - f.mn[2]) > (f.mx[axis] - f.mn[axis])) axis = 2;
-  if (f.axis <= 2 && f.axis != axis) ++report_.axisMismatches;
+void KdTreeCheck::mergeInto(Frame& parent, const float mn[3], const float mx[3]) {
+  // A child range is complete. If the parent's node is already seen, this is its right half,
+  // which must lie at or above the node.
+  if (parent.nodeSeen && parent.axis <= 2 && mn[parent.axis] < parent.pivot) ++report_.inexactNodes;
+  for (int a = 0; a < 3; ++a) {
+    parent.mn[a] = std::min(parent.mn[a], mn[a]);
+    parent.mx[a] = std::max(parent.mx[a], mx[a]);
+  }
+}
+
+void KdTreeCheck::closeEndingAt(uint64_t index) {
+  // Close every range that ends with this record, innermost first, merging its extent into its
+  // parent. A frame whose node is not seen yet ends after its node, so the loop stops there.
+  while (depth_ > 0) {
+    Frame& f = stack_[depth_ - 1];
+    if (!f.nodeSeen || f.hi != index) return;
+    if (f.axis <= 2 && f.axis != widestAxis(f.mn, f.mx)) ++report_.axisMismatches;
+    if (--depth_ == 0) return;
+    mergeInto(stack_[depth_ - 1], f.mn, f.mx);
+  }
 }
 
 void KdTreeCheck::add(const float loc[3], uint8_t info) {
-  if (next_ >= count_ || stack_.empty()) return;
-  Frame& node = stack_.back();  // the top frame's node is always the next record in order
+  // The traversal ends with the last record: anything after it is not counted.
+  if (next_ >= count_) return;
   ++report_.records;
   if (info > 2) ++report_.infoAbove2;
-  if (node.lo == node.hi && info != 0) ++report_.leafNonZero;
+  const uint64_t index = next_++;
+  if (leafNext_) {
+    // A one-record range: a leaf, which POV-Ray writes with info 0. Its extent is the record's
+    // own as min/max from +-inf make it (a NaN coordinate leaves that axis at inf .. -inf, so
+    // the widest-axis rule sees extent -inf there, exactly as with a frame).
+    leafNext_ = false;
+    if (info != 0) ++report_.leafNonZero;
+    float mn[3], mx[3];
+    for (int a = 0; a < 3; ++a) {
+      mn[a] = std::min(kInf, loc[a]);
+      mx[a] = std::max(-kInf, loc[a]);
+    }
+    if (info <= 2 && info != widestAxis(mn, mx)) ++report_.axisMismatches;
+    if (depth_ == 0) return;  // the whole section is this one record
+    mergeInto(stack_[depth_ - 1], mn, mx);
+    closeEndingAt(index);
+    return;
+  }
+  Frame& node = stack_[depth_ - 1];  // the top frame's node is the next record in order
   node.axis = info;
   node.nodeSeen = true;
   if (info <= 2) {
     node.pivot = loc[info];
     // The left half's extent is complete: everything in it must lie at or below the node.
-    if (node.lo < node.mid && node.mx[info] > node.pivot) ++report_.inexactNodes;
+    if (node.hasLeft && node.mx[info] > node.pivot) ++report_.inexactNodes;
   }
   for (int a = 0; a < 3; ++a) {
     node.mn[a] = std::min(node.mn[a], loc[a]);
     node.mx[a] = std::max(node.mx[a], loc[a]);
   }
-  const uint64_t index = next_++;
   if (node.mid < node.hi) {
     pushLeftSpine(node.mid + 1, node.hi);
     return;
   }
-  // Close every range that ends with this record, merging its extent into its parent.
-  while (!stack_.empty() && stack_.back().nodeSeen && stack_.back().hi == index) {
-    Frame done = stack_.back();
-    stack_.pop_back();
-    close(done);
-    if (stack_.empty()) break;
-    Frame& parent = stack_.back();
-    if (parent.nodeSeen && parent.axis <= 2 && done.mn[parent.axis] < parent.pivot)
-      ++report_.inexactNodes;  // right half below the node
-    for (int a = 0; a < 3; ++a) {
-      parent.mn[a] = std::min(parent.mn[a], done.mn[a]);
-      parent.mx[a] = std::max(parent.mx[a], done.mx[a]);
-    }
-  }
+  closeEndingAt(index);
 }
 
 const KdTreeReport& KdTreeCheck::finish() {

@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -87,6 +88,77 @@ TEST(KdTreeCheck, ShuffledOrMarkedTreeFails) {
   auto swapped = v;
   std::swap(swapped[998].p, swapped[1000].p);
   EXPECT_GT(check(swapped).inexactNodes + check(swapped).axisMismatches, 0u);
+}
+
+// The same rules by plain recursion over [lo, hi] (the streaming check's frames, leaves and
+// merges in the same order), to hold the streaming check to every count on hostile input.
+struct Extent {
+  float mn[3], mx[3];
+};
+
+Extent referenceRange(const std::vector<Point>& v, uint64_t lo, uint64_t hi, KdTreeReport& r) {
+  Extent e;
+  for (int a = 0; a < 3; ++a)
+    e.mn[a] = std::numeric_limits<float>::infinity(),
+    e.mx[a] = -std::numeric_limits<float>::infinity();
+  const uint64_t mid = (lo + hi) >> 1;
+  auto merge = [&e](const Extent& c) {
+    for (int a = 0; a < 3; ++a)
+      e.mn[a] = std::min(e.mn[a], c.mn[a]), e.mx[a] = std::max(e.mx[a], c.mx[a]);
+  };
+  if (lo < mid) merge(referenceRange(v, lo, mid - 1, r));
+  const Point& node = v[mid];
+  ++r.records;
+  if (node.info > 2) ++r.infoAbove2;
+  if (lo == hi && node.info != 0) ++r.leafNonZero;
+  const float pivot = node.info <= 2 ? node.p[node.info] : 0;
+  if (node.info <= 2 && lo < mid && e.mx[node.info] > pivot) ++r.inexactNodes;
+  for (int a = 0; a < 3; ++a)
+    e.mn[a] = std::min(e.mn[a], node.p[a]), e.mx[a] = std::max(e.mx[a], node.p[a]);
+  if (mid < hi) {
+    const Extent right = referenceRange(v, mid + 1, hi, r);
+    if (node.info <= 2 && right.mn[node.info] < pivot) ++r.inexactNodes;
+    merge(right);
+  }
+  int axis = 0;
+  if ((e.mx[1] - e.mn[1]) > (e.mx[axis] - e.mn[axis])) axis = 1;
+  if ((e.mx[2] - e.mn[2]) > (e.mx[axis] - e.mn[axis])) axis = 2;
+  if (node.info <= 2 && node.info != axis) ++r.axisMismatches;
+  return e;
+}
+
+TEST(KdTreeCheck, HostileInputCountsMatchTheRecursiveRules) {
+  std::mt19937 rng(20260101);
+  const float inf = std::numeric_limits<float>::infinity();
+  const float special[] = {std::numeric_limits<float>::quiet_NaN(), inf, -inf, 0.0f, -0.0f, 1, -1};
+  const uint8_t infos[] = {0, 1, 2, 3, 255};
+  std::vector<size_t> sizes;
+  for (size_t n = 0; n <= 70; ++n) sizes.push_back(n);
+  for (size_t n : {127, 128, 129, 1000, 4097, 65537}) sizes.push_back(n);
+  for (size_t n : sizes)
+    for (int variant = 0; variant < 4; ++variant) {
+      std::vector<Point> v(n);
+      for (auto& x : v) {
+        for (float& c : x.p) {
+          const uint32_t k = rng() % 8;
+          c = variant == 0 || k == 7 ? std::uniform_real_distribution<float>(-4, 4)(rng)
+                                     : special[k];
+        }
+        x.info = variant == 3 ? 0 : infos[rng() % 5];
+      }
+      if (variant == 3) buildExact(v, 0, static_cast<int>(n) - 1);
+      KdTreeReport want;
+      if (n) referenceRange(v, 0, n - 1, want);
+      KdTreeCheck c(n);
+      for (const auto& x : v) c.add(x.p, x.info);
+      for (int extra = 0; extra < 3; ++extra) c.add(v.empty() ? special : v[0].p, 7);  // ignored
+      const KdTreeReport got = c.finish();
+      EXPECT_EQ(got.records, want.records) << n << " " << variant;
+      EXPECT_EQ(got.infoAbove2, want.infoAbove2) << n << " " << variant;
+      EXPECT_EQ(got.leafNonZero, want.leafNonZero) << n << " " << variant;
+      EXPECT_EQ(got.inexactNodes, want.inexactNodes) << n << " " << variant;
+      EXPECT_EQ(got.axisMismatches, want.axisMismatches) << n << " " << variant;
+    }
 }
 
 TEST(KdTreeCheck, RealPovRayMapsAreTreesAsPovRayBuildsThem) {

@@ -14,7 +14,6 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 namespace povcodec {
 
@@ -36,17 +35,27 @@ class KdTreeCheck {
   const KdTreeReport& finish();
 
  private:
+  // A range [lo, hi] of two or more records whose node (at mid) or right half is still to come.
+  // One-record ranges, the leaves (about half of all records), get no frame: leafNext_ says the
+  // next record is one, and add() closes it on the spot.
   struct Frame {
-    uint64_t lo, hi, mid;
+    uint64_t hi, mid;
     float mn[3], mx[3];  // extent of the records of this range seen so far
-    float pivot = 0;
-    uint8_t axis = 0;
-    bool nodeSeen = false;
+    float pivot;         // the node's coordinate on its axis (set with nodeSeen, if axis <= 2)
+    uint8_t axis;        // the node's info byte (set with nodeSeen)
+    bool hasLeft;        // lo < mid: the range has a left half
+    bool nodeSeen;
   };
+  // A range's halves have at most half its records, and a frame's range has two or more, so a
+  // root-to-node path holds at most 63 frames for any 64-bit count: a fixed array, no vector.
+  static constexpr int kMaxDepth = 64;
   void pushLeftSpine(uint64_t lo, uint64_t hi);
-  void close(Frame& f);
+  void mergeInto(Frame& parent, const float mn[3], const float mx[3]);
+  void closeEndingAt(uint64_t index);
 
-  std::vector<Frame> stack_;
+  Frame stack_[kMaxDepth];
+  int depth_ = 0;
+  bool leafNext_ = false;
   uint64_t next_ = 0;
   uint64_t count_;
   KdTreeReport report_;
