@@ -46,7 +46,7 @@ void KdTreeCheck::pushLeftSpine(uint64_t lo, uint64_t hi) {
 void KdTreeCheck::mergeInto(Frame& parent, const float mn[3], const float mx[3]) {
   // A child range is complete. If the parent's node is already seen, this is its right half,
   // which must lie at or above the node.
-  if (parent.nodeSeen && parent.axis <= 2 && mn[parent.axis] < parent.pivot) ++report_.inexactNodes;
+  if (parent.nodeSeen && parent.axis <= 2) report_.inexactNodes += mn[parent.axis] < parent.pivot;
   for (int a = 0; a < 3; ++a) {
     parent.mn[a] = std::min(parent.mn[a], mn[a]);
     parent.mx[a] = std::max(parent.mx[a], mx[a]);
@@ -59,7 +59,7 @@ void KdTreeCheck::closeEndingAt(uint64_t index) {
   while (depth_ > 0) {
     Frame& f = stack_[depth_ - 1];
     if (!f.nodeSeen || f.hi != index) return;
-    if (f.axis <= 2 && f.axis != widestAxis(f.mn, f.mx)) ++report_.axisMismatches;
+    report_.axisMismatches += f.axis <= 2 && f.axis != widestAxis(f.mn, f.mx);
     if (--depth_ == 0) return;
     mergeInto(stack_[depth_ - 1], f.mn, f.mx);
   }
@@ -69,20 +69,20 @@ void KdTreeCheck::add(const float loc[3], uint8_t info) {
   // The traversal ends with the last record: anything after it is not counted.
   if (next_ >= count_) return;
   ++report_.records;
-  if (info > 2) ++report_.infoAbove2;
+  report_.infoAbove2 += info > 2;
   const uint64_t index = next_++;
   if (leafNext_) {
     // A one-record range: a leaf, which POV-Ray writes with info 0. Its extent is the record's
     // own as min/max from +-inf make it (a NaN coordinate leaves that axis at inf .. -inf, so
     // the widest-axis rule sees extent -inf there, exactly as with a frame).
     leafNext_ = false;
-    if (info != 0) ++report_.leafNonZero;
+    report_.leafNonZero += info != 0;
     float mn[3], mx[3];
     for (int a = 0; a < 3; ++a) {
       mn[a] = std::min(kInf, loc[a]);
       mx[a] = std::max(-kInf, loc[a]);
     }
-    if (info <= 2 && info != widestAxis(mn, mx)) ++report_.axisMismatches;
+    report_.axisMismatches += info <= 2 && info != widestAxis(mn, mx);
     if (depth_ == 0) return;  // the whole section is this one record
     mergeInto(stack_[depth_ - 1], mn, mx);
     closeEndingAt(index);
@@ -94,7 +94,7 @@ void KdTreeCheck::add(const float loc[3], uint8_t info) {
   if (info <= 2) {
     node.pivot = loc[info];
     // The left half's extent is complete: everything in it must lie at or below the node.
-    if (node.hasLeft && node.mx[info] > node.pivot) ++report_.inexactNodes;
+    report_.inexactNodes += node.hasLeft && node.mx[info] > node.pivot;
   }
   for (int a = 0; a < 3; ++a) {
     node.mn[a] = std::min(node.mn[a], loc[a]);

@@ -50,8 +50,9 @@ class KdTreeCheck {
   // root-to-node path holds at most 63 frames for any 64-bit count: a fixed array, no vector.
   static constexpr int kMaxDepth = 64;
   void pushLeftSpine(uint64_t lo, uint64_t hi);
-  void mergeInto(Frame& parent, const float mn[3], const float mx[3]);
-  void closeEndingAt(uint64_t index);
+  // Inlined into add(): each runs about once per record.
+  [[gnu::always_inline]] inline void mergeInto(Frame& parent, const float mn[3], const float mx[3]);
+  [[gnu::always_inline]] inline void closeEndingAt(uint64_t index);
 
   Frame stack_[kMaxDepth];
   int depth_ = 0;
