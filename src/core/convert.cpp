@@ -171,8 +171,7 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   // Chunk k is read into buffer k % kBuffers once the write of chunk k - kBuffers is done.
   constexpr size_t kBuffers = 3;
   std::array<std::vector<PhotonRecord>, kBuffers> buffers;
-  std::array<uint64_t, kBuffers> lastWrite{};
-  std::array<bool, kBuffers> used{};
+  std::array<uint64_t, kBuffers> lastWrite{};  // ticket of the write that last used each buffer
 
   auto writer = MapWriter::create(out, layout.endian, options.durability);
   if (!writer) return povcodec::unexpected(writer.error());
@@ -183,7 +182,7 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   behind.post([&] { return writer->beginSection(Section::surface, surfaceCount); });
   for (size_t k = 0;; ++k) {
     const size_t b = k % kBuffers;
-    if (used[b]) behind.waitFor(lastWrite[b]);
+    if (k >= kBuffers) behind.waitFor(lastWrite[b]);
     if (behind.failed()) break;  // the writer's error is returned below
     std::vector<PhotonRecord>& buffer = buffers[b];
     if (buffer.empty()) buffer.resize(kChunkRecords);
@@ -205,7 +204,6 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     (chunk->section == Section::surface ? report.surface : report.media) += chunk->count;
     const std::span<const PhotonRecord> records(buffer.data(), chunk->count);
     lastWrite[b] = behind.post([&, records] { return writer->write(records); });
-    used[b] = true;
   }
   if (!behind.failed()) {
     // An empty media section produced no chunk: its count still has to be written.

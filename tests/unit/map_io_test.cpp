@@ -301,6 +301,19 @@ TEST(MapWriter, RecordByRecordAndLargeWritesGiveTheSameFile) {
   EXPECT_TRUE(sameRecords(r->media, m));
 }
 
+// Each record of `got` is the record of `in` with its direction code put through `table`, every
+// other byte as it was.
+void expectTranslated(const std::vector<PhotonRecord>& in, const std::vector<PhotonRecord>& got,
+                      DirectionScheme from, DirectionScheme to,
+                      const std::vector<uint16_t>& table) {
+  ASSERT_EQ(got.size(), in.size());
+  for (size_t i = 0; i < in.size(); ++i) {
+    PhotonRecord expect = in[i];
+    writeDirectionCode(to, table[readDirectionCode(from, expect)], expect);
+    ASSERT_EQ(std::memcmp(&expect, &got[i], sizeof expect), 0) << "record " << i;
+  }
+}
+
 // convert's in-place translation loop gives exactly the bytes of the per-record reference
 // (readDirectionCode, the table, writeDirectionCode) for every 16-bit source code, and counts
 // the legacy codes POV-Ray never writes.
@@ -327,12 +340,7 @@ TEST(Convert, TranslationLoopEqualsPerRecordReference) {
     const auto table = buildTranslation(from, to, o.legacyDecode, o.encoder);
     const auto after = readAll(dir.file(out));
     ASSERT_TRUE(after);
-    ASSERT_EQ(after->surface.size(), before->surface.size());
-    for (size_t i = 0; i < before->surface.size(); ++i) {
-      PhotonRecord expect = before->surface[i];
-      writeDirectionCode(to, table[readDirectionCode(from, expect)], expect);
-      ASSERT_EQ(std::memcmp(&expect, &after->surface[i], sizeof expect), 0) << "record " << i;
-    }
+    ASSERT_NO_FATAL_FAILURE(expectTranslated(before->surface, after->surface, from, to, table));
   }
 }
 
@@ -396,15 +404,9 @@ TEST(Convert, ManyChunksInBothSections) {
     ASSERT_TRUE(after) << after.error().describe();
     const auto table = buildTranslation(DirectionScheme::legacy, DirectionScheme::fs264,
                                         o.legacyDecode, o.encoder);
-    for (const auto& [in, got] : {std::pair{&s, &after->surface}, std::pair{&m, &after->media}}) {
-      ASSERT_EQ(got->size(), in->size());
-      for (size_t i = 0; i < in->size(); ++i) {
-        PhotonRecord expect = (*in)[i];
-        writeDirectionCode(DirectionScheme::fs264,
-                           table[readDirectionCode(DirectionScheme::legacy, expect)], expect);
-        ASSERT_EQ(std::memcmp(&expect, &(*got)[i], sizeof expect), 0) << "record " << i;
-      }
-    }
+    for (const auto& [in, got] : {std::pair{&s, &after->surface}, std::pair{&m, &after->media}})
+      ASSERT_NO_FATAL_FAILURE(
+          expectTranslated(*in, *got, DirectionScheme::legacy, DirectionScheme::fs264, table));
   }
   EXPECT_EQ(test::readBytes(dir.file("sync.ph")), test::readBytes(dir.file("none.ph")));
 }
