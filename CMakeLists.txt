@@ -29,7 +29,7 @@ add_compile_options(-Wall -Wextra)
 
 add_subdirectory(src/core)
 if(POVCODEC_BUILD_CLI)
-  add_subdirectory(src/exr)
+  add_subdirectory(src/image)
   add_subdirectory(src/cli)
   add_subdirectory(tools)
 endif()

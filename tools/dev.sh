@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev libpng-dev nlohmann-json3-dev
+PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev libpng-dev libcairo2-dev fonts-dejavu-core nlohmann-json3-dev
           libgtest-dev zlib1g-dev libisal-dev python3 python3-matplotlib clang-format clang libclang-rt-14-dev
           strace)  # strace: tests/cli/convert.sh checks which syncs convert makes
 BUILD=build  # the release preset's binaryDir (CMakePresets.json)

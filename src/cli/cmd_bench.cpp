@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "povcodec/bench.h"
-#include "povcodec/stability.h"
+#include "povcodec/analysis/bench.h"
+#include "povcodec/analysis/stability.h"
 
 namespace povcodec::cli {
 

@@ -6,7 +6,7 @@
 
 #include "commands.h"
 #include "options.h"
-#include "povcodec/compare.h"
+#include "povcodec/analysis/compare.h"
 
 namespace povcodec::cli {
 

@@ -9,7 +9,7 @@
 
 #include "commands.h"
 #include "options.h"
-#include "povcodec/convert.h"
+#include "povcodec/format/convert.h"
 
 namespace povcodec::cli {
 

@@ -5,7 +5,8 @@
 
 #include "commands.h"
 #include "options.h"
-#include "povcodec/map_info.h"
+#include "povcodec/analysis/code_space.h"
+#include "povcodec/analysis/map_info.h"
 
 namespace povcodec::cli {
 
@@ -21,10 +22,6 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", v);
   return b;
-}
-
-uint64_t codesDefined(DirectionScheme s) {
-  return s == DirectionScheme::legacy ? kLegacyCodesDefined : 65536;
 }
 
 std::string kdSummary(const KdTreeReport& k) {

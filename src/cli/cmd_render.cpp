@@ -13,7 +13,8 @@
 #include "json_file.h"
 #include "options.h"
 #include "png_image.h"
-#include "povcodec/irradiance.h"
+#include "povcodec/render/irradiance.h"
+#include "preview.h"
 #include "truth_file.h"
 
 namespace povcodec::cli {

@@ -5,9 +5,9 @@
 
 #include "commands.h"
 #include "exr_image.h"
+#include "povcodec/analysis/scheme_geometry.h"
+#include "povcodec/analysis/stats.h"
 #include "povcodec/codec.h"
-#include "povcodec/stats.h"
-#include "povcodec/utilisation.h"
 
 namespace povcodec::cli {
 
@@ -22,7 +22,7 @@ struct SchemeFlags {
 
 // The scheme's coders, in column order: legacy's two decoders (POV-Ray's edge first), FS264's
 // two encoders (the default, nearest, first), tuned16's one (nearest: the only tuned16 coder in
-// the registry and the one convert writes, utilisation.h).
+// the registry and the one convert writes, scheme_geometry.h).
 std::vector<std::string> codersOf(const std::string& scheme) {
   if (scheme == "legacy") return {"legacy-edge", "legacy-centre"};
   if (scheme == "tuned16") return {"tuned16"};

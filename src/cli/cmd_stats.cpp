@@ -9,7 +9,7 @@
 #include "commands.h"
 #include "exr_image.h"
 #include "options.h"
-#include "povcodec/stats.h"
+#include "povcodec/analysis/stats.h"
 #include "truth_file.h"
 
 namespace povcodec::cli {

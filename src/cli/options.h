@@ -7,8 +7,8 @@
 #include <string>
 
 #include "povcodec/codecs/legacy.h"
-#include "povcodec/convert.h"
-#include "povcodec/map_reader.h"
+#include "povcodec/format/convert.h"
+#include "povcodec/format/map_reader.h"
 
 namespace povcodec::cli {
 

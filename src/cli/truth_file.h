@@ -8,7 +8,7 @@
 #include <string>
 
 #include "povcodec/error.h"
-#include "povcodec/scene_model.h"
+#include "povcodec/render/scene_model.h"
 
 namespace povcodec::cli {
 

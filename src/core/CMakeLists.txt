@@ -1,6 +1,6 @@
 # The core library: codecs, map reader and writer, analysis. No CLI, no image library.
-file(GLOB POVCODEC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/codecs/*.cpp)
+# One folder per layer: format/ (the map file), codecs/, analysis/, render/ (the gather estimate).
+file(GLOB_RECURSE POVCODEC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(povcodec_core STATIC ${POVCODEC_CORE_SOURCES})
 add_library(povcodec::core ALIAS povcodec_core)
 target_include_directories(povcodec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "povcodec/kd_tree_check.h"
-#include "povcodec/map_reader.h"
-#include "povcodec/trailer.h"
+#include "povcodec/format/kd_tree_check.h"
+#include "povcodec/format/map_reader.h"
+#include "povcodec/format/trailer.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // The bench harness and the direction sets: published figures reproduced, rows and ratios,
 // determinism. No speed is asserted (timings are benchmarks, not tests).
-#include "povcodec/bench.h"
+#include "povcodec/analysis/bench.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "povcodec/direction_sets.h"
+#include "povcodec/analysis/direction_sets.h"
 
 namespace povcodec {
 namespace {

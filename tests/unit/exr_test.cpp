@@ -11,9 +11,9 @@
 #include <map>
 
 #include "exr_image.h"
+#include "povcodec/analysis/stats.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
-#include "povcodec/stats.h"
 #include "test_util.h"
 
 namespace povcodec {

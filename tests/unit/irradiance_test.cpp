@@ -2,7 +2,7 @@
 // receiver checks, and on the real mirror map (render_scenes fixture) that the truth does not
 // depend on the codecs, that the pixels do not depend on the thread count, and that the EXR
 // holds them (read back with OpenEXR).
-#include "povcodec/irradiance.h"
+#include "povcodec/render/irradiance.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -15,6 +15,7 @@
 
 #include "exr_image.h"
 #include "png_image.h"
+#include "preview.h"
 #include "test_util.h"
 
 namespace povcodec {

@@ -1,6 +1,6 @@
 // The streaming kd-tree check against real POV-Ray maps, a tree built here with an exact median,
 // and the same records shuffled; and rgbeChannel's table, which info's flux range relies on.
-#include "povcodec/kd_tree_check.h"
+#include "povcodec/format/kd_tree_check.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <numeric>
 #include <random>
 
-#include "povcodec/map_reader.h"
-#include "povcodec/photon_map.h"
+#include "povcodec/format/map_reader.h"
+#include "povcodec/format/photon_map.h"
 
 namespace povcodec {
 namespace {

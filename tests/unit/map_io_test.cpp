@@ -6,9 +6,9 @@
 #include <random>
 
 #include "povcodec/codec.h"
-#include "povcodec/convert.h"
-#include "povcodec/map_reader.h"
-#include "povcodec/map_writer.h"
+#include "povcodec/format/convert.h"
+#include "povcodec/format/map_reader.h"
+#include "povcodec/format/map_writer.h"
 #include "test_util.h"
 
 namespace povcodec {

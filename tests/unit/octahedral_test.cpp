@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "povcodec/direction_sets.h"
+#include "povcodec/analysis/direction_sets.h"
 
 namespace povcodec {
 namespace {

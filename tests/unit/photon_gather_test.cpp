@@ -1,6 +1,6 @@
 // The surface photon gather (photon_gather.h): the kd-tree against a linear scan, POV-Ray's
 // per-photon weight, the adaptive search and the automatic radius. Synthetic photons only.
-#include "povcodec/photon_gather.h"
+#include "povcodec/render/photon_gather.h"
 
 #include <gtest/gtest.h>
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "povcodec/codecs/legacy.h"
-#include "povcodec/map_reader.h"
-#include "povcodec/scene_model.h"
+#include "povcodec/format/map_reader.h"
+#include "povcodec/render/scene_model.h"
 
 namespace povcodec {
 namespace {

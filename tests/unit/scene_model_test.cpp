@@ -1,6 +1,6 @@
 // The truth model of the test scenes: exact directions, the law of reflection, and every
 // photon the model refuses to explain.
-#include "povcodec/scene_model.h"
+#include "povcodec/render/scene_model.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "povcodec/direction_sets.h"
+#include "povcodec/analysis/direction_sets.h"
 
 namespace povcodec {
 namespace {

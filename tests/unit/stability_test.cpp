@@ -1,6 +1,6 @@
 // The stability matrix over the whole registry, a harness that can fail, and the naive
 // formulas that lose precision next to the stable forms the codecs use.
-#include "povcodec/stability.h"
+#include "povcodec/analysis/stability.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // mapStats (stats.h) against figures computed here independently, photon by photon: on
 // synthetic maps with known codes (made here, named as synthetic) and on the real POV-Ray
 // mirror map with its exact truth.
-#include "povcodec/stats.h"
+#include "povcodec/analysis/stats.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
-#include "povcodec/map_reader.h"
+#include "povcodec/format/map_reader.h"
 #include "test_util.h"
 
 namespace povcodec {
@@ -135,7 +135,7 @@ TEST(Stats, HistogramFiguresMatchAPhotonByPhotonComputation) {
   }
   EXPECT_EQ(r->comparisons[0].codesAvailable, 65536u);
   EXPECT_EQ(r->comparisons[1].codesAvailable, 32131u);
-  // The intrinsic floor beside each band is the scheme's (utilisation.h).
+  // The intrinsic floor beside each band is the scheme's (scheme_geometry.h).
   EXPECT_EQ(r->comparisons[0].bands[3].intrinsic.meanDeg,
             coderGeometry("fs264-nearest")->inRange(-60, -50).meanDeg);
 }

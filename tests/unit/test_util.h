@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "povcodec/photon_map.h"
+#include "povcodec/format/photon_map.h"
 
 namespace povcodec::test {
 

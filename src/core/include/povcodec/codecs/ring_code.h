@@ -228,7 +228,7 @@ class RingCode {
   // encoder: sites the trig centres, ties within 1e-14 in score). A vertex shared by several
   // cells is visited once for each, and a vertex of co-circular codes may be visited more than
   // once for one cell. This is the one search for those vertices: exactMaxError(nearest, ...)
-  // takes the supremum over all of them of the angle to decode(k), and utilisation.cpp's
+  // takes the supremum over all of them of the angle to decode(k), and scheme_geometry.cpp's
   // nearestGeometry each row's worst case and each cell's polygon (its test checks the search
   // against an independent construction of the cells by clipping, for fs264, tuned16 and
   // smith16). Memory a few rows; about 0.04 s for 65536 codes (tuned16, fs264).
@@ -248,6 +248,17 @@ class RingCode {
   struct HemisphereTables;  // lazily built decode tables
   template <class T>
   struct Hemisphere;
+
+  // The constructor's steps (ring_code_table.cpp), in this order.
+  void checkRowsAndCountCodes();
+  void findSymmetry();
+  void computeRowTrig();
+  void buildCodeBuckets();
+  void buildDecodeRows();
+  void buildRowSearch();
+  void buildKernelKeys();
+  void buildKernelRows();
+  void buildWinnerBands();
 
   Vec3 centreOf(int row, uint32_t j) const;  // trig, the definition of every decoder
   uint32_t lngRound(int row, double lng) const;

@@ -1,0 +1,380 @@
+#include "povcodec/analysis/stats.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <map>
+
+#include "povcodec/codec.h"
+
+namespace povcodec {
+
+namespace {
+
+// Records per read: 1.25 MiB of buffer, whatever the map's size.
+constexpr size_t kChunkRecords = 1 << 16;
+constexpr size_t kCodes = 1 << 16;
+
+// A set of 16-bit codes.
+struct CodeSet {
+  std::vector<uint64_t> words = std::vector<uint64_t>(kCodes / 64, 0);
+  void insert(uint16_t c) { words[c >> 6] |= uint64_t{1} << (c & 63); }
+  uint64_t size() const {
+    uint64_t n = 0;
+    for (uint64_t w : words) n += std::popcount(w);
+    return n;
+  }
+};
+
+// Every code's decoded direction under one coder, shared by the comparisons that use it.
+class DecodeCache {
+ public:
+  const std::vector<Vec3>& of(const DirectionCodec& c) {
+    auto [it, added] = tables_.try_emplace(c.name());
+    if (added) {
+      it->second.resize(kCodes);
+      for (uint32_t code = 0; code < kCodes; ++code) it->second[code] = c.decode(code);
+    }
+    return it->second;
+  }
+
+ private:
+  std::map<std::string, std::vector<Vec3>> tables_;
+};
+
+// One comparison being measured.
+struct Plan {
+  Comparison comparison;
+  const DirectionCodec* measured = nullptr;  // decodes (fresh: also encodes) the compared codes
+  DirectionScheme measuredScheme = DirectionScheme::legacy;
+  std::vector<uint16_t> table;  // conversion, transcoded: stored code -> compared code
+  const std::vector<Vec3>* decoded = nullptr;
+  std::vector<ErrorFigures> bands;
+  std::vector<CodeSet> usedInBand;
+  CodeSet used;
+  ErrorFigures overall;
+  std::vector<double> imageSum;  // per pixel: sum of errors
+};
+
+LegacyDecode decodeOf(std::string_view legacyCoder) {
+  return legacyCoder == "legacy-edge" ? LegacyDecode::edge : LegacyDecode::centre;
+}
+
+// The coders a scheme is read with when the truth is known: both legacy decoders (POV-Ray's own
+// and the cell centre, which converters use), and the one FS264 coder.
+std::vector<std::string> truthCoders(DirectionScheme s, Fs264Encoder encoder) {
+  if (s == DirectionScheme::legacy) return {"legacy-edge", "legacy-centre"};
+  return {coderName(s, LegacyDecode::centre, encoder)};
+}
+
+Result<const DirectionCodec*> codec(const std::string& name) {
+  if (const DirectionCodec* c = findCodec(name)) return c;
+  return fail("", "codec " + name + " is not in this build's registry");
+}
+
+// The comparisons, in the order of the table (stats.h).
+Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& o) {
+  std::vector<DirectionScheme> against;
+  for (DirectionScheme s : o.against)
+    if (std::find(against.begin(), against.end(), s) == against.end()) against.push_back(s);
+
+  std::vector<Plan> plans;
+  auto add = [&](Measure m, const std::string& scheme, const std::string& source,
+                 DirectionScheme measuredScheme) -> Result<Plan*> {
+    auto c = codec(scheme);
+    if (!c) return povcodec::unexpected(c.error());
+    Plan& p = plans.emplace_back();
+    p.comparison = {m, scheme, source};
+    p.measured = *c;
+    p.measuredScheme = measuredScheme;
+    return &p;
+  };
+
+  if (!o.truth) {
+    const std::string source = coderName(stored, o.legacyDecode, o.encoder);
+    for (DirectionScheme t : against) {
+      auto p = add(Measure::conversion, coderName(t, o.legacyDecode, o.encoder), source, t);
+      if (!p) return povcodec::unexpected(p.error());
+      (*p)->table = buildTranslation(stored, t, o.legacyDecode, o.encoder);
+    }
+    return plans;
+  }
+  for (const std::string& d : truthCoders(stored, o.encoder))
+    if (auto p = add(Measure::stored, d, "", stored); !p) return povcodec::unexpected(p.error());
+  for (DirectionScheme t : against) {
+    if (t == stored) continue;
+    for (const std::string& src : truthCoders(stored, o.encoder))
+      for (const std::string& dst : truthCoders(t, o.encoder)) {
+        auto p = add(Measure::transcoded, dst, src, t);
+        if (!p) return povcodec::unexpected(p.error());
+        const LegacyDecode how = stored == DirectionScheme::legacy ? decodeOf(src) : o.legacyDecode;
+        (*p)->table = buildTranslation(stored, t, how, o.encoder);
+      }
+  }
+  for (DirectionScheme t : against) {
+    if (t == stored) continue;
+    for (const std::string& dst : truthCoders(t, o.encoder))
+      if (auto p = add(Measure::fresh, dst, "", t); !p) return povcodec::unexpected(p.error());
+  }
+  return plans;
+}
+
+}  // namespace
+
+std::string_view measureName(Measure m) {
+  switch (m) {
+    case Measure::conversion:
+      return "conversion";
+    case Measure::stored:
+      return "stored";
+    case Measure::transcoded:
+      return "transcoded";
+    case Measure::fresh:
+      return "fresh";
+  }
+  return "unknown";
+}
+
+std::string Comparison::label() const {
+  switch (measure) {
+    case Measure::conversion:
+      return scheme;
+    case Measure::transcoded:
+      return "transcoded " + scheme + " from " + source;
+    default:
+      return std::string(measureName(measure)) + " " + scheme;
+  }
+}
+
+double ErrorFigures::rmsDeg() const {
+  return photons ? std::sqrt(sumSqDeg / photons) : 0;
+}
+
+std::string coderName(DirectionScheme s, LegacyDecode legacyDecode, Fs264Encoder encoder) {
+  if (s == DirectionScheme::legacy)
+    return legacyDecode == LegacyDecode::edge ? "legacy-edge" : "legacy-centre";
+  if (s == DirectionScheme::tuned16) return "tuned16";
+  return encoder == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
+}
+
+double entropyBits(const std::vector<uint64_t>& histogram) {
+  uint64_t total = 0;
+  for (uint64_t h : histogram) total += h;
+  if (total == 0) return 0;
+  double bits = 0;
+  for (uint64_t h : histogram)
+    if (h) {
+      const double p = static_cast<double>(h) / total;
+      bits -= p * std::log2(p);
+    }
+  return bits;
+}
+
+size_t imagePixel(Vec3 u, int height) {
+  const int width = 2 * height;
+  const double lat = latitudeDeg(u);
+  const double lng = std::atan2(u.z, u.x) * kDegPerRad;  // from +X toward +Z, FORMAT.md
+  const int row = std::clamp(static_cast<int>((90 - lat) / 180 * height), 0, height - 1);
+  const int col = std::clamp(static_cast<int>((lng + 180) / 360 * width), 0, width - 1);
+  return static_cast<size_t>(row) * width + col;
+}
+
+double pixelSolidAngle(int row, int height) {
+  const double top = 90 - 180.0 * row / height, bottom = 90 - 180.0 * (row + 1) / height;
+  return bandArea(bottom, top) / (2 * height);
+}
+
+std::string errorChannelName(const Comparison& c) {
+  std::string name = c.label();
+  std::replace(name.begin(), name.end(), ' ', '.');
+  return name + ".error_deg";
+}
+
+ErrorImage intrinsicErrorImage(const std::vector<const DirectionCodec*>& codecs, int height) {
+  ErrorImage img;
+  img.height = height;
+  img.width = 2 * height;
+  const size_t pixels = size_t{2} * height * height;
+  // Pixel centre directions, shared by every codec.
+  std::vector<Vec3> centre(pixels);
+  for (int row = 0; row < height; ++row) {
+    const double lat = (90 - (row + 0.5) * 180.0 / height) / kDegPerRad;
+    for (int col = 0; col < img.width; ++col) {
+      const double lng = (-180 + (col + 0.5) * 360.0 / img.width) / kDegPerRad;
+      centre[static_cast<size_t>(row) * img.width + col] = directionAt(lat, lng);
+    }
+  }
+  std::vector<uint32_t> codes(pixels);
+  std::vector<Vec3> decoded(pixels);
+  for (const DirectionCodec* c : codecs) {
+    c->encodeMany(centre, codes);
+    c->decodeMany(codes, decoded);
+    ImageChannel ch{c->name() + ".error_deg", std::vector<float>(pixels)};
+    for (size_t i = 0; i < pixels; ++i)
+      ch.pixels[i] = static_cast<float>(angleDeg(centre[i], decoded[i]));
+    img.channels.push_back(std::move(ch));
+  }
+  return img;
+}
+
+Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
+  auto reader = MapReader::open(path, o.read);
+  if (!reader) return povcodec::unexpected(reader.error());
+  StatsReport report;
+  report.path = path;
+  report.bands = o.bands;
+  const DirectionScheme stored = reader->layout().scheme;
+  const Endian endian = reader->layout().endian;
+
+  auto referenceCodec = codec(coderName(stored, o.legacyDecode, o.encoder));
+  if (!referenceCodec) return fail(path, referenceCodec.error().message);
+  auto made = makePlans(stored, o);
+  if (!made) return fail(path, made.error().message);
+  std::vector<Plan>& plans = *made;
+  DecodeCache cache;
+  const size_t nBands = o.bands.size();
+  const size_t pixels = o.imageHeight > 0 ? size_t{2} * o.imageHeight * o.imageHeight : 0;
+  for (Plan& p : plans) {
+    p.decoded = &cache.of(*p.measured);
+    p.bands.resize(nBands);
+    p.usedInBand.resize(nBands);
+    p.imageSum.assign(pixels, 0);
+  }
+  std::vector<double> imageCount(pixels, 0);
+
+  std::vector<uint64_t> histogram[2] = {std::vector<uint64_t>(kCodes, 0),
+                                        std::vector<uint64_t>(kCodes, 0)};
+  std::map<Unexplained, uint64_t> excluded;
+  std::vector<PhotonRecord> buffer(kChunkRecords);
+  const bool countUndefined = stored == DirectionScheme::legacy;
+
+  for (;;) {
+    auto chunk = reader->next(buffer);
+    if (!chunk) return povcodec::unexpected(chunk.error());
+    if (chunk->count == 0) break;
+    const bool surface = chunk->section == Section::surface;
+    if (!(surface ? o.surface : o.media)) continue;
+    (surface ? report.surface : report.media) += chunk->count;
+    std::vector<uint64_t>& h = histogram[surface ? 0 : 1];
+    if (!o.truth) {
+      // Without a truth everything follows from the codes: just count them.
+      for (size_t i = 0; i < chunk->count; ++i) ++h[readDirectionCode(stored, buffer[i])];
+      continue;
+    }
+    for (size_t i = 0; i < chunk->count; ++i) {
+      const PhotonRecord& r = buffer[i];
+      const uint16_t code = readDirectionCode(stored, r);
+      ++h[code];
+      float loc[3];
+      photonLocation(r, endian, loc);
+      const auto truth = trueDirection(*o.truth, {loc[0], loc[1], loc[2]});
+      if (!truth) {
+        ++excluded[truth.error()];
+        continue;
+      }
+      ++report.measured;
+      const size_t band = o.bands.bandOf(latitudeDeg(*truth));
+      const size_t pixel = pixels ? imagePixel(*truth, o.imageHeight) : 0;
+      if (pixels) imageCount[pixel] += 1;
+      for (Plan& p : plans) {
+        uint16_t c = code;
+        if (p.comparison.measure == Measure::transcoded) c = p.table[code];
+        if (p.comparison.measure == Measure::fresh)
+          c = static_cast<uint16_t>(p.measured->encode(*truth));
+        const double err = angleDeg(*truth, (*p.decoded)[c]);
+        p.bands[band].add(err);
+        p.usedInBand[band].insert(c);
+        p.used.insert(c);
+        if (pixels) p.imageSum[pixel] += err;
+      }
+    }
+  }
+  report.layout = reader->layout();
+
+  // The code histogram: entropy, distinct codes, undefined codes and, without a truth, every
+  // figure (each code's photons share one reference direction and one converted code).
+  const std::vector<Vec3>& reference = cache.of(**referenceCodec);
+  std::vector<uint64_t> combined(kCodes);
+  for (uint32_t c = 0; c < kCodes; ++c) {
+    const uint64_t n = histogram[0][c] + histogram[1][c];
+    combined[c] = n;
+    if (!n) continue;
+    ++report.distinctCodes;
+    if (countUndefined && isUndefinedLegacyCode(static_cast<uint16_t>(c)))
+      report.undefinedCodes += n;
+    if (o.truth) continue;
+    const Vec3 ref = reference[c];
+    const size_t band = o.bands.bandOf(latitudeDeg(ref));
+    const size_t pixel = pixels ? imagePixel(ref, o.imageHeight) : 0;
+    if (pixels) imageCount[pixel] += n;
+    for (Plan& p : plans) {
+      const uint16_t t = p.table[c];
+      const double err = angleDeg(ref, (*p.decoded)[t]);
+      p.bands[band].add(err, n);
+      p.usedInBand[band].insert(t);
+      p.used.insert(t);
+      if (pixels) p.imageSum[pixel] += err * n;
+    }
+  }
+  if (!o.truth) report.measured = report.surface + report.media;
+  report.reference = o.truth ? "truth" : coderName(stored, o.legacyDecode, o.encoder);
+  report.entropyBits = entropyBits(combined);
+  report.entropySurfaceBits = entropyBits(histogram[0]);
+  report.entropyMediaBits = entropyBits(histogram[1]);
+  for (const auto& [why, n] : excluded) report.excluded.emplace_back(why, n);
+
+  // Codes each compared coder has in each band, by their decoded latitude.
+  std::map<std::string, std::vector<uint64_t>> available;
+  for (Plan& p : plans) {
+    auto [it, added] = available.try_emplace(p.comparison.scheme);
+    if (!added) continue;
+    it->second.assign(nBands, 0);
+    for (uint32_t c = 0; c < kCodes; ++c)
+      if (isDefinedCode(p.measuredScheme, static_cast<uint16_t>(c)))
+        ++it->second[o.bands.bandOf(latitudeDeg((*p.decoded)[c]))];
+  }
+
+  for (Plan& p : plans) {
+    ComparisonStats s;
+    s.comparison = p.comparison;
+    const CoderGeometry* g = coderGeometry(p.comparison.scheme);
+    s.intrinsicKnown = g != nullptr;
+    if (g) s.intrinsic = {g->meanErrorDeg, g->maxErrorDeg};
+    s.codesAvailable = codesDefined(p.measuredScheme);
+    s.codesUsed = p.used.size();
+    for (size_t b = 0; b < nBands; ++b) {
+      BandStats bs;
+      bs.error = p.bands[b];
+      bs.codesAvailable = available[p.comparison.scheme][b];
+      bs.codesUsed = p.usedInBand[b].size();
+      if (g) bs.intrinsic = g->inRange(o.bands[b].loDeg, o.bands[b].hiDeg);
+      s.overall.photons += bs.error.photons;
+      s.overall.sumDeg += bs.error.sumDeg;
+      s.overall.sumSqDeg += bs.error.sumSqDeg;
+      s.overall.maxDeg = std::max(s.overall.maxDeg, bs.error.maxDeg);
+      s.bands.push_back(bs);
+    }
+    report.comparisons.push_back(std::move(s));
+  }
+
+  if (pixels) {
+    ErrorImage img;
+    img.height = o.imageHeight;
+    img.width = 2 * o.imageHeight;
+    for (const Plan& p : plans) {
+      ImageChannel c{errorChannelName(p.comparison), std::vector<float>(pixels, 0.0f)};
+      for (size_t i = 0; i < pixels; ++i)
+        if (imageCount[i] > 0) c.pixels[i] = static_cast<float>(p.imageSum[i] / imageCount[i]);
+      img.channels.push_back(std::move(c));
+    }
+    ImageChannel density{kDensityChannel, std::vector<float>(pixels)};
+    for (size_t i = 0; i < pixels; ++i)
+      density.pixels[i] = static_cast<float>(
+          imageCount[i] / pixelSolidAngle(static_cast<int>(i / img.width), img.height));
+    img.channels.push_back(std::move(density));
+    report.image = std::move(img);
+  }
+  return report;
+}
+
+}  // namespace povcodec

@@ -1,0 +1,222 @@
+#include "povcodec/format/convert.h"
+
+#include <array>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "povcodec/codec.h"
+#include "povcodec/format/map_writer.h"
+
+namespace povcodec {
+
+namespace {
+
+// Records per read/write: 320 KiB, three buffers of it in flight (write-behind below), whatever
+// the map's size. Together they stay within a 1 MiB L2, so the translation, the CRC and
+// write(2)'s copy find the records read(2) just put there: 80-82 ms against 89 ms with 2^16
+// records per chunk for a 10M-photon map here (--no-sync, best of 5, same run).
+constexpr size_t kChunkRecords = 1 << 14;
+
+const DirectionCodec& codecFor(DirectionScheme s, LegacyDecode legacyDecode, Fs264Encoder enc) {
+  const char* name = nullptr;
+  if (s == DirectionScheme::legacy)
+    name = legacyDecode == LegacyDecode::centre ? "legacy-centre" : "legacy-edge";
+  else if (s == DirectionScheme::tuned16)
+    name = "tuned16";  // one encoder: nearest
+  else
+    name = enc == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
+  return *findCodec(name);
+}
+
+// Write-behind: the map's writes run on a second thread, in the order posted, while the
+// calling thread reads and translates the next chunk. A page-cached 200 MB map costs about as
+// much CPU in read(2) and the translation as in write(2), so the two overlap on two cores
+// (tools/bench_convert.sh measures convert against cp). After a task fails the rest are
+// skipped; drain() returns the first failure. The destructor drops what has not started and
+// joins, so a conversion abandoned on a read error leaves no task running.
+class WriteBehind {
+ public:
+  using Task = std::function<Result<void>()>;
+
+  WriteBehind() : thread_([this] { loop(); }) {}
+  WriteBehind(const WriteBehind&) = delete;
+  WriteBehind& operator=(const WriteBehind&) = delete;
+  ~WriteBehind() {
+    {
+      std::lock_guard lock(mutex_);
+      completed_ += tasks_.size();
+      tasks_.clear();
+      closing_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+
+  // Queues a task; its ticket is for waitFor().
+  uint64_t post(Task task) {
+    std::lock_guard lock(mutex_);
+    tasks_.push_back(std::move(task));
+    wake_.notify_all();
+    return posted_++;
+  }
+
+  // Returns once the task of `ticket` has run (or been skipped after a failure).
+  void waitFor(uint64_t ticket) {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [&] { return completed_ > ticket; });
+  }
+
+  bool failed() {
+    std::lock_guard lock(mutex_);
+    return error_.has_value();
+  }
+
+  // Waits for every task posted; the first failure, if any.
+  Result<void> drain() {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [&] { return completed_ == posted_; });
+    if (error_) return povcodec::unexpected(*error_);
+    return {};
+  }
+
+ private:
+  void loop() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return closing_ || !tasks_.empty(); });
+      if (tasks_.empty()) return;
+      Task task = std::move(tasks_.front());
+      tasks_.pop_front();
+      if (!error_) {
+        lock.unlock();
+        Result<void> r;
+        try {
+          r = task();
+        } catch (const std::exception& e) {  // out of memory: fail the conversion, not the process
+          r = fail("", std::string("internal error: ") + e.what());
+        }
+        lock.lock();
+        if (!r && !error_) error_ = r.error();
+      }
+      ++completed_;
+      done_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::deque<Task> tasks_;
+  uint64_t posted_ = 0, completed_ = 0;
+  std::optional<Error> error_;
+  bool closing_ = false;
+  std::thread thread_;  // last: starts once the members above exist
+};
+
+}  // namespace
+
+std::vector<uint16_t> buildTranslation(DirectionScheme from, DirectionScheme to,
+                                       LegacyDecode legacyDecode, Fs264Encoder encoder) {
+  std::vector<uint16_t> table(1 << 16);
+  if (from == to) {
+    for (uint32_t c = 0; c < table.size(); ++c) table[c] = static_cast<uint16_t>(c);
+    return table;
+  }
+  const DirectionCodec& source = codecFor(from, legacyDecode, encoder);
+  const DirectionCodec& target = codecFor(to, legacyDecode, encoder);
+  // The batch forms: no virtual call per code, and FS264's encoder runs its vector kernel
+  // (the same codes as encode(), which the fast encoder's identity tests hold it to). In
+  // blocks: 1.5 MB of directions at once would be fresh memory, and page faults cost more than
+  // the 65536 encodes on the VMs this was measured on.
+  constexpr uint32_t kBlock = 2048;
+  std::vector<uint32_t> codes(kBlock);
+  std::vector<Vec3> directions(kBlock);
+  for (uint32_t first = 0; first < table.size(); first += kBlock) {
+    for (uint32_t i = 0; i < kBlock; ++i) codes[i] = first + i;
+    source.decodeMany(codes, directions);
+    target.encodeMany(directions, codes);
+    for (uint32_t i = 0; i < kBlock; ++i) table[first + i] = static_cast<uint16_t>(codes[i]);
+  }
+  return table;
+}
+
+Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
+                                 const ConvertOptions& options) {
+  if (in != "-" && out != "-" && (in == out || sameFile(in, out)))
+    return fail(out, "is the input file; povcodec never writes over its input");
+  auto reader = MapReader::open(in, options.read);
+  if (!reader) return povcodec::unexpected(reader.error());
+  const MapLayout& layout = reader->layout();
+
+  ConvertReport report;
+  report.from = layout.scheme;
+  report.to = options.to;
+  report.endian = layout.endian;
+  const auto table =
+      buildTranslation(report.from, report.to, options.legacyDecode, options.encoder);
+
+  // One lookup per record: bits 0-15 the target code, bit 16 set for a legacy source code
+  // POV-Ray never writes (the loop runs 10 million times on a 10M-photon map; with the inline
+  // byte accessors of photon_map.h it is a few instructions).
+  std::vector<uint32_t> lookup(table.size());
+  const bool fromLegacy = report.from == DirectionScheme::legacy;
+  for (uint32_t c = 0; c < table.size(); ++c) {
+    const bool undefined = fromLegacy && isUndefinedLegacyCode(static_cast<uint16_t>(c));
+    lookup[c] = table[c] | (undefined ? 1u << 16 : 0u);
+  }
+
+  // Chunk k is read into buffer k % kBuffers once the write of chunk k - kBuffers is done.
+  constexpr size_t kBuffers = 3;
+  std::array<std::vector<PhotonRecord>, kBuffers> buffers;
+  std::array<uint64_t, kBuffers> lastWrite{};  // ticket of the write that last used each buffer
+
+  auto writer = MapWriter::create(out, layout.endian, options.durability);
+  if (!writer) return povcodec::unexpected(writer.error());
+  // Declared after the writer and the buffers: destroyed (joined) first, so no task outlives
+  // what it writes from or to, whichever way this function returns.
+  WriteBehind behind;
+  const uint64_t surfaceCount = layout.surfaceCount;
+  behind.post([&] { return writer->beginSection(Section::surface, surfaceCount); });
+  for (size_t k = 0;; ++k) {
+    const size_t b = k % kBuffers;
+    if (k >= kBuffers) behind.waitFor(lastWrite[b]);
+    if (behind.failed()) break;  // the writer's error is returned below
+    std::vector<PhotonRecord>& buffer = buffers[b];
+    if (buffer.empty()) buffer.resize(kChunkRecords);
+    auto chunk = reader->next(buffer);
+    if (!chunk) return povcodec::unexpected(chunk.error());
+    if (chunk->count == 0) break;
+    if (chunk->section == Section::media && chunk->first == 0) {
+      const uint64_t mediaCount = *layout.mediaCount;
+      behind.post([&, mediaCount] { return writer->beginSection(Section::media, mediaCount); });
+    }
+    uint64_t undefined = 0;
+    for (size_t i = 0; i < chunk->count; ++i) {
+      PhotonRecord& r = buffer[i];
+      const uint32_t t = lookup[readDirectionCode(report.from, r)];
+      undefined += t >> 16;
+      writeDirectionCode(report.to, static_cast<uint16_t>(t), r);
+    }
+    report.undefinedSourceCodes += undefined;
+    (chunk->section == Section::surface ? report.surface : report.media) += chunk->count;
+    const std::span<const PhotonRecord> records(buffer.data(), chunk->count);
+    lastWrite[b] = behind.post([&, records] { return writer->write(records); });
+  }
+  if (!behind.failed()) {
+    // An empty media section produced no chunk: its count still has to be written.
+    if (report.media == 0) behind.post([&] { return writer->beginSection(Section::media, 0); });
+    const DirectionScheme to = report.to;
+    behind.post([&, to] { return writer->finish(to); });
+  }
+  if (auto ok = behind.drain(); !ok) {
+    Error e = ok.error();
+    if (e.path.empty()) e.path = out;  // the internal error of a task names the file it wrote
+    return povcodec::unexpected(std::move(e));
+  }
+  return report;
+}
+
+}  // namespace povcodec

@@ -1,0 +1,307 @@
+#include "povcodec/format/map_reader.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <bit>
+#include <cerrno>
+#include <cstring>
+#include <limits>
+#include <utility>
+
+#include "povcodec/format/map_writer.h"
+
+namespace povcodec {
+
+namespace {
+
+// glibc's fread reads a large request straight into the caller's buffer in whole multiples of
+// the stream's buffer size and copies only the rest through that buffer. Callers read records
+// in chunks of 2^k records, 20 * 2^k bytes, a multiple of 64 KiB from k = 14: with this size
+// they bypass the copy (a 1 MiB buffer sent most bytes through an extra memmove, 5-7% of
+// convert's CPU time on a 200 MB map).
+constexpr size_t kStdioBuffer = 1 << 16;
+constexpr Endian kNative =
+    std::endian::native == std::endian::little ? Endian::little : Endian::big;
+
+uint32_t swap32(uint32_t v) {
+  return (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24);
+}
+
+int32_t decodeCount(const uint8_t raw[4], Endian e) {
+  uint32_t v;
+  std::memcpy(&v, raw, 4);
+  if (e != kNative) v = swap32(v);
+  return static_cast<int32_t>(v);
+}
+
+std::string systemError() {
+  return std::strerror(errno);
+}
+
+struct Plan {
+  uint64_t surface = 0, media = 0;
+  std::optional<Trailer> trailer;
+};
+
+// Reads `n` bytes at `offset` of a seekable file.
+bool readAt(std::FILE* f, uint64_t offset, void* dst, size_t n) {
+  return ::fseeko(f, static_cast<off_t>(offset), SEEK_SET) == 0 && std::fread(dst, 1, n, f) == n;
+}
+
+// Works out the sections of a regular file of `size` bytes read in byte order `e`, with the
+// first fault found as the error.
+Result<Plan> planFile(std::FILE* f, const std::string& path, uint64_t size, Endian e) {
+  uint8_t raw[4];
+  if (size == 0) return failAt(path, 0, "empty file: no surface photon count");
+  if (size < kCountBytes)
+    return failAt(path, 0,
+                  "file is " + std::to_string(size) + " bytes: truncated surface photon count");
+  if (!readAt(f, 0, raw, 4)) return failAt(path, 0, "cannot read: " + systemError());
+  const int32_t s = decodeCount(raw, e);
+  if (s < 0) return failAt(path, 0, "negative surface photon count " + std::to_string(s));
+  const uint64_t mediaAt = kCountBytes + kRecordBytes * static_cast<uint64_t>(s);
+  if (mediaAt > size)
+    return failAt(path, 0,
+                  "surface photon count " + std::to_string(s) + " needs " +
+                      std::to_string(mediaAt) + " bytes but the file has " + std::to_string(size) +
+                      " (truncated record, or a wrong count)");
+  if (mediaAt + kCountBytes > size)
+    return failAt(path, mediaAt,
+                  "truncated media photon count (file ends after the surface section)");
+  if (!readAt(f, mediaAt, raw, 4)) return failAt(path, mediaAt, "cannot read: " + systemError());
+  const int32_t m = decodeCount(raw, e);
+  if (m < 0) return failAt(path, mediaAt, "negative media photon count " + std::to_string(m));
+  const uint64_t bodyEnd = mediaAt + kCountBytes + kRecordBytes * static_cast<uint64_t>(m);
+  if (bodyEnd > size)
+    return failAt(path, mediaAt,
+                  "media photon count " + std::to_string(m) + " needs the file to be at least " +
+                      std::to_string(bodyEnd) + " bytes but it has " + std::to_string(size) +
+                      " (truncated record, or a wrong count)");
+  Plan plan{static_cast<uint64_t>(s), static_cast<uint64_t>(m), std::nullopt};
+  const uint64_t rest = size - bodyEnd;
+  if (rest == 0) return plan;
+  uint8_t t[kTrailerBytes] = {};
+  const size_t got = static_cast<size_t>(std::min<uint64_t>(rest, kTrailerBytes));
+  if (!readAt(f, bodyEnd, t, got)) return failAt(path, bodyEnd, "cannot read: " + systemError());
+  auto trailer = parseTrailer(t, rest, path, bodyEnd);
+  if (!trailer) return povcodec::unexpected(trailer.error());
+  if (trailer->endian != e)
+    return failAt(path, bodyEnd + 24,
+                  "trailer says the map is " + std::string(endianName(trailer->endian)) +
+                      "-endian but its counts read as " + std::string(endianName(e)) + "-endian");
+  plan.trailer = *trailer;
+  return plan;
+}
+
+}  // namespace
+
+MapReader::MapReader(MapReader&& o) noexcept {
+  *this = std::move(o);
+}
+
+MapReader& MapReader::operator=(MapReader&& o) noexcept {
+  if (this != &o) {
+    if (ownsFile_ && file_) std::fclose(file_);
+    path_ = std::move(o.path_);
+    options_ = o.options_;
+    layout_ = o.layout_;
+    file_ = std::exchange(o.file_, nullptr);
+    ownsFile_ = std::exchange(o.ownsFile_, false);
+    seekable_ = o.seekable_;
+    offset_ = o.offset_;
+    bodyCrc_ = o.bodyCrc_;
+    checkCrc_ = o.checkCrc_;
+    section_ = o.section_;
+    doneInSection_ = o.doneInSection_;
+    finished_ = o.finished_;
+    buffer_ = std::move(o.buffer_);
+  }
+  return *this;
+}
+
+MapReader::~MapReader() {
+  if (ownsFile_ && file_) std::fclose(file_);
+}
+
+Result<MapReader> MapReader::open(const std::string& path, const ReadOptions& options) {
+  if (path == "-") return open(stdin, "(standard input)", std::nullopt, options);
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return fail(path, "cannot open: " + systemError());
+  if (S_ISDIR(st.st_mode)) return fail(path, "is a directory, not a photon map");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return fail(path, "cannot open: " + systemError());
+  std::unique_ptr<char[]> buffer(new char[kStdioBuffer]);
+  std::setvbuf(f, buffer.get(), _IOFBF, kStdioBuffer);
+  std::optional<uint64_t> size;
+  if (S_ISREG(st.st_mode)) {
+    size = static_cast<uint64_t>(st.st_size);
+    // One front-to-back pass: a larger readahead when the map is not already cached. Advice
+    // only; a failure changes nothing.
+    ::posix_fadvise(::fileno(f), 0, 0, POSIX_FADV_SEQUENTIAL);
+  }
+  auto r = open(f, path, size, options);
+  if (!r) {
+    std::fclose(f);
+    return r;
+  }
+  r->ownsFile_ = true;
+  r->buffer_ = std::move(buffer);
+  return r;
+}
+
+Result<MapReader> MapReader::open(std::FILE* stream, const std::string& name,
+                                  std::optional<uint64_t> size, const ReadOptions& options) {
+  MapReader r;
+  const std::string& path = name;
+  r.path_ = name;
+  r.options_ = options;
+  r.file_ = stream;
+  r.seekable_ = size.has_value();
+  r.layout_.fileSize = size;
+
+  if (r.seekable_) {
+    const uint64_t size = *r.layout_.fileSize;
+    Result<Plan> plan = fail(path, "unreachable");
+    if (options.endian) {
+      r.layout_.endian = *options.endian;
+      plan = planFile(r.file_, path, size, *options.endian);
+    } else {
+      // POV-Ray writes native order; a map from a machine of the other order is recognised by
+      // its counts fitting the file size only when byte-swapped.
+      const Endian other = kNative == Endian::little ? Endian::big : Endian::little;
+      r.layout_.endian = kNative;
+      plan = planFile(r.file_, path, size, kNative);
+      if (!plan) {
+        auto swapped = planFile(r.file_, path, size, other);
+        if (swapped) {
+          plan = swapped;
+          r.layout_.endian = other;
+        }
+      }
+    }
+    if (!plan) return povcodec::unexpected(plan.error());
+    r.layout_.surfaceCount = plan->surface;
+    r.layout_.mediaCount = plan->media;
+    r.layout_.trailer = plan->trailer;
+    if (::fseeko(r.file_, 0, SEEK_SET) != 0) return fail(path, "cannot seek: " + systemError());
+  } else {
+    r.layout_.endian = options.endian.value_or(kNative);
+  }
+  // A seekable map without a trailer has no CRC to check: skip computing one.
+  r.checkCrc_ = !r.seekable_ || r.layout_.trailer.has_value();
+  if (r.layout_.trailer) {
+    r.layout_.scheme = r.layout_.trailer->scheme;
+    r.layout_.schemeFromTrailer = true;
+  }
+  if (options.scheme) {
+    r.layout_.scheme = *options.scheme;
+    r.layout_.schemeFromTrailer = false;
+  }
+
+  auto count = r.readCount(Section::surface);
+  if (!count) return povcodec::unexpected(count.error());
+  r.layout_.surfaceCount = *count;
+  return r;
+}
+
+Result<void> MapReader::readExact(void* dst, uint64_t n, const char* what) {
+  const size_t got = std::fread(dst, 1, n, file_);
+  if (got != n) {
+    if (std::ferror(file_)) return failAt(path_, offset_ + got, "cannot read: " + systemError());
+    return failAt(path_, offset_ + got, std::string("file ends inside ") + what);
+  }
+  if (checkCrc_) bodyCrc_ = crc32Fast(bodyCrc_, dst, n);
+  offset_ += n;
+  return {};
+}
+
+Result<uint64_t> MapReader::readCount(Section s) {
+  uint8_t raw[4];
+  const uint64_t at = offset_;
+  if (offset_ == 0 && !seekable_) {
+    // Empty input is its own fault, not a truncated count.
+    const int c = std::fgetc(file_);
+    if (c == EOF) return failAt(path_, 0, "empty input: no surface photon count");
+    std::ungetc(c, file_);
+  }
+  auto ok = readExact(
+      raw, 4, s == Section::surface ? "the surface photon count" : "the media photon count");
+  if (!ok) return povcodec::unexpected(ok.error());
+  const int32_t v = decodeCount(raw, layout_.endian);
+  if (v < 0)
+    return failAt(path_, at,
+                  "negative " + std::string(sectionName(s)) + " photon count " + std::to_string(v));
+  return static_cast<uint64_t>(v);
+}
+
+Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
+  if (finished_) return Chunk{Section::media, 0, 0};
+  if (section_ == Section::surface && doneInSection_ == layout_.surfaceCount) {
+    auto count = readCount(Section::media);
+    if (!count) return povcodec::unexpected(count.error());
+    layout_.mediaCount = *count;
+    section_ = Section::media;
+    doneInSection_ = 0;
+  }
+  const uint64_t total = section_ == Section::surface ? layout_.surfaceCount : *layout_.mediaCount;
+  if (section_ == Section::media && doneInSection_ == total) {
+    auto done = finish();
+    if (!done) return povcodec::unexpected(done.error());
+    return Chunk{Section::media, doneInSection_, 0};
+  }
+  const size_t n = static_cast<size_t>(std::min<uint64_t>(out.size(), total - doneInSection_));
+  const size_t got = std::fread(out.data(), kRecordBytes, n, file_);
+  if (got != n) {
+    if (std::ferror(file_)) return failAt(path_, offset_, "cannot read: " + systemError());
+    const uint64_t at = offset_ + got * kRecordBytes;
+    return failAt(path_, at,
+                  "file ends inside " + std::string(sectionName(section_)) + " photon " +
+                      std::to_string(doneInSection_ + got) + " of " + std::to_string(total) +
+                      " (truncated record)");
+  }
+  if (checkCrc_) bodyCrc_ = crc32Fast(bodyCrc_, out.data(), n * kRecordBytes);
+  offset_ += n * kRecordBytes;
+  Chunk c{section_, doneInSection_, n};
+  doneInSection_ += n;
+  return c;
+}
+
+Result<void> MapReader::finish() {
+  finished_ = true;
+  const uint64_t bodyEnd = offset_;
+  if (!seekable_) {
+    // What follows the media section: nothing, or a trailer. Read at most one byte more than a
+    // trailer so that longer junk is recognised without reading it all.
+    uint8_t t[kTrailerBytes + 1];
+    const size_t got = std::fread(t, 1, sizeof t, file_);
+    if (std::ferror(file_)) return failAt(path_, bodyEnd, "cannot read: " + systemError());
+    if (got > 0) {
+      auto trailer = parseTrailer(t, got, path_, bodyEnd);
+      if (!trailer) return povcodec::unexpected(trailer.error());
+      layout_.trailer = *trailer;
+      if (!options_.scheme && trailer->scheme != layout_.scheme)
+        return failAt(path_, bodyEnd + 12,
+                      "the trailer says this is a " + std::string(schemeName(trailer->scheme)) +
+                          " map, but standard input was read as " +
+                          std::string(schemeName(layout_.scheme)) + ": pass --from " +
+                          std::string(schemeName(trailer->scheme)));
+    }
+  }
+  if (layout_.trailer && layout_.trailer->bodyCrc != bodyCrc_)
+    return failAt(path_, bodyEnd + 20,
+                  "body CRC mismatch: the map was changed or damaged after povcodec wrote it");
+  return {};
+}
+
+void photonLocation(const PhotonRecord& r, Endian e, float out[3]) {
+  for (int i = 0; i < 3; ++i) {
+    uint32_t v;
+    std::memcpy(&v, &r.loc[i], 4);
+    if (e != kNative) v = swap32(v);
+    std::memcpy(&out[i], &v, 4);
+  }
+}
+
+}  // namespace povcodec
