@@ -1,43 +1,30 @@
-// The one photon map writer. Output appears whole or not at all: a regular (or not yet
-// existing) OUT is written to a temporary file in OUT's own folder, flushed, synced and renamed
-// over OUT; on any failure the temporary file is removed and OUT is untouched. A device, FIFO or
-// "-" (standard output) is written directly, since renaming over it would replace it.
+// The one photon map writer. Output appears whole or not at all (atomic_file.h: a temporary
+// file in OUT's folder, synced and renamed into place; devices, FIFOs and "-" written directly).
 //
 // Speed (a 10M-photon map is 200 MB): records are written with write(2) straight from the
-// caller's buffer, and writeback of the temporary file is started every few MiB
-// (sync_file_range), so the disk works while the map is still being converted and the final
-// fsync only waits for the last stretch instead of the whole file.
-//
-// Durability::none (convert --no-sync) keeps the temporary file and the rename, so OUT still
-// appears whole or not at all to every other process, but does not wait for the disk: a crash
-// of the operating system soon after can leave OUT empty or partly written (the kernel writes
-// it later), as with cp. For batches followed by one `sync`, or scratch output; the same
-// trade and wording as PostgreSQL's pg_dump --no-sync.
+// caller's buffer, and writeback of the temporary file is started every few MiB, so the disk
+// works while the map is still being converted and the final fsync only waits for the last
+// stretch instead of the whole file. Durability::none (convert --no-sync): atomic_file.h.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "povcodec/error.h"
+#include "povcodec/format/atomic_file.h"
 #include "povcodec/format/photon_map.h"
 #include "povcodec/format/trailer.h"
 
 namespace povcodec {
-
-enum class Durability {
-  sync,  // OUT is on the disk when finish() returns (fsync before the rename, then its folder)
-  none,  // no fsync: OUT is whole for other processes, on the disk when the kernel gets to it
-};
 
 class MapWriter {
  public:
   static Result<MapWriter> create(const std::string& path, Endian endian,
                                   Durability durability = Durability::sync);
 
-  MapWriter(MapWriter&&) noexcept;
-  MapWriter& operator=(MapWriter&&) noexcept;
-  ~MapWriter();  // discards the output unless finish() succeeded
+  // Moves; destroying an unfinished writer discards the output (AtomicFile).
 
   // Sections in order: surface then media; exactly `count` records must follow each.
   Result<void> beginSection(Section s, uint64_t count);
@@ -46,26 +33,16 @@ class MapWriter {
   // the file in place.
   Result<void> finish(DirectionScheme scheme);
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file_.path(); }
 
  private:
-  MapWriter() = default;
+  explicit MapWriter(AtomicFile file) : file_(std::move(file)) {}
   Result<void> put(const void* data, uint64_t n);
-  void discard();
-
-  std::string path_;
-  std::string tempPath_;  // empty when writing directly
-  Result<void> writeAll(const void* data, uint64_t n);
   Result<void> flushPending();
-  void startWriteback(bool all);
 
-  int fd_ = -1;
-  bool ownsFd_ = false;
-  std::string pending_;         // small writes (counts, trailer) gathered into one write(2)
-  uint64_t written_ = 0;        // bytes handed to the kernel
-  uint64_t writebackFrom_ = 0;  // start of the range whose writeback is not yet started
+  AtomicFile file_;
+  std::string pending_;  // small writes (counts, trailer) gathered into one write(2)
   Endian endian_ = Endian::little;
-  Durability durability_ = Durability::sync;
   uint32_t bodyCrc_ = 0;
   int sectionsBegun_ = 0;
   uint64_t remaining_ = 0;
