@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "commands.h"
@@ -19,6 +20,7 @@ struct ConvertFlags {
   std::vector<std::string> files;
   std::string outDir;
   std::string to;
+  std::string exact;
   ReadFlags read;
   LegacyDecode legacyDecode = LegacyDecode::centre;
   Fs264Encoder encoder = Fs264Encoder::nearest;
@@ -27,10 +29,13 @@ struct ConvertFlags {
   bool noSync = false;
 };
 
-std::string describe(const std::string& in, const std::string& out, const ConvertReport& r) {
-  std::string s = in + " -> " + out + ": " + std::string(schemeName(r.from)) + " -> " +
-                  std::string(schemeName(r.to)) + ", " + std::to_string(r.surface) + " surface + " +
-                  std::to_string(r.media) + " media photons";
+std::string describe(const std::string& in, const std::string& out, const ConvertReport& r,
+                     const std::string& exact) {
+  const std::string from =
+      r.fromExact ? "exact directions of " + exact : std::string(schemeName(r.from));
+  std::string s = in + " -> " + out + ": " + from + " -> " + std::string(schemeName(r.to)) + ", " +
+                  std::to_string(r.surface) + " surface + " + std::to_string(r.media) +
+                  " media photons";
   if (r.undefinedSourceCodes)
     s += ", " + std::to_string(r.undefinedSourceCodes) +
          " legacy codes POV-Ray never writes (decoded as documented)";
@@ -54,6 +59,9 @@ int run(const ConvertFlags& f) {
       return kUsage;
     }
     work.emplace_back(f.files[0], f.files[1]);
+  } else if (!f.exact.empty()) {
+    std::cerr << "povcodec: --exact belongs to one map: convert IN OUT --exact FILE\n";
+    return kUsage;
   } else {
     std::error_code ec;
     if (!std::filesystem::is_directory(f.outDir, ec)) {
@@ -68,6 +76,17 @@ int run(const ConvertFlags& f) {
       work.emplace_back(
           in, (std::filesystem::path(f.outDir) / std::filesystem::path(in).filename()).string());
     }
+  }
+
+  std::optional<ExactDirections> exact;
+  if (!f.exact.empty()) {
+    auto read = readExactFile(f.exact);
+    if (!read) {
+      std::cerr << "povcodec: " << read.error().describe() << "\n";
+      return kBadInput;
+    }
+    exact = std::move(*read);
+    options.exact = &*exact;
   }
 
   // Batch conversions run on every core; each file succeeds or fails on its own.
@@ -85,7 +104,7 @@ int run(const ConvertFlags& f) {
       auto r = convertMap(in, out, options);
       std::lock_guard lock(io);
       if (r) {
-        lines[j] = describe(in, out, *r);
+        lines[j] = describe(in, out, *r, f.exact);
       } else {
         anyFailed = true;
         lines[j] = "error: " + r.error().describe();
@@ -128,6 +147,11 @@ Command setupConvert(CLI::App& root) {
   app->add_option("--to", f->to, "Direction scheme to write")
       ->required()
       ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}));
+  app->add_option("--exact", f->exact,
+                  "Exact-direction file of IN (POV-Ray's save_exact; format in the README): "
+                  "write the map a POV-Ray with --to would have stored, every direction a fresh "
+                  "encode of the exact one, every other byte of IN as it is; a file of another "
+                  "map is refused (exit 3) and OUT not written. IN OUT only");
   f->read.add(app);
   addLegacyDecode(app, f->legacyDecode);
   addEncoder(app, f->encoder);

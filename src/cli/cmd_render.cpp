@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -26,6 +27,7 @@ using nlohmann::json;
 struct RenderFlags {
   std::string map;
   std::string truth;
+  std::string exact;  // instead of truth: the map's exact-direction file
   std::string receiver;
   std::vector<std::string> codecs = {"legacy-edge", "fs264-nearest"};
   std::string size;  // WxH; empty: 200 along the receiver's longer edge, square pixels
@@ -131,7 +133,8 @@ void printTable(const Context& c, std::ostream& out) {
       << " pixels; gather radius " << general(img.baseRadius)
       << (c.autoRadius ? " (automatic, as POV-Ray's)" : " (--radius)") << ", gather "
       << c.flags.gather[0] << ".." << c.flags.gather[1] << " photons\n";
-  out << "directions: truth = exact from " << c.flags.truth
+  out << "directions: truth = exact from "
+      << (c.flags.exact.empty() ? c.flags.truth : "the exact-direction file " + c.flags.exact)
       << "; each codec = its encoding of the truth, decoded (what a POV-Ray built with it shows)\n";
   out << "lit pixels: " << img.litPixels << " of " << static_cast<uint64_t>(img.width) * img.height
       << "; truth mean " << general(img.truthMean) << "\n";
@@ -204,7 +207,7 @@ ExrImage toExr(const IrradianceImage& img, const RenderFlags& f) {
   exr.attributes = {
       {"povcodec.command", "render"},
       {"povcodec.map", f.map},
-      {"povcodec.truth", f.truth},
+      {"povcodec.truth", f.exact.empty() ? f.truth : f.exact},
       {"povcodec.receiver", f.receiver},
       {"povcodec.gather_radius", general(img.baseRadius)},
       {"povcodec.channels",
@@ -255,10 +258,26 @@ int run(const RenderFlags& f) {
     return kUsage;
   }
 
-  auto truth = readTruthFile(f.truth);
-  if (!truth) {
-    std::cerr << "povcodec: " << truth.error().describe() << "\n";
-    return kBadInput;
+  if (f.truth.empty() == f.exact.empty()) {
+    std::cerr << "povcodec: render needs --truth FILE or --exact FILE (one of them)\n";
+    return kUsage;
+  }
+  std::optional<SceneModel> truth;
+  std::optional<ExactDirections> exact;
+  if (!f.truth.empty()) {
+    auto read = readTruthFile(f.truth);
+    if (!read) {
+      std::cerr << "povcodec: " << read.error().describe() << "\n";
+      return kBadInput;
+    }
+    truth = *read;
+  } else {
+    auto read = readExactFile(f.exact);
+    if (!read) {
+      std::cerr << "povcodec: " << read.error().describe() << "\n";
+      return kBadInput;
+    }
+    exact = std::move(*read);
   }
   auto receiver = readReceiverFile(f.receiver);
   if (!receiver) {
@@ -271,7 +290,9 @@ int run(const RenderFlags& f) {
     o.height = v >= u ? 200 : std::max(1, static_cast<int>(std::lround(200 * v / u)));
   }
   LoadReport load;
-  auto photons = loadRenderPhotons(f.map, f.read.options(), *truth, codecs, &load, f.threads);
+  auto photons = truth
+                     ? loadRenderPhotons(f.map, f.read.options(), *truth, codecs, &load, f.threads)
+                     : loadRenderPhotons(f.map, f.read.options(), *exact, codecs, &load, f.threads);
   if (!photons) {
     std::cerr << "povcodec: " << photons.error().describe() << "\n";
     return kBadInput;
@@ -330,11 +351,15 @@ Command setupRender(CLI::App& root) {
       "\"bump\": {\"amplitude\": A, \"frequency\": F}}: the rectangle corner + s u + t v (image "
       "rows along u, rows stepping along v), the normal toward the lit side, bump height A "
       "sin(2 pi F s) sin(2 pi F t) (optional).\n"
-      "Exit 0 done, 2 bad arguments, 3 unreadable or malformed map, truth or receiver file, or an "
-      "unwritable output.");
+      "Exit 0 done, 2 bad arguments, 3 unreadable or malformed map, truth, exact-direction or "
+      "receiver file, an exact-direction file of another map, or an unwritable output.");
   app->add_option("map", f->map, "Photon map (POV-Ray's, or converted by povcodec)")->required();
-  app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)")
-      ->required();
+  auto* truthOption =
+      app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)");
+  app->add_option("--exact", f->exact,
+                  "Instead of --truth: the map's exact-direction file (POV-Ray's save_exact; "
+                  "format in the README), any scene; a file of another map is refused (exit 3)")
+      ->excludes(truthOption);
   app->add_option("--receiver", f->receiver, "Receiver file (JSON; see below)")->required();
   app->add_option("--codecs", f->codecs, "Codecs to compare, comma-separated registry names")
       ->delimiter(',')

@@ -21,6 +21,7 @@ struct StatsFlags {
   std::vector<std::string> against = {"fs264", "legacy"};
   std::string bands = "10";
   std::string truth;
+  std::string exact;
   std::string format = "table";
   std::string exr;
   int exrHeight = 180;
@@ -130,6 +131,10 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   if (r.reference == "truth")
     out << "reference: the exact direction of each photon from " << f.truth
         << "; bands by that direction's latitude\n";
+  else if (r.reference == "exact")
+    out << "reference: each photon's exact direction from the exact-direction file " << f.exact
+        << " (checked to belong to this map); bands by that direction's latitude; surface and "
+           "media photons measured apart\n";
   else
     out << "reference: the map's own directions, decoded by " << r.reference
         << "; each row is what converting to that scheme costs, beside the scheme's intrinsic "
@@ -197,9 +202,14 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
 
 // --- csv and json -----------------------------------------------------------------------------
 
-void printCsv(const StatsReport& r, std::ostream& out) {
+// The photons a comparison's rows cover: one section (exact files), else what --section chose.
+std::string sectionOf(const Comparison& c, const StatsFlags& f) {
+  return c.section.empty() ? f.section : c.section;
+}
+
+void printCsv(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   out << "scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,"
-         "codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg\n";
+         "codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg,section\n";
   for (const ComparisonStats& c : r.comparisons)
     for (size_t b = 0; b < c.bands.size(); ++b) {
       const BandStats& s = c.bands[b];
@@ -217,7 +227,7 @@ void printCsv(const StatsReport& r, std::ostream& out) {
         out << fmt("%.6f", s.intrinsic.meanDeg) << "," << fmt("%.6f", s.intrinsic.maxDeg);
       else
         out << ",";
-      out << "\n";
+      out << "," << sectionOf(c.comparison, f) << "\n";
     }
 }
 
@@ -262,6 +272,7 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   j["scheme_source"] = schemeSource(r.layout, f);
   j["reference"] = r.reference;
   j["truth"] = f.truth.empty() ? json(nullptr) : json(f.truth);
+  j["exact"] = f.exact.empty() ? json(nullptr) : json(f.exact);
   j["bands"] = f.bands;
   j["section"] = f.section;
   json rows = json::array();
@@ -275,6 +286,7 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
       row["codes_available"] = s.codesAvailable;
       row["codes_used"] = s.codesUsed;
       row.update(intrinsicJson(c.intrinsicKnown, s.intrinsic));
+      row["section"] = sectionOf(c.comparison, f);
       rows.push_back(row);
     }
   j["rows"] = rows;
@@ -296,6 +308,7 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
     x["codes_defined"] = c.codesAvailable;
     x["codes_used"] = c.codesUsed;
     x.update(intrinsicJson(c.intrinsicKnown, c.intrinsic));
+    x["section"] = sectionOf(c.comparison, f);
     comparisons.push_back(x);
   }
   summary["comparisons"] = comparisons;
@@ -338,6 +351,16 @@ int run(const StatsFlags& f) {
     }
     o.truth = *model;
   }
+  std::optional<ExactDirections> exact;
+  if (!f.exact.empty()) {
+    auto read = readExactFile(f.exact);
+    if (!read) {
+      std::cerr << "povcodec: " << read.error().describe() << "\n";
+      return kBadInput;
+    }
+    exact = std::move(*read);
+    o.exact = &*exact;
+  }
 
   auto report = mapStats(f.map, o);
   if (!report) {
@@ -345,7 +368,7 @@ int run(const StatsFlags& f) {
     return kBadInput;
   }
   if (f.format == "csv")
-    printCsv(*report, std::cout);
+    printCsv(*report, f, std::cout);
   else if (f.format == "json")
     printJson(*report, f, std::cout);
   else
@@ -390,8 +413,8 @@ Command setupStats(CLI::App& root) {
       "stats",
       "Angular error and code use of a map's photon directions by latitude band: against the "
       "map's own decoded directions (what converting to each scheme costs, beside the scheme's "
-      "intrinsic error), or with --truth against each photon's exact direction (stored, "
-      "transcoded, and a fresh encode of the truth)");
+      "intrinsic error), or with --truth or --exact against each photon's exact direction "
+      "(stored, transcoded, and a fresh encode of the truth)");
   app->add_option("map", f->map, "Photon map ('-' for standard input)")->required();
   app->add_option("--against", f->against, "Schemes to compare (default: fs264 legacy)")
       ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}))
@@ -403,6 +426,12 @@ Command setupStats(CLI::App& root) {
   app->add_option("--truth", f->truth,
                   "Scene truth file (scenes/NAME.truth.json): compare with each photon's exact "
                   "direction; photons the scene model cannot explain are counted and left out");
+  app->add_option("--exact", f->exact,
+                  "Exact-direction file of this map (POV-Ray's save_exact; format in the "
+                  "README): compare with each photon's exact direction, any scene, surface and "
+                  "media photons apart (labels 'surface ...', 'media ...'); a file of another "
+                  "map is refused (exit 3)")
+      ->excludes(app->get_option("--truth"));
   app->add_option("--format", f->format,
                   "table (for reading), csv (one line per scheme and band) or json; csv and "
                   "json put nothing but data on stdout")

@@ -41,7 +41,7 @@ for r in j["rows"]:
 PYEOF
 
 # CSV: the header, long format in a fixed order, nothing but data, the same bytes every run.
-HEADER="scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg"
+HEADER="scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg,section"
 expect 0 "$POVCODEC" stats "$MIRROR" --truth "$TRUTH" --format csv
 cp "$TMP/out" "$TMP/a.csv"
 [[ $(head -n 1 "$TMP/a.csv") == "$HEADER" ]] || fail "CSV header: $(head -n 1 "$TMP/a.csv")"

@@ -45,6 +45,7 @@ class DecodeCache {
 // One comparison being measured.
 struct Plan {
   Comparison comparison;
+  std::optional<Section> section;            // only this section's photons (exact files)
   const DirectionCodec* measured = nullptr;  // decodes (fresh: also encodes) the compared codes
   DirectionScheme measuredScheme = DirectionScheme::legacy;
   std::vector<uint16_t> table;  // conversion, transcoded: stored code -> compared code
@@ -79,18 +80,20 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
     if (std::find(against.begin(), against.end(), s) == against.end()) against.push_back(s);
 
   std::vector<Plan> plans;
+  std::optional<Section> section;  // of the plans being added
   auto add = [&](Measure m, const std::string& scheme, const std::string& source,
                  DirectionScheme measuredScheme) -> Result<Plan*> {
     auto c = codec(scheme);
     if (!c) return povcodec::unexpected(c.error());
     Plan& p = plans.emplace_back();
-    p.comparison = {m, scheme, source};
+    p.comparison = {m, scheme, source, section ? std::string(sectionName(*section)) : ""};
+    p.section = section;
     p.measured = *c;
     p.measuredScheme = measuredScheme;
     return &p;
   };
 
-  if (!o.truth) {
+  if (!o.truth && !o.exact) {
     const std::string source = coderName(stored, o.legacyDecode, o.encoder);
     for (DirectionScheme t : against) {
       auto p = add(Measure::conversion, coderName(t, o.legacyDecode, o.encoder), source, t);
@@ -99,22 +102,37 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
     }
     return plans;
   }
-  for (const std::string& d : truthCoders(stored, o.encoder))
-    if (auto p = add(Measure::stored, d, "", stored); !p) return povcodec::unexpected(p.error());
-  for (DirectionScheme t : against) {
-    if (t == stored) continue;
-    for (const std::string& src : truthCoders(stored, o.encoder))
-      for (const std::string& dst : truthCoders(t, o.encoder)) {
-        auto p = add(Measure::transcoded, dst, src, t);
-        if (!p) return povcodec::unexpected(p.error());
-        const LegacyDecode how = stored == DirectionScheme::legacy ? decodeOf(src) : o.legacyDecode;
-        (*p)->table = buildTranslation(stored, t, how, o.encoder);
-      }
+  // Against a truth: one set of rows, or with an exact file one per section that has photons.
+  auto addTruthPlans = [&]() -> Result<void> {
+    for (const std::string& d : truthCoders(stored, o.encoder))
+      if (auto p = add(Measure::stored, d, "", stored); !p) return povcodec::unexpected(p.error());
+    for (DirectionScheme t : against) {
+      if (t == stored) continue;
+      for (const std::string& src : truthCoders(stored, o.encoder))
+        for (const std::string& dst : truthCoders(t, o.encoder)) {
+          auto p = add(Measure::transcoded, dst, src, t);
+          if (!p) return povcodec::unexpected(p.error());
+          const LegacyDecode how =
+              stored == DirectionScheme::legacy ? decodeOf(src) : o.legacyDecode;
+          (*p)->table = buildTranslation(stored, t, how, o.encoder);
+        }
+    }
+    for (DirectionScheme t : against) {
+      if (t == stored) continue;
+      for (const std::string& dst : truthCoders(t, o.encoder))
+        if (auto p = add(Measure::fresh, dst, "", t); !p) return povcodec::unexpected(p.error());
+    }
+    return {};
+  };
+  std::vector<std::optional<Section>> sections = {std::nullopt};
+  if (o.exact) {
+    sections.clear();
+    if (o.surface && o.exact->surfaceCount) sections.push_back(Section::surface);
+    if (o.media && o.exact->mediaCount) sections.push_back(Section::media);
   }
-  for (DirectionScheme t : against) {
-    if (t == stored) continue;
-    for (const std::string& dst : truthCoders(t, o.encoder))
-      if (auto p = add(Measure::fresh, dst, "", t); !p) return povcodec::unexpected(p.error());
+  for (const auto& s : sections) {
+    section = s;
+    if (auto ok = addTruthPlans(); !ok) return povcodec::unexpected(ok.error());
   }
   return plans;
 }
@@ -136,13 +154,14 @@ std::string_view measureName(Measure m) {
 }
 
 std::string Comparison::label() const {
+  const std::string head = section.empty() ? "" : section + " ";
   switch (measure) {
     case Measure::conversion:
-      return scheme;
+      return head + scheme;
     case Measure::transcoded:
-      return "transcoded " + scheme + " from " + source;
+      return head + "transcoded " + scheme + " from " + source;
     default:
-      return std::string(measureName(measure)) + " " + scheme;
+      return head + std::string(measureName(measure)) + " " + scheme;
   }
 }
 
@@ -247,16 +266,28 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   std::map<Unexplained, uint64_t> excluded;
   std::vector<PhotonRecord> buffer(kChunkRecords);
   const bool countUndefined = stored == DirectionScheme::legacy;
+  const bool withTruth = o.truth || o.exact;
+  std::optional<ExactMatch> match;
+  if (o.exact) {
+    match.emplace(*o.exact, path);
+    if (auto ok = match->start(reader->layout()); !ok) return povcodec::unexpected(ok.error());
+  }
 
   for (;;) {
     auto chunk = reader->next(buffer);
     if (!chunk) return povcodec::unexpected(chunk.error());
     if (chunk->count == 0) break;
+    std::span<const Vec3> exact;  // the chunk's exact directions, with an exact file
+    if (match) {
+      auto d = match->next(*chunk, buffer);  // every section: the location CRC covers both
+      if (!d) return povcodec::unexpected(d.error());
+      exact = *d;
+    }
     const bool surface = chunk->section == Section::surface;
     if (!(surface ? o.surface : o.media)) continue;
     (surface ? report.surface : report.media) += chunk->count;
     std::vector<uint64_t>& h = histogram[surface ? 0 : 1];
-    if (!o.truth) {
+    if (!withTruth) {
       // Without a truth everything follows from the codes: just count them.
       for (size_t i = 0; i < chunk->count; ++i) ++h[readDirectionCode(stored, buffer[i])];
       continue;
@@ -265,9 +296,14 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
       const PhotonRecord& r = buffer[i];
       const uint16_t code = readDirectionCode(stored, r);
       ++h[code];
-      float loc[3];
-      photonLocation(r, endian, loc);
-      const auto truth = trueDirection(*o.truth, {loc[0], loc[1], loc[2]});
+      Expected<Vec3, Unexplained> truth = Vec3{};
+      if (match) {
+        truth = exact[i];
+      } else {
+        float loc[3];
+        photonLocation(r, endian, loc);
+        truth = trueDirection(*o.truth, {loc[0], loc[1], loc[2]});
+      }
       if (!truth) {
         ++excluded[truth.error()];
         continue;
@@ -277,6 +313,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
       const size_t pixel = pixels ? imagePixel(*truth, o.imageHeight) : 0;
       if (pixels) imageCount[pixel] += 1;
       for (Plan& p : plans) {
+        if (p.section && *p.section != chunk->section) continue;
         uint16_t c = code;
         if (p.comparison.measure == Measure::transcoded) c = p.table[code];
         if (p.comparison.measure == Measure::fresh)
@@ -302,7 +339,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     ++report.distinctCodes;
     if (countUndefined && isUndefinedLegacyCode(static_cast<uint16_t>(c)))
       report.undefinedCodes += n;
-    if (o.truth) continue;
+    if (withTruth) continue;
     const Vec3 ref = reference[c];
     const size_t band = o.bands.bandOf(latitudeDeg(ref));
     const size_t pixel = pixels ? imagePixel(ref, o.imageHeight) : 0;
@@ -316,8 +353,12 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
       if (pixels) p.imageSum[pixel] += err * n;
     }
   }
-  if (!o.truth) report.measured = report.surface + report.media;
-  report.reference = o.truth ? "truth" : coderName(stored, o.legacyDecode, o.encoder);
+  if (match)
+    if (auto ok = match->finish(); !ok) return povcodec::unexpected(ok.error());
+  if (!withTruth) report.measured = report.surface + report.media;
+  report.reference = o.exact   ? "exact"
+                     : o.truth ? "truth"
+                               : coderName(stored, o.legacyDecode, o.encoder);
   report.entropyBits = entropyBits(combined);
   report.entropySurfaceBits = entropyBits(histogram[0]);
   report.entropyMediaBits = entropyBits(histogram[1]);

@@ -173,6 +173,18 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   std::array<std::vector<PhotonRecord>, kBuffers> buffers;
   std::array<uint64_t, kBuffers> lastWrite{};  // ticket of the write that last used each buffer
 
+  // With an exact file: its directions, encoded per chunk in place of the lookup's code.
+  std::optional<ExactMatch> match;
+  const DirectionCodec* exactEncoder = nullptr;
+  std::vector<uint32_t> exactCodes;
+  if (options.exact) {
+    match.emplace(*options.exact, in);
+    if (auto ok = match->start(layout); !ok) return povcodec::unexpected(ok.error());
+    exactEncoder = &codecFor(report.to, options.legacyDecode, options.encoder);
+    exactCodes.resize(kChunkRecords);
+    report.fromExact = true;
+  }
+
   auto writer = MapWriter::create(out, layout.endian, options.durability);
   if (!writer) return povcodec::unexpected(writer.error());
   // Declared after the writer and the buffers: destroyed (joined) first, so no task outlives
@@ -194,17 +206,30 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
       behind.post([&, mediaCount] { return writer->beginSection(Section::media, mediaCount); });
     }
     uint64_t undefined = 0;
-    for (size_t i = 0; i < chunk->count; ++i) {
-      PhotonRecord& r = buffer[i];
-      const uint32_t t = lookup[readDirectionCode(report.from, r)];
-      undefined += t >> 16;
-      writeDirectionCode(report.to, static_cast<uint16_t>(t), r);
+    if (match) {
+      auto exact = match->next(*chunk, buffer);
+      if (!exact) return povcodec::unexpected(exact.error());
+      exactEncoder->encodeMany(*exact, std::span(exactCodes).first(chunk->count));
+      for (size_t i = 0; i < chunk->count; ++i) {
+        PhotonRecord& r = buffer[i];
+        undefined += lookup[readDirectionCode(report.from, r)] >> 16;
+        writeDirectionCode(report.to, static_cast<uint16_t>(exactCodes[i]), r);
+      }
+    } else {
+      for (size_t i = 0; i < chunk->count; ++i) {
+        PhotonRecord& r = buffer[i];
+        const uint32_t t = lookup[readDirectionCode(report.from, r)];
+        undefined += t >> 16;
+        writeDirectionCode(report.to, static_cast<uint16_t>(t), r);
+      }
     }
     report.undefinedSourceCodes += undefined;
     (chunk->section == Section::surface ? report.surface : report.media) += chunk->count;
     const std::span<const PhotonRecord> records(buffer.data(), chunk->count);
     lastWrite[b] = behind.post([&, records] { return writer->write(records); });
   }
+  if (match)  // before the trailer is posted: a file of other photons leaves OUT unwritten
+    if (auto ok = match->finish(); !ok) return povcodec::unexpected(ok.error());
   if (!behind.failed()) {
     // An empty media section produced no chunk: its count still has to be written.
     if (report.media == 0) behind.post([&] { return writer->beginSection(Section::media, 0); });

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include "povcodec/codecs/legacy.h"
@@ -50,10 +51,13 @@ RenderPhotons makeRenderPhotons(std::vector<std::array<float, 3>> locations,
   return p;
 }
 
-Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
-                                        const SceneModel& truth,
-                                        const std::vector<const DirectionCodec*>& codecs,
-                                        LoadReport* report, int threads) {
+namespace {
+
+// The truth from the scene model, or (exact set) from the map's exact-direction file.
+Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& read,
+                                    const SceneModel* model, const ExactDirections* exact,
+                                    const std::vector<const DirectionCodec*>& codecs,
+                                    LoadReport* report, int threads) {
   auto reader = MapReader::open(path, read);
   if (!reader) return povcodec::unexpected(reader.error());
   LoadReport r;
@@ -64,6 +68,11 @@ Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptio
                           std::to_string(kMaxRenderPhotons));
 
   // Read the surface records (media photons are not gathered here) ...
+  std::optional<ExactMatch> match;
+  if (exact) {
+    match.emplace(*exact, path);
+    if (auto ok = match->start(r.layout); !ok) return povcodec::unexpected(ok.error());
+  }
   std::vector<PhotonRecord> records;
   records.reserve(r.layout.surfaceCount);
   std::vector<PhotonRecord> buffer(4096);
@@ -71,9 +80,13 @@ Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptio
     auto chunk = reader->next(buffer);
     if (!chunk) return povcodec::unexpected(chunk.error());
     if (chunk->count == 0) break;
+    if (match)  // media chunks too: the location CRC covers every record
+      if (auto d = match->next(*chunk, buffer); !d) return povcodec::unexpected(d.error());
     if (chunk->section == Section::surface)
       records.insert(records.end(), buffer.begin(), buffer.begin() + chunk->count);
   }
+  if (match)
+    if (auto ok = match->finish(); !ok) return povcodec::unexpected(ok.error());
   r.surface = records.size();
 
   // ... then each photon's location, flux and true direction, side by side ...
@@ -93,7 +106,9 @@ Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptio
       flux[i] =
           luminance(rgbeChannel(rec.rgbe[0], rec.rgbe[3]), rgbeChannel(rec.rgbe[1], rec.rgbe[3]),
                     rgbeChannel(rec.rgbe[2], rec.rgbe[3]));
-      auto d = trueDirection(truth, Vec3{loc[0], loc[1], loc[2]});
+      // The exact file's surface directions come first, in record order.
+      auto d = exact ? Expected<Vec3, Unexplained>(exact->directions[i])
+                     : trueDirection(*model, Vec3{loc[0], loc[1], loc[2]});
       if (!d) {
         why[i] = static_cast<int8_t>(d.error());
         continue;
@@ -127,6 +142,22 @@ Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptio
   if (report) *report = r;
   return makeRenderPhotons(std::move(locations), std::move(flux), std::move(directions), codecs,
                            threads);
+}
+
+}  // namespace
+
+Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
+                                        const SceneModel& truth,
+                                        const std::vector<const DirectionCodec*>& codecs,
+                                        LoadReport* report, int threads) {
+  return loadWithTruth(path, read, &truth, nullptr, codecs, report, threads);
+}
+
+Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
+                                        const ExactDirections& exact,
+                                        const std::vector<const DirectionCodec*>& codecs,
+                                        LoadReport* report, int threads) {
+  return loadWithTruth(path, read, nullptr, &exact, codecs, report, threads);
 }
 
 // ---- the render

@@ -18,6 +18,10 @@
 //                  "what does FS264 buy"; for the map's own scheme it is what "stored" shows.
 //    Photons the model cannot explain are counted by reason and left out of every figure.
 //    Bands are then by the true direction's latitude.
+//  - With an exact-direction file (exact_file.h) the same rows, the truth being the file's
+//    direction of each photon: any scene, surface and media photons alike. The rows are then
+//    made per section (Comparison::section "surface" and "media", for the sections with
+//    photons), and the file must belong to the map (counts, location CRC) or nothing is reported.
 #pragma once
 
 #include <array>
@@ -32,6 +36,7 @@
 #include "povcodec/codec.h"
 #include "povcodec/error.h"
 #include "povcodec/format/convert.h"
+#include "povcodec/format/exact_file.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/render/scene_model.h"
 
@@ -47,8 +52,12 @@ struct Comparison {
   Measure measure = Measure::conversion;
   std::string scheme;
   std::string source;
+  // "surface" or "media" when the rows cover one section only (with an exact file); empty for
+  // the photons of every included section. A non-empty section heads the label.
+  std::string section;
   // Unique, stable, printable: "fs264-nearest", "stored legacy-edge",
-  // "transcoded fs264-nearest from legacy-centre", "fresh fs264-nearest".
+  // "transcoded fs264-nearest from legacy-centre", "fresh fs264-nearest",
+  // "media fresh fs264-nearest".
   std::string label() const;
 };
 
@@ -118,7 +127,8 @@ struct StatsOptions {
   LegacyDecode legacyDecode = LegacyDecode::centre;  // how legacy codes are read (no truth)
   Fs264Encoder encoder = Fs264Encoder::nearest;      // how FS264 codes are made
   std::optional<SceneModel> truth;
-  bool surface = true;  // sections to include
+  const ExactDirections* exact = nullptr;  // instead of `truth`: the map's exact-direction file
+  bool surface = true;                     // sections to include
   bool media = true;
   int imageHeight = 0;  // > 0: also fill StatsReport::image (each comparison, then density)
 };
@@ -127,7 +137,7 @@ struct StatsReport {
   std::string path;
   MapLayout layout;
   LatitudeBands bands;
-  std::string reference;  // "truth", or the coder that decoded the map's codes
+  std::string reference;  // "truth", "exact", or the coder that decoded the map's codes
   uint64_t surface = 0;   // photons read per included section
   uint64_t media = 0;
   uint64_t measured = 0;        // photons in every figure (all read, less those excluded)
@@ -147,7 +157,8 @@ struct StatsReport {
 // decode(encode(direction)). Channels "<codec name>.error_deg".
 ErrorImage intrinsicErrorImage(const std::vector<const DirectionCodec*>& codecs, int height);
 
-// Reads the map once. Errors: the reader's, or a compared codec missing from the registry.
+// Reads the map once. Errors: the reader's, a compared codec missing from the registry, or an
+// exact file that does not belong to the map (ExactMatch's).
 Result<StatsReport> mapStats(const std::string& path, const StatsOptions& options);
 
 // The registry name of the coder of scheme s under those options: legacy-centre/legacy-edge,

@@ -11,6 +11,7 @@
 
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/error.h"
+#include "povcodec/format/exact_file.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/format/map_writer.h"
 
@@ -24,6 +25,10 @@ struct ConvertOptions {
   LegacyDecode legacyDecode = LegacyDecode::centre;  // how legacy codes are read
   Fs264Encoder encoder = Fs264Encoder::nearest;      // how FS264 codes are made
   Durability durability = Durability::sync;          // wait for the disk (map_writer.h)
+  // Set: every direction is a fresh encode of the photon's exact direction from this file
+  // (what a POV-Ray with `to` would have stored), not a transcode of the stored code. The file
+  // must belong to IN (counts, location CRC: exact_file.h), else OUT is not written.
+  const ExactDirections* exact = nullptr;
 };
 
 struct ConvertReport {
@@ -35,6 +40,7 @@ struct ConvertReport {
   // Legacy codes POV-Ray never writes (theta beyond +-63, or -128): converted by the documented
   // decode of legacy.h, and counted so the user hears of them.
   uint64_t undefinedSourceCodes = 0;
+  bool fromExact = false;  // the directions came from ConvertOptions::exact
 };
 
 // table[source code] = target code.

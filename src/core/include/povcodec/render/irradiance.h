@@ -30,6 +30,7 @@
 
 #include "povcodec/codec.h"
 #include "povcodec/error.h"
+#include "povcodec/format/exact_file.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/render/photon_gather.h"
 #include "povcodec/render/receiver.h"
@@ -75,6 +76,13 @@ struct LoadReport {
 // `threads` (0: every core) share out the per-photon work; the result does not depend on it.
 Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
                                         const SceneModel& truth,
+                                        const std::vector<const DirectionCodec*>& codecs,
+                                        LoadReport* report = nullptr, int threads = 0);
+// The same with the exact directions of the map's exact-direction file as the truth (any
+// scene; none excluded). The file must belong to the map (exact_file.h's ExactMatch), else the
+// error says so and nothing is rendered.
+Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
+                                        const ExactDirections& exact,
                                         const std::vector<const DirectionCodec*>& codecs,
                                         LoadReport* report = nullptr, int threads = 0);
 
