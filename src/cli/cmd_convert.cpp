@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "options.h"
 #include "povcodec/format/convert.h"
+#include "truth_file.h"
 
 namespace povcodec::cli {
 
@@ -80,12 +81,7 @@ int run(const ConvertFlags& f) {
 
   std::optional<ExactDirections> exact;
   if (!f.exact.empty()) {
-    auto read = readExactFile(f.exact);
-    if (!read) {
-      std::cerr << "povcodec: " << read.error().describe() << "\n";
-      return kBadInput;
-    }
-    exact = std::move(*read);
+    if (!readExactOption(f.exact, &exact)) return kBadInput;
     options.exact = &*exact;
   }
 

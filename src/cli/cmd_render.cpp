@@ -271,13 +271,8 @@ int run(const RenderFlags& f) {
       return kBadInput;
     }
     truth = *read;
-  } else {
-    auto read = readExactFile(f.exact);
-    if (!read) {
-      std::cerr << "povcodec: " << read.error().describe() << "\n";
-      return kBadInput;
-    }
-    exact = std::move(*read);
+  } else if (!readExactOption(f.exact, &exact)) {
+    return kBadInput;
   }
   auto receiver = readReceiverFile(f.receiver);
   if (!receiver) {

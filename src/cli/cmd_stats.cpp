@@ -353,12 +353,7 @@ int run(const StatsFlags& f) {
   }
   std::optional<ExactDirections> exact;
   if (!f.exact.empty()) {
-    auto read = readExactFile(f.exact);
-    if (!read) {
-      std::cerr << "povcodec: " << read.error().describe() << "\n";
-      return kBadInput;
-    }
-    exact = std::move(*read);
+    if (!readExactOption(f.exact, &exact)) return kBadInput;
     o.exact = &*exact;
   }
 

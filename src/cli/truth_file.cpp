@@ -1,6 +1,7 @@
 #include "truth_file.h"
 
 #include <cmath>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "json_file.h"
@@ -40,6 +41,16 @@ Result<SceneModel> readTruthFile(const std::string& path) {
     model.mirror = Plane{*point, *normal};
   }
   return model;
+}
+
+bool readExactOption(const std::string& path, std::optional<ExactDirections>* out) {
+  auto read = readExactFile(path);
+  if (!read) {
+    std::cerr << "povcodec: " << read.error().describe() << "\n";
+    return false;
+  }
+  *out = std::move(*read);
+  return true;
 }
 
 }  // namespace povcodec::cli

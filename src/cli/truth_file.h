@@ -5,9 +5,11 @@
 // of JSON, so the parsing lives here.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "povcodec/error.h"
+#include "povcodec/format/exact_file.h"
 #include "povcodec/render/scene_model.h"
 
 namespace povcodec::cli {
@@ -15,5 +17,9 @@ namespace povcodec::cli {
 // Every fault is one line naming the file: unreadable, not JSON (with the byte offset),
 // a missing or unknown key, a value that is not three finite numbers, a zero mirror normal.
 Result<SceneModel> readTruthFile(const std::string& path);
+
+// --exact FILE of stats, convert and render: reads the exact-direction file into *out, or prints
+// its one-line error and returns false (the command then exits 3).
+bool readExactOption(const std::string& path, std::optional<ExactDirections>* out);
 
 }  // namespace povcodec::cli
