@@ -158,6 +158,22 @@ for bad in media.synthetic.exact mirror.wrongcrc.exact; do
   [[ -e $TMP/no.exr ]] && fail "render wrote an EXR with $bad"
 done
 
+# On a pipe the media count is known only when the reader gets there: a file one media photon
+# short is refused there, and convert writes nothing.
+"$PY" - "$TMP/media.synthetic.exact" "$TMP/media.short.exact" <<'PYEOF' || fail "making the short file"
+import struct, sys, zlib
+d = open(sys.argv[1], "rb").read()
+ns, nm = struct.unpack_from("<II", d, 12)
+x = d[:16] + struct.pack("<I", nm - 1) + d[20:32] + d[32:32 + 24 * (ns + nm - 1)]
+open(sys.argv[2], "wb").write(x + struct.pack("<I", zlib.crc32(x)))
+PYEOF
+expect 0 "$POVCODEC" stats - --exact "$TMP/media.synthetic.exact" <"$MEDIA"
+expect_error 3 "media\.short\.exact: holds the exact directions of [0-9]+ surface \+ [0-9]+ media photons, \(standard input\) has" \
+  "$POVCODEC" stats - --exact "$TMP/media.short.exact" <"$MEDIA"
+expect_error 3 "media\.short\.exact: holds" \
+  "$POVCODEC" convert - "$TMP/no.ph" --to fs264 --exact "$TMP/media.short.exact" <"$MEDIA"
+[[ -e $TMP/no.ph ]] && fail "convert wrote OUT from a pipe with a short exact file"
+
 # A damaged file, and usage errors.
 cp "$TMP/mirror.synthetic.exact" "$TMP/damaged.exact"
 printf 'X' | dd of="$TMP/damaged.exact" bs=1 seek=100 conv=notrunc status=none

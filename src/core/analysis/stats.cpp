@@ -269,7 +269,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   const bool withTruth = o.truth || o.exact;
   std::optional<ExactMatch> match;
   if (o.exact) {
-    match.emplace(*o.exact, path);
+    match.emplace(*o.exact, reader->path());
     if (auto ok = match->start(reader->layout()); !ok) return povcodec::unexpected(ok.error());
   }
 

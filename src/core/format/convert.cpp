@@ -178,7 +178,7 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   const DirectionCodec* exactEncoder = nullptr;
   std::vector<uint32_t> exactCodes;
   if (options.exact) {
-    match.emplace(*options.exact, in);
+    match.emplace(*options.exact, reader->path());
     if (auto ok = match->start(layout); !ok) return povcodec::unexpected(ok.error());
     exactEncoder = &codecFor(report.to, options.legacyDecode, options.encoder);
     exactCodes.resize(kChunkRecords);

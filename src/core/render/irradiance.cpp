@@ -70,7 +70,7 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
   // Read the surface records (media photons are not gathered here) ...
   std::optional<ExactMatch> match;
   if (exact) {
-    match.emplace(*exact, path);
+    match.emplace(*exact, reader->path());
     if (auto ok = match->start(r.layout); !ok) return povcodec::unexpected(ok.error());
   }
   std::vector<PhotonRecord> records;
