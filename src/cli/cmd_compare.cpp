@@ -17,7 +17,9 @@ struct CompareFlags {
   double maxAngle = 0;
   std::string format = "table";
   std::string bands = "10";
-  ReadFlags readA, readB;
+  ReadFlags read;                // --from, --endian: both maps
+  std::string fromA, fromB;      // --from-a, --from-b: one map, over --from
+  std::string endianA, endianB;  // --endian-a, --endian-b
   LegacyDecode legacyDecode = LegacyDecode::centre;
 };
 
@@ -27,10 +29,22 @@ std::string fixed(double v, int digits = 4) {
   return s;
 }
 
+ReadFlags side(const CompareFlags& f, const std::string& from, const std::string& endian) {
+  ReadFlags r = f.read;
+  if (!from.empty()) r.from = from;
+  if (!endian.empty()) r.endian = endian;
+  return r;
+}
+
 int run(const CompareFlags& f) {
+  if (f.a == "-" && f.b == "-") {
+    std::cerr << "povcodec: compare: A and B cannot both be standard input; give one of them "
+                 "as a file (or a process substitution such as <(povcodec convert ...))\n";
+    return kUsage;
+  }
   CompareOptions o;
-  o.a = f.readA.options();
-  o.b = f.readB.options();
+  o.a = side(f, f.fromA, f.endianA).options();
+  o.b = side(f, f.fromB, f.endianB).options();
   o.legacyDecode = f.legacyDecode;
   o.bands =
       f.bands == "rows" ? LatitudeBands::fs264Rows() : LatitudeBands::uniform(std::stod(f.bands));
@@ -147,7 +161,7 @@ Command setupCompare(CLI::App& root) {
   app->add_option("b", f->b, "Second map")->required();
   app->add_option("--max-angle", f->maxAngle,
                   "Largest angle between decoded directions still counted as the same, degrees")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kFiniteNonNegative)
       ->capture_default_str();
   app->add_option("--format", f->format, "Output format")
       ->check(CLI::IsMember({"table", "csv", "json"}))
@@ -156,6 +170,13 @@ Command setupCompare(CLI::App& root) {
       ->check(CLI::IsMember({"10", "5", "rows"}))
       ->capture_default_str();
   addLegacyDecode(app, f->legacyDecode);
+  f->read.add(app);
+  const auto schemes = CLI::IsMember({"auto", "legacy", "fs264", "tuned16"});
+  const auto orders = CLI::IsMember({"auto", "little", "big"});
+  app->add_option("--from-a", f->fromA, "Direction scheme of A alone, over --from")->check(schemes);
+  app->add_option("--from-b", f->fromB, "Direction scheme of B alone, over --from")->check(schemes);
+  app->add_option("--endian-a", f->endianA, "Byte order of A alone, over --endian")->check(orders);
+  app->add_option("--endian-b", f->endianB, "Byte order of B alone, over --endian")->check(orders);
   return {app, [f] { return run(*f); }};
 }
 

@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
+#include "batch_plan.h"
 #include "commands.h"
 #include "options.h"
 #include "povcodec/format/convert.h"
@@ -25,6 +27,8 @@ struct ConvertFlags {
   unsigned jobs = 0;
   bool quiet = false;
   bool noSync = false;
+  bool noClobber = false;
+  bool keepPaths = false;
 };
 
 std::string describe(const std::string& in, const std::string& out, const ConvertReport& r) {
@@ -44,6 +48,7 @@ int run(const ConvertFlags& f) {
   options.legacyDecode = f.legacyDecode;
   options.encoder = f.encoder;
   options.durability = f.noSync ? Durability::none : Durability::sync;
+  options.noClobber = f.noClobber;
 
   // Pairs of (input, output).
   std::vector<std::pair<std::string, std::string>> work;
@@ -51,6 +56,10 @@ int run(const ConvertFlags& f) {
     if (f.files.size() != 2) {
       std::cerr
           << "povcodec: convert takes IN OUT, or IN... -o DIR (see povcodec convert --help)\n";
+      return kUsage;
+    }
+    if (f.files[1].empty()) {
+      std::cerr << "povcodec: OUT is an empty name (see povcodec convert --help)\n";
       return kUsage;
     }
     work.emplace_back(f.files[0], f.files[1]);
@@ -65,9 +74,17 @@ int run(const ConvertFlags& f) {
         std::cerr << "povcodec: -: standard input cannot be converted into a folder\n";
         return kUsage;
       }
-      work.emplace_back(
-          in, (std::filesystem::path(f.outDir) / std::filesystem::path(in).filename()).string());
     }
+    // Before any work: a batch with two inputs for one output, or an output over an input,
+    // is refused whole (nothing written).
+    BatchPlan plan = planBatch(f.files, f.outDir, f.keepPaths);
+    for (const std::string& line : plan.clashes) std::cerr << "povcodec: " << line << "\n";
+    if (!plan.clashes.empty()) return kUsage;
+    for (auto& job : plan.jobs) work.emplace_back(std::move(job.in), std::move(job.out));
+  }
+  if (f.keepPaths && f.outDir.empty()) {
+    std::cerr << "povcodec: --keep-paths needs -o DIR\n";
+    return kUsage;
   }
 
   // Batch conversions run on every core; each file succeeds or fails on its own.
@@ -82,7 +99,16 @@ int run(const ConvertFlags& f) {
   auto worker = [&] {
     for (size_t j; (j = nextJob++) < work.size();) {
       const auto& [in, out] = work[j];
-      auto r = convertMap(in, out, options);
+      Result<ConvertReport> r = fail(out, "not converted");
+      try {
+        std::error_code ec;
+        const auto parent = std::filesystem::path(out).parent_path();
+        if (f.keepPaths && !parent.empty()) std::filesystem::create_directories(parent, ec);
+        r = ec ? fail(parent.string(), "cannot create the folder: " + ec.message())
+               : convertMap(in, out, options);
+      } catch (const std::exception& e) {  // out of memory: this file fails, not the batch
+        r = fail(out, std::string("internal error: ") + e.what());
+      }
       std::lock_guard lock(io);
       if (r) {
         lines[j] = describe(in, out, *r);
@@ -100,7 +126,12 @@ int run(const ConvertFlags& f) {
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  // A thread that cannot be started (`ulimit -u`, a cgroup's pids.max) leaves its share to
+  // the others: fewer threads, the same work.
+  try {
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  } catch (const std::system_error&) {
+  }
   worker();
   for (auto& t : pool) t.join();
   if (progress) std::cerr << "\r\033[K";
@@ -122,9 +153,20 @@ Command setupConvert(CLI::App& root) {
       "convert",
       "Re-encode photon directions (legacy, FS264, tuned16), keeping record order, locations, "
       "colours "
-      "and info bytes bit for bit. IN OUT, or IN... -o DIR. '-' is standard input or output.");
+      "and info bytes bit for bit. IN OUT, or IN... -o DIR. '-' is standard input or output. "
+      "OUT appears whole or not at all: a regular OUT is written to a temporary file beside it "
+      "and renamed over it, so it keeps its mode but becomes a new file (other hard links to "
+      "the old OUT keep the old map); a symbolic link is written through to its target; a "
+      "FIFO or device is written directly. An OUT that is the input is refused.");
   app->add_option("files", f->files, "IN OUT, or the inputs when -o DIR is given")->required();
-  app->add_option("-o,--output-dir", f->outDir, "Write each IN to DIR/basename(IN)");
+  app->add_option("-o,--output-dir", f->outDir,
+                  "Write each IN to DIR/basename(IN); a batch in which two inputs would be "
+                  "written to one file, or an output is an input, is refused before any work "
+                  "(exit 2)");
+  app->add_flag("--keep-paths", f->keepPaths,
+                "With -o DIR: write each IN to DIR/IN, creating IN's folders under DIR "
+                "(d1/x.ph and d2/x.ph to DIR/d1/x.ph and DIR/d2/x.ph)");
+  app->add_flag("-n,--no-clobber", f->noClobber, "Refuse an existing OUT (exit 3, OUT untouched)");
   app->add_option("--to", f->to, "Direction scheme to write")
       ->required()
       ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}));

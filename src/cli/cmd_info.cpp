@@ -38,8 +38,11 @@ std::string kdSummary(const KdTreeReport& k) {
 void printSection(std::ostream& out, const char* name, const SectionInfo& s) {
   out << "  " << name << ": " << s.count << " photons\n";
   if (s.count == 0) return;
-  out << "    bounds: x " << num(s.min[0]) << " .. " << num(s.max[0]) << ", y " << num(s.min[1])
-      << " .. " << num(s.max[1]) << ", z " << num(s.min[2]) << " .. " << num(s.max[2]) << "\n";
+  if (s.nonFiniteLocations == s.count)
+    out << "    bounds: none (no photon has a finite location)\n";
+  else
+    out << "    bounds: x " << num(s.min[0]) << " .. " << num(s.max[0]) << ", y " << num(s.min[1])
+        << " .. " << num(s.max[1]) << ", z " << num(s.min[2]) << " .. " << num(s.max[2]) << "\n";
   out << "    flux per channel: " << num(s.fluxMin) << " .. " << num(s.fluxMax);
   if (s.zeroFlux) out << " (" << s.zeroFlux << " photons with none)";
   out << "\n";
@@ -50,8 +53,9 @@ void printSection(std::ostream& out, const char* name, const SectionInfo& s) {
 nlohmann::ordered_json sectionJson(const SectionInfo& s) {
   nlohmann::ordered_json j;
   j["photons"] = s.count;
-  j["bounds_min"] = s.min;
-  j["bounds_max"] = s.max;
+  const bool bounded = s.nonFiniteLocations < s.count;  // null: no finite location
+  j["bounds_min"] = bounded ? nlohmann::ordered_json(s.min) : nlohmann::ordered_json(nullptr);
+  j["bounds_max"] = bounded ? nlohmann::ordered_json(s.max) : nlohmann::ordered_json(nullptr);
   j["flux_min"] = s.fluxMin;
   j["flux_max"] = s.fluxMax;
   j["zero_flux"] = s.zeroFlux;
@@ -93,6 +97,7 @@ int run(const InfoFlags& f) {
       j["surface"] = sectionJson(info->surface);
       j["media"] = sectionJson(info->media);
       j["distinct_codes"] = info->distinctCodes;
+      j["distinct_undefined_codes"] = info->distinctUndefinedCodes;
       j["codes_defined"] = codesDefined(l.scheme);
       j["warnings"] = info->warnings;
       all.push_back(j);
@@ -103,9 +108,16 @@ int run(const InfoFlags& f) {
       std::cout << "  file size: " << info->fileSize << " bytes\n";
       printSection(std::cout, "surface", info->surface);
       printSection(std::cout, "media", info->media);
-      const double pct = 100.0 * info->distinctCodes / codesDefined(l.scheme);
-      std::cout << "  distinct direction codes: " << info->distinctCodes << " of "
-                << codesDefined(l.scheme) << " defined (" << num(pct) << "%)\n";
+      // Of the codes the scheme defines; legacy codes POV-Ray never writes are counted apart
+      // (they are not among the defined ones, and would take the share past 100%).
+      const uint64_t defined = info->distinctCodes - info->distinctUndefinedCodes;
+      const double pct = 100.0 * defined / codesDefined(l.scheme);
+      std::cout << "  distinct direction codes: " << defined << " of " << codesDefined(l.scheme)
+                << " defined (" << num(pct) << "%)";
+      if (info->distinctUndefinedCodes)
+        std::cout << ", and " << info->distinctUndefinedCodes
+                  << " distinct codes POV-Ray never writes";
+      std::cout << "\n";
     }
     for (const auto& w : info->warnings)
       std::cerr << "povcodec: " << path << ": warning: " << w << "\n";

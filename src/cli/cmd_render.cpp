@@ -35,6 +35,7 @@ struct RenderFlags {
   int threads = 0;
   double radius = 0;
   std::vector<int> gather = {20, 100};
+  OutputFlags output;
   ReadFlags read;
 };
 
@@ -249,6 +250,11 @@ int run(const RenderFlags& f) {
     std::cerr << "povcodec: --gather: MIN,MAX with 0 <= MIN <= MAX and MAX >= 1\n";
     return kUsage;
   }
+  if (!f.png.empty() && (f.png == f.exr || sameFile(f.png, f.exr))) {
+    std::cerr << "povcodec: --exr and --png name the same file " << f.png
+              << "; the preview would replace the image\n";
+    return kUsage;
+  }
   RenderOptions o;
   if (!f.size.empty() && !parseSize(f.size, &o.width, &o.height)) {
     std::cerr << "povcodec: --size: expected WxH, each 1..8192, e.g. 200x200\n";
@@ -282,13 +288,16 @@ int run(const RenderFlags& f) {
   o.gather.maxCount = f.gather[1];
   const IrradianceImage image = renderIrradiance(*photons, *receiver, o);
 
-  if (auto ok = writeExr(f.exr, toExr(image, f)); !ok) {
+  if (auto ok = writeExr(f.exr, toExr(image, f), f.output.rules({f.map, f.truth, f.receiver}));
+      !ok) {
     std::cerr << "povcodec: " << ok.error().describe() << "\n";
     return kBadInput;
   }
   if (!f.png.empty()) {
     const PreviewImage preview = makePreview(image);
-    if (auto ok = writePng(f.png, preview.width, preview.height, preview.rgb); !ok) {
+    if (auto ok = writePng(f.png, preview.width, preview.height, preview.rgb,
+                           f.output.rules({f.map, f.truth, f.receiver}));
+        !ok) {
       std::cerr << "povcodec: " << ok.error().describe() << "\n";
       return kBadInput;
     }
@@ -353,13 +362,14 @@ Command setupRender(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--radius", f->radius,
                   "Base gather radius, scene units (POV-Ray's photons { radius }); 0: automatic")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kFiniteNonNegative)
       ->capture_default_str();
   app->add_option("--gather", f->gather, "MIN,MAX photons per gather (POV-Ray's gather)")
       ->delimiter(',')
       ->expected(2)
       ->capture_default_str();
   f->read.add(app);
+  f->output.add(app);
   return {app, [f] { return run(*f); }};
 }
 

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "exr_image.h"
+#include "options.h"
 #include "povcodec/analysis/scheme_geometry.h"
 #include "povcodec/analysis/stats.h"
 #include "povcodec/codec.h"
@@ -18,6 +19,7 @@ struct SchemeFlags {
   bool csv = false;
   std::string exr;
   int exrHeight = 900;
+  OutputFlags output;
 };
 
 // The scheme's coders, in column order: legacy's two decoders (POV-Ray's edge first), FS264's
@@ -116,7 +118,7 @@ int run(const SchemeFlags& f) {
                        "intrinsic angular error in degrees at each pixel's "
                        "centre direction: angle to decode(encode(d))"},
                       {"povcodec.projection", kEquirectangularNote}};
-    if (auto ok = writeExr(f.exr, exr); !ok) {
+    if (auto ok = writeExr(f.exr, exr, f.output.rules({})); !ok) {
       std::cerr << "povcodec: " << ok.error().describe() << "\n";
       return kBadInput;
     }
@@ -143,6 +145,7 @@ Command setupScheme(CLI::App& root) {
   app->add_option("--exr-height", f->exrHeight, "Image height in pixels (width is twice it)")
       ->check(CLI::Range(2, 8192))
       ->capture_default_str();
+  f->output.add(app);
   return {app, [f] { return run(*f); }};
 }
 

@@ -29,6 +29,7 @@ struct StatsFlags {
   LegacyDecode legacyDecode = LegacyDecode::centre;
   Fs264Encoder encoder = Fs264Encoder::nearest;
   std::string failAbove;
+  OutputFlags output;
 };
 
 std::string fmt(const char* f, double v) {
@@ -62,7 +63,7 @@ std::optional<Limits> parseLimits(const std::string& text, std::string* why) {
     } else if ((key == "mean" || key == "max") && !value.empty()) {
       char* stop = nullptr;
       const double v = std::strtod(value.c_str(), &stop);
-      if (*stop != 0 || !(v >= 0)) {
+      if (*stop != 0 || !(v >= 0) || !std::isfinite(v)) {
         *why = "--fail-above: " + key + " needs a number of degrees, not '" + value + "'";
         return std::nullopt;
       }
@@ -362,7 +363,7 @@ int run(const StatsFlags& f) {
                        "photon), and photon_density in photons per steradian; pixels by the "
                        "reference direction"},
                       {"povcodec.projection", kEquirectangularNote}};
-    if (auto ok = writeExr(f.exr, exr); !ok) {
+    if (auto ok = writeExr(f.exr, exr, f.output.rules({f.map, f.truth})); !ok) {
       std::cerr << "povcodec: " << ok.error().describe() << "\n";
       return kBadInput;
     }
@@ -427,6 +428,7 @@ Command setupStats(CLI::App& root) {
   f->read.add(app);
   addLegacyDecode(app, f->legacyDecode);
   addEncoder(app, f->encoder);
+  f->output.add(app);
   return {app, [f] { return run(*f); }};
 }
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <string>
@@ -9,6 +11,7 @@
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/format/convert.h"
 #include "povcodec/format/map_reader.h"
+#include "povcodec/io/output_file.h"
 
 namespace povcodec::cli {
 
@@ -40,6 +43,37 @@ struct ReadFlags {
     return o;
   }
 };
+
+// -n/--no-clobber for the commands that write image files, and the output rules for them: an
+// output is never one of the command's inputs (povcodec/io/output_file.h).
+struct OutputFlags {
+  bool noClobber = false;
+  void add(CLI::App* app) {
+    app->add_flag("-n,--no-clobber", noClobber,
+                  "Refuse to replace an existing output file (exit 3). Otherwise an output is "
+                  "written whole or not at all beside its target and renamed over it: it keeps "
+                  "its mode, a symbolic link is written through, other hard links keep the old "
+                  "file");
+  }
+  OutputRules rules(std::vector<std::string> inputs) const {
+    OutputRules r;
+    r.inputs = std::move(inputs);
+    r.noClobber = noClobber;
+    return r;
+  }
+};
+
+// A number >= 0 that is neither nan nor infinite: CLI11's NonNegativeNumber lets nan through,
+// and a limit of nan or inf compares as "always within".
+inline const CLI::Validator kFiniteNonNegative(
+    [](std::string& text) {
+      char* stop = nullptr;
+      const double v = std::strtod(text.c_str(), &stop);
+      if (stop == text.c_str() || *stop != 0 || !std::isfinite(v) || v < 0)
+        return "'" + text + "' is not a finite number >= 0";
+      return std::string();
+    },
+    "NUMBER >= 0");
 
 inline void addLegacyDecode(CLI::App* app, LegacyDecode& target) {
   app->add_option("--legacy-decode", target,

@@ -3,25 +3,48 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfIO.h>
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
-#include <unistd.h>
 
-#include <cstdio>
-#include <filesystem>
+#include <algorithm>
+#include <cstring>
 
 namespace povcodec {
 
-Result<void> writeExr(const std::string& path, const ExrImage& image) {
+namespace {
+
+// OpenEXR's output stream, in memory: the encoded image is then written by the output rules.
+class MemoryStream : public Imf::OStream {
+ public:
+  explicit MemoryStream(const std::string& name) : Imf::OStream(name.c_str()) {}
+  void write(const char c[], int n) override {
+    const size_t end = at_ + static_cast<size_t>(n);
+    if (end > bytes_.size()) bytes_.resize(end);
+    std::memcpy(bytes_.data() + at_, c, static_cast<size_t>(n));
+    at_ = end;
+  }
+  uint64_t tellp() override { return at_; }
+  void seekp(uint64_t pos) override { at_ = static_cast<size_t>(pos); }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+  size_t at_ = 0;
+};
+
+}  // namespace
+
+Result<void> writeExr(const std::string& path, const ExrImage& image, const OutputRules& rules) {
   if (image.width <= 0 || image.height <= 0) return fail(path, "empty image");
   const size_t n = static_cast<size_t>(image.width) * image.height;
   for (const auto& c : image.channels)
     if (c.pixels.size() != n) return fail(path, "channel " + c.name + " has the wrong size");
 
-  const std::filesystem::path target(path);
-  std::string tmp =
-      (target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path()) /
-      ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()));
+  // The output first: a refused OUT (an input, --no-clobber) costs no encoding.
+  auto out = OutputFile::create(path, rules);
+  if (!out) return povcodec::unexpected(out.error());
+  MemoryStream stream(path);
   try {
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -32,20 +55,14 @@ Result<void> writeExr(const std::string& path, const ExrImage& image) {
       fb.insert(c.name, Imf::Slice(Imf::FLOAT, (char*)c.pixels.data(), sizeof(float),
                                    sizeof(float) * image.width));
     }
-    Imf::OutputFile out(tmp.c_str(), header);
-    out.setFrameBuffer(fb);
-    out.writePixels(image.height);
+    Imf::OutputFile file(stream, header);
+    file.setFrameBuffer(fb);
+    file.writePixels(image.height);
   } catch (const std::exception& e) {
-    std::remove(tmp.c_str());
-    return fail(path, std::string("cannot write EXR: ") + e.what());
+    return fail(path, std::string("cannot encode EXR: ") + e.what());
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    return fail(path, "cannot rename temporary EXR into place: " + ec.message());
-  }
-  return {};
+  if (auto ok = out->writeAll(stream.bytes().data(), stream.bytes().size()); !ok) return ok;
+  return out->commit();
 }
 
 }  // namespace povcodec

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "povcodec/error.h"
+#include "povcodec/io/output_file.h"
 
 namespace povcodec {
 
@@ -23,6 +24,10 @@ struct ExrImage {
 
 // Writes atomically (temporary file beside `path`, then rename). Channels are FLOAT, ZIP
 // compressed, scanline.
-Result<void> writeExr(const std::string& path, const ExrImage& image);
+// Written by the rules of every output file (povcodec/io/output_file.h): whole or not at all,
+// never over one of rules.inputs. The image is encoded in memory first (OpenEXR seeks back to
+// write its offset table, which a FIFO cannot take), then written out.
+Result<void> writeExr(const std::string& path, const ExrImage& image,
+                      const OutputRules& rules = {});
 
 }  // namespace povcodec

@@ -3,9 +3,10 @@
 #include <png.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
-#include <filesystem>
+#include <cstring>
 
 namespace povcodec {
 
@@ -51,32 +52,31 @@ bool writeRows(std::FILE* file, int width, int height, const uint8_t* rgb, PngFa
 }  // namespace
 
 Result<void> writePng(const std::string& path, int width, int height,
-                      const std::vector<uint8_t>& rgb) {
+                      const std::vector<uint8_t>& rgb, const OutputRules& rules) {
   if (width <= 0 || height <= 0) return fail(path, "empty image");
   if (rgb.size() != static_cast<size_t>(width) * height * 3)
     return fail(path, "pixel buffer has the wrong size");
 
-  const std::filesystem::path target(path);
-  const std::string tmp =
-      (target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path()) /
-      ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()));
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (!file) return fail(path, "cannot create PNG");
+  auto out = OutputFile::create(path, rules);
+  if (!out) return povcodec::unexpected(out.error());
+  // libpng writes through stdio: a stream on a copy of the output's descriptor, closed (and
+  // its errors seen) before the output is committed.
+  const int fd = ::dup(out->fd());
+  std::FILE* file = fd >= 0 ? ::fdopen(fd, "wb") : nullptr;
+  if (!file) {
+    if (fd >= 0) ::close(fd);
+    return fail(path, "cannot write PNG: " + std::string(std::strerror(errno)));
+  }
   PngFault fault;
   const bool written = writeRows(file, width, height, rgb.data(), fault);
+  const bool flushed = std::fflush(file) == 0;
+  const std::string why = flushed ? "" : std::strerror(errno);
   const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
-    std::remove(tmp.c_str());
-    return fail(path,
-                std::string("cannot write PNG: ") + (written ? "close failed" : fault.message));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    return fail(path, "cannot rename temporary PNG into place: " + ec.message());
-  }
-  return {};
+  if (!written || !flushed || !closed)
+    return fail(path, std::string("cannot write PNG: ") + (!written   ? fault.message
+                                                           : !flushed ? why.c_str()
+                                                                      : "close failed"));
+  return out->commit();
 }
 
 }  // namespace povcodec

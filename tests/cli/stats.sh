@@ -144,6 +144,6 @@ head -c 30 "$MIRROR" >"$TMP/cut.ph"
 expect_error 3 "cut.ph" "$POVCODEC" stats "$TMP/cut.ph"
 expect_error 2 "bands" "$POVCODEC" stats "$MIRROR" --bands 7
 expect_error 2 "against" "$POVCODEC" stats "$MIRROR" --against octahedral
-expect_error 3 "cannot write EXR" "$POVCODEC" stats "$MIRROR" --exr "$TMP/no/such/dir/x.exr"
+expect_error 3 "cannot create a file in .*no/such/dir: No such file or directory" "$POVCODEC" stats "$MIRROR" --exr "$TMP/no/such/dir/x.exr"
 
 finish

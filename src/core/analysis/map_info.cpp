@@ -102,6 +102,9 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
     warnSection(si, s == 0 ? Section::surface : Section::media, info.warnings);
   }
   info.distinctCodes = all.count();
+  if (layout.scheme == DirectionScheme::legacy)
+    for (uint32_t c = 0; c < all.size(); ++c)
+      info.distinctUndefinedCodes += all[c] && isUndefinedLegacyCode(static_cast<uint16_t>(c));
   info.fileSize =
       layout.fileSize.value_or(8 + kRecordBytes * (info.surface.count + info.media.count) +
                                (layout.trailer ? kTrailerBytes : 0));

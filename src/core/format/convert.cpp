@@ -6,7 +6,9 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
+#include <vector>
 
 #include "povcodec/codec.h"
 #include "povcodec/format/map_writer.h"
@@ -42,7 +44,15 @@ class WriteBehind {
  public:
   using Task = std::function<Result<void>()>;
 
-  WriteBehind() : thread_([this] { loop(); }) {}
+  // Without a thread (none can be started: `ulimit -u`, a cgroup's pids.max) every task runs
+  // at once in post(): slower, the same result.
+  WriteBehind() {
+    try {
+      thread_ = std::thread([this] { loop(); });
+    } catch (const std::system_error&) {
+      inline_ = true;
+    }
+  }
   WriteBehind(const WriteBehind&) = delete;
   WriteBehind& operator=(const WriteBehind&) = delete;
   ~WriteBehind() {
@@ -53,12 +63,20 @@ class WriteBehind {
       closing_ = true;
     }
     wake_.notify_all();
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
   }
 
   // Queues a task; its ticket is for waitFor().
   uint64_t post(Task task) {
     std::lock_guard lock(mutex_);
+    if (inline_) {
+      if (!error_) {
+        Result<void> r = task();
+        if (!r) error_ = r.error();
+      }
+      ++completed_;
+      return posted_++;
+    }
     tasks_.push_back(std::move(task));
     wake_.notify_all();
     return posted_++;
@@ -113,6 +131,7 @@ class WriteBehind {
   uint64_t posted_ = 0, completed_ = 0;
   std::optional<Error> error_;
   bool closing_ = false;
+  bool inline_ = false;
   std::thread thread_;  // last: starts once the members above exist
 };
 
@@ -145,7 +164,7 @@ std::vector<uint16_t> buildTranslation(DirectionScheme from, DirectionScheme to,
 
 Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
                                  const ConvertOptions& options) {
-  if (in != "-" && out != "-" && (in == out || sameFile(in, out)))
+  if (in == out && in != "-")
     return fail(out, "is the input file; povcodec never writes over its input");
   auto reader = MapReader::open(in, options.read);
   if (!reader) return povcodec::unexpected(reader.error());
@@ -173,13 +192,30 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   std::array<std::vector<PhotonRecord>, kBuffers> buffers;
   std::array<uint64_t, kBuffers> lastWrite{};  // ticket of the write that last used each buffer
 
-  auto writer = MapWriter::create(out, layout.endian, options.durability);
+  OutputRules rules;
+  rules.inputs = {in};
+  rules.noClobber = options.noClobber;
+  rules.durability = options.durability;
+  auto writer = MapWriter::create(out, layout.endian, rules);
   if (!writer) return povcodec::unexpected(writer.error());
   // Declared after the writer and the buffers: destroyed (joined) first, so no task outlives
   // what it writes from or to, whichever way this function returns.
   WriteBehind behind;
+  // The writes of the chunk read last are held back until the next read succeeds, and the last
+  // ones until the reader has checked the end of the input (convert.h): an input that fails
+  // late never leaves a complete-looking map on a stream.
+  std::vector<WriteBehind::Task> held;
+  size_t heldBuffer = kBuffers;  // the buffer the held write reads from; kBuffers: none
+  auto release = [&] {
+    for (auto& task : held) {
+      const uint64_t ticket = behind.post(std::move(task));
+      if (heldBuffer < kBuffers) lastWrite[heldBuffer] = ticket;  // the write is posted last
+    }
+    held.clear();
+    heldBuffer = kBuffers;
+  };
   const uint64_t surfaceCount = layout.surfaceCount;
-  behind.post([&] { return writer->beginSection(Section::surface, surfaceCount); });
+  held.push_back([&] { return writer->beginSection(Section::surface, surfaceCount); });
   for (size_t k = 0;; ++k) {
     const size_t b = k % kBuffers;
     if (k >= kBuffers) behind.waitFor(lastWrite[b]);
@@ -188,10 +224,11 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     if (buffer.empty()) buffer.resize(kChunkRecords);
     auto chunk = reader->next(buffer);
     if (!chunk) return povcodec::unexpected(chunk.error());
+    release();
     if (chunk->count == 0) break;
     if (chunk->section == Section::media && chunk->first == 0) {
       const uint64_t mediaCount = *layout.mediaCount;
-      behind.post([&, mediaCount] { return writer->beginSection(Section::media, mediaCount); });
+      held.push_back([&, mediaCount] { return writer->beginSection(Section::media, mediaCount); });
     }
     uint64_t undefined = 0;
     for (size_t i = 0; i < chunk->count; ++i) {
@@ -203,7 +240,8 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     report.undefinedSourceCodes += undefined;
     (chunk->section == Section::surface ? report.surface : report.media) += chunk->count;
     const std::span<const PhotonRecord> records(buffer.data(), chunk->count);
-    lastWrite[b] = behind.post([&, records] { return writer->write(records); });
+    held.push_back([&, records] { return writer->write(records); });
+    heldBuffer = b;
   }
   if (!behind.failed()) {
     // An empty media section produced no chunk: its count still has to be written.

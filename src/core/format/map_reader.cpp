@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
@@ -38,6 +39,15 @@ int32_t decodeCount(const uint8_t raw[4], Endian e) {
 
 std::string systemError() {
   return std::strerror(errno);
+}
+
+// On a stream the byte order cannot be recognised from the file size: when a count read the
+// other way round would be smaller, say so (a big-endian map otherwise reads as a huge count).
+std::string streamEndianHint(uint32_t raw, bool seekable, const ReadOptions& o) {
+  if (seekable || o.endian || swap32(raw) >= raw) return "";
+  const Endian other = kNative == Endian::little ? Endian::big : Endian::little;
+  return "; if this map is " + std::string(endianName(other)) + "-endian, pass --endian " +
+         std::string(endianName(other)) + " (a stream's byte order cannot be detected)";
 }
 
 struct Plan {
@@ -126,7 +136,13 @@ MapReader::~MapReader() {
 }
 
 Result<MapReader> MapReader::open(const std::string& path, const ReadOptions& options) {
-  if (path == "-") return open(stdin, "(standard input)", std::nullopt, options);
+  if (path == "-") {
+    struct stat in;
+    if (::fstat(STDIN_FILENO, &in) != 0)
+      return fail("(standard input)", "is closed: name the map, or redirect it with '<'");
+    if (S_ISDIR(in.st_mode)) return fail("(standard input)", "is a directory, not a photon map");
+    return open(stdin, "(standard input)", std::nullopt, options);
+  }
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) return fail(path, "cannot open: " + systemError());
   if (S_ISDIR(st.st_mode)) return fail(path, "is a directory, not a photon map");
@@ -232,7 +248,8 @@ Result<uint64_t> MapReader::readCount(Section s) {
   const int32_t v = decodeCount(raw, layout_.endian);
   if (v < 0)
     return failAt(path_, at,
-                  "negative " + std::string(sectionName(s)) + " photon count " + std::to_string(v));
+                  "negative " + std::string(sectionName(s)) + " photon count " + std::to_string(v) +
+                      streamEndianHint(static_cast<uint32_t>(v), seekable_, options_));
   return static_cast<uint64_t>(v);
 }
 
@@ -259,7 +276,8 @@ Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
     return failAt(path_, at,
                   "file ends inside " + std::string(sectionName(section_)) + " photon " +
                       std::to_string(doneInSection_ + got) + " of " + std::to_string(total) +
-                      " (truncated record)");
+                      " (truncated record)" +
+                      streamEndianHint(static_cast<uint32_t>(total), seekable_, options_));
   }
   if (checkCrc_) bodyCrc_ = crc32Fast(bodyCrc_, out.data(), n * kRecordBytes);
   offset_ += n * kRecordBytes;
@@ -277,6 +295,22 @@ Result<void> MapReader::finish() {
     uint8_t t[kTrailerBytes + 1];
     const size_t got = std::fread(t, 1, sizeof t, file_);
     if (std::ferror(file_)) return failAt(path_, bodyEnd, "cannot read: " + systemError());
+    if (got > kTrailerBytes) {
+      // Longer than a trailer: count what follows (up to a bound: a stream may not end).
+      constexpr uint64_t kCountUpTo = 1 << 20;
+      uint64_t extra = got;
+      uint8_t sink[4096];
+      while (extra <= kCountUpTo) {
+        const size_t n = std::fread(sink, 1, sizeof sink, file_);
+        if (n == 0) break;
+        extra += n;
+      }
+      if (std::ferror(file_)) return failAt(path_, bodyEnd, "cannot read: " + systemError());
+      return failAt(
+          path_, bodyEnd,
+          (extra > kCountUpTo ? "more than " + std::to_string(kCountUpTo) : std::to_string(extra)) +
+              " bytes after the media section are not a povcodec trailer");
+    }
     if (got > 0) {
       auto trailer = parseTrailer(t, got, path_, bodyEnd);
       if (!trailer) return povcodec::unexpected(trailer.error());
@@ -284,9 +318,12 @@ Result<void> MapReader::finish() {
       if (!options_.scheme && trailer->scheme != layout_.scheme)
         return failAt(path_, bodyEnd + 12,
                       "the trailer says this is a " + std::string(schemeName(trailer->scheme)) +
-                          " map, but standard input was read as " +
-                          std::string(schemeName(layout_.scheme)) + ": pass --from " +
+                          " map, but " + path_ + " was read as " +
+                          std::string(schemeName(layout_.scheme)) +
+                          " (on a stream the trailer comes last): pass --from " +
                           std::string(schemeName(trailer->scheme)));
+      // Read to the end, the scheme is now known from the trailer, as for a file.
+      if (!options_.scheme) layout_.schemeFromTrailer = true;
     }
   }
   if (layout_.trailer && layout_.trailer->bodyCrc != bodyCrc_)

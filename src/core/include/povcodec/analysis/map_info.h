@@ -29,7 +29,8 @@ struct MapInfo {
   uint64_t fileSize = 0;  // bytes read, for pipes
   MapLayout layout;
   SectionInfo surface, media;
-  uint64_t distinctCodes = 0;  // over both sections
+  uint64_t distinctCodes = 0;           // over both sections
+  uint64_t distinctUndefinedCodes = 0;  // of those, legacy codes POV-Ray never writes
   std::vector<std::string> warnings;
 };
 

@@ -24,6 +24,7 @@ struct ConvertOptions {
   LegacyDecode legacyDecode = LegacyDecode::centre;  // how legacy codes are read
   Fs264Encoder encoder = Fs264Encoder::nearest;      // how FS264 codes are made
   Durability durability = Durability::sync;          // wait for the disk (map_writer.h)
+  bool noClobber = false;                            // refuse an existing OUT (output_file.h)
 };
 
 struct ConvertReport {
@@ -43,6 +44,10 @@ std::vector<uint16_t> buildTranslation(DirectionScheme from, DirectionScheme to,
 
 // Converts IN to OUT ("-" for standard input or output). OUT is written atomically
 // (map_writer.h); IN is never modified. OUT naming the same file as IN is refused.
+// On a direct OUT (a pipe, FIFO or device) the last chunk of records is held back until the
+// whole input, trailer and body CRC included, has been read and checked: a conversion that
+// fails leaves a stream whose counts promise more records than follow, which povcodec and
+// POV-Ray's loader (photonsortingtask.cpp, Load: a short fread fails the load) both reject.
 Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
                                  const ConvertOptions& options);
 

@@ -1,7 +1,7 @@
-// The one photon map writer. Output appears whole or not at all: a regular (or not yet
-// existing) OUT is written to a temporary file in OUT's own folder, flushed, synced and renamed
-// over OUT; on any failure the temporary file is removed and OUT is untouched. A device, FIFO or
-// "-" (standard output) is written directly, since renaming over it would replace it.
+// The one photon map writer. Output appears whole or not at all, by the rules of every output
+// file (io/output_file.h): a regular (or not yet existing) OUT is written to a temporary file
+// beside OUT's target, flushed, synced and renamed over it; on any failure the temporary file is
+// removed and OUT is untouched. A device, FIFO or "-" (standard output) is written directly.
 //
 // Speed (a 10M-photon map is 200 MB): records are written with write(2) straight from the
 // caller's buffer, and writeback of the temporary file is started every few MiB
@@ -22,22 +22,19 @@
 #include "povcodec/error.h"
 #include "povcodec/format/photon_map.h"
 #include "povcodec/format/trailer.h"
+#include "povcodec/io/output_file.h"
 
 namespace povcodec {
-
-enum class Durability {
-  sync,  // OUT is on the disk when finish() returns (fsync before the rename, then its folder)
-  none,  // no fsync: OUT is whole for other processes, on the disk when the kernel gets to it
-};
 
 class MapWriter {
  public:
   static Result<MapWriter> create(const std::string& path, Endian endian,
                                   Durability durability = Durability::sync);
+  static Result<MapWriter> create(const std::string& path, Endian endian, const OutputRules& rules);
 
-  MapWriter(MapWriter&&) noexcept;
-  MapWriter& operator=(MapWriter&&) noexcept;
-  ~MapWriter();  // discards the output unless finish() succeeded
+  MapWriter(MapWriter&&) noexcept = default;
+  MapWriter& operator=(MapWriter&&) noexcept = default;
+  ~MapWriter() = default;  // the output is discarded unless finish() succeeded
 
   // Sections in order: surface then media; exactly `count` records must follow each.
   Result<void> beginSection(Section s, uint64_t count);
@@ -46,26 +43,20 @@ class MapWriter {
   // the file in place.
   Result<void> finish(DirectionScheme scheme);
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return out_.name(); }
 
  private:
-  MapWriter() = default;
+  explicit MapWriter(OutputFile out) : out_(std::move(out)) {}
   Result<void> put(const void* data, uint64_t n);
-  void discard();
-
-  std::string path_;
-  std::string tempPath_;  // empty when writing directly
   Result<void> writeAll(const void* data, uint64_t n);
   Result<void> flushPending();
   void startWriteback(bool all);
 
-  int fd_ = -1;
-  bool ownsFd_ = false;
+  OutputFile out_;
   std::string pending_;         // small writes (counts, trailer) gathered into one write(2)
   uint64_t written_ = 0;        // bytes handed to the kernel
   uint64_t writebackFrom_ = 0;  // start of the range whose writeback is not yet started
   Endian endian_ = Endian::little;
-  Durability durability_ = Durability::sync;
   uint32_t bodyCrc_ = 0;
   int sectionsBegun_ = 0;
   uint64_t remaining_ = 0;
@@ -76,8 +67,5 @@ class MapWriter {
 // ISA-L (carry-less multiply folding where the CPU has it). zlib 1.2.13's table code runs at
 // about 4 GB/s here, a quarter of convert's CPU time on a 200 MB map.
 uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size);
-
-// True when a and b name the same existing file (same device and inode).
-bool sameFile(const std::string& a, const std::string& b);
 
 }  // namespace povcodec
