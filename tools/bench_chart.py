@@ -18,6 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.text import Text  # noqa: E402
+from output_file import output_path  # noqa: E402
 
 FAMILIES = [  # (name prefix, colour, legend label)
     ("legacy", "#7f7f7f", "legacy (POV-Ray 3.7)"),
@@ -173,7 +174,8 @@ def main():
     # Labels are placed once the layout is final: they are measured on the canvas.
     for ax, key in ((axes[0], "encode_ns"), (axes[1], "decode_ns")):
         place_labels(ax, merged_points(rows, key), fontsize=8.5)
-    fig.savefig(args.output, dpi=100)
+    with output_path(args.output, inputs=[args.csv]) as tmp:
+        fig.savefig(tmp, dpi=100, format="png")
     print(f"bench_chart: wrote {args.output}")
 
 

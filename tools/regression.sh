@@ -22,15 +22,17 @@ max_transcode_angle=2.5732
 
 if [[ ${1:-} == --write-baseline ]]; then
   maps=$2
+  # The converted maps live only as long as this run (removed on exit, Ctrl-C included).
+  scratch=$(mktemp -d "${TMPDIR:-/tmp}/povcodec-baseline.XXXXXX")
+  trap 'rm -rf "$scratch"' EXIT
   echo "# scene,map,comparison,mean_deg,max_deg  (tools/regression.sh --write-baseline $maps)"
   for truth in scenes/*.truth.json; do
     scene=$(basename "$truth" .truth.json)
     for which in original converted; do
       map=$maps/$scene.ph
       if [[ $which == converted ]]; then
-        map=$(mktemp)
-        "$povcodec" convert "$maps/$scene.ph" "$map.ph" --to fs264 -q
-        map=$map.ph
+        map=$scratch/$scene.fs264.ph
+        "$povcodec" convert "$maps/$scene.ph" "$map" --to fs264 -q
       fi
       "$povcodec" stats "$map" --truth "$truth" --format json |
         /usr/bin/python3 -c '

@@ -21,6 +21,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from output_file import output_path  # noqa: E402
 
 # (measure, scheme, source) -> (colour, legend label); anything else gets a fallback colour.
 STYLE = {
@@ -129,7 +130,8 @@ def main():
     fig.text(0.01, 0.005, "solid: this map's photons; dotted: the scheme's intrinsic error "
              "(mean over uniform directions; exact worst case)", fontsize=8, color="#555555")
     fig.tight_layout(rect=(0, 0.02, 1, 1))
-    fig.savefig(args.output, dpi=110, bbox_inches="tight")
+    with output_path(args.output, inputs=[args.csv]) as tmp:
+        fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
 
 
 if __name__ == "__main__":

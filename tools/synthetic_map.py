@@ -10,6 +10,8 @@ import sys
 
 import numpy as np
 
+from output_file import output_path
+
 n, path = int(sys.argv[1]), sys.argv[2]
 seed = int(sys.argv[3]) if len(sys.argv) > 3 else 20261213
 media = n // 10
@@ -17,7 +19,7 @@ rng = np.random.default_rng(seed)
 rec = np.dtype([("loc", "<f4", 3), ("rgbe", "u1", 4), ("info", "u1"), ("theta", "i1"),
                 ("phi", "i1"), ("pad", "u1")])
 assert rec.itemsize == 20
-with open(path, "wb") as f:
+with output_path(path) as tmp, open(tmp, "wb") as f:
     for count in (n - media, media):
         f.write(np.int32(count).tobytes())
         left = count

@@ -280,5 +280,16 @@ expect_error 3 "\(standard input\): is a directory" sh -c "\"$POVCODEC\" info - 
 expect_error 2 "OUT is an empty name" "$POVCODEC" convert m.ph "" --to fs264
 no_temp . "empty OUT"
 
+# The tools' scripts follow the same rule: never over an input, no temporary file left.
+if "$PY" -c "import matplotlib" 2>/dev/null; then
+  "$POVCODEC" stats m.ph --format csv >s.csv
+  cp s.csv s.before
+  expect 1 "$PY" "$SRC/tools/stats_chart.py" s.csv -o s.csv
+  cmp -s s.csv s.before || fail "stats_chart.py wrote over its input"
+  expect 0 "$PY" "$SRC/tools/stats_chart.py" s.csv -o chart.png
+  [[ -s chart.png ]] || fail "stats_chart.py wrote no chart"
+  no_temp . "stats_chart.py"
+fi
+
 intact "the whole test"
 finish
