@@ -193,16 +193,19 @@ expect 0 "$POVCODEC" compare big.ph p3.ph --max-angle 1.1
 
 # 9. No thread can be started (as an unprivileged user with `ulimit -u 1`): the conversion
 # still runs (write-behind inline, one batch worker), no crash, no temporary file.
-if id nobody >/dev/null 2>&1 && command -v su >/dev/null; then
+chmod 755 "$TMP"
+if id nobody >/dev/null 2>&1 && command -v su >/dev/null &&
+  su nobody -s /bin/sh -c "test -x \"$POVCODEC\" && test -x $TMP" 2>/dev/null; then
   mkdir -m 777 nothreads
   cp m.ph nothreads/a.ph
   cp m.ph nothreads/b.ph
-  chmod 755 "$TMP"
   expect 0 su nobody -s /bin/bash -c "ulimit -u 1; exec \"$POVCODEC\" convert $TMP/nothreads/a.ph $TMP/nothreads/o.ph --to fs264"
   mkdir -m 777 nothreads/dir
   expect 0 su nobody -s /bin/bash -c "ulimit -u 1; exec \"$POVCODEC\" convert $TMP/nothreads/a.ph $TMP/nothreads/b.ph -o $TMP/nothreads/dir --to fs264 -j 4"
   cmp -s nothreads/o.ph fs.ph || fail "a conversion without threads differs"
   no_temp nothreads "no threads"
+else
+  echo "case 9 skipped: user nobody cannot run $POVCODEC here"
 fi
 
 # 10. compare reads FS264 maps through pipes with --from / --from-a / --from-b and --endian.
