@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <ext/stdio_sync_filebuf.h>
 #include <iostream>
 #include <new>
 #include <vector>
@@ -14,29 +15,56 @@
 
 namespace {
 
+// The errno of the first failed write to standard output: stdio keeps only a flag, and by the
+// time the command ends errno says something else.
+int gStdoutErrno = 0;
+
+ssize_t writeStdout(void*, const char* data, size_t n) {
+  size_t done = 0;
+  while (done < n) {
+    const ssize_t k = ::write(STDOUT_FILENO, data + done, n - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) {
+      if (!gStdoutErrno) gStdoutErrno = k < 0 ? errno : ENOSPC;
+      return done ? static_cast<ssize_t>(done) : -1;
+    }
+    done += static_cast<size_t>(k);
+  }
+  return static_cast<ssize_t>(n);
+}
+
+// stdout and std::cout (libstdc++'s stdio_sync_filebuf, as sync_with_stdio gives it) through
+// one stdio stream whose writes record why they failed; buffered as glibc buffers stdout.
+void recordStdoutErrors() {
+  static __gnu_cxx::stdio_sync_filebuf<char>* buf = nullptr;
+  FILE* f =
+      ::fopencookie(nullptr, "w", cookie_io_functions_t{nullptr, writeStdout, nullptr, nullptr});
+  if (!f) return;  // keep the plain stdout; errors are still seen, without their cause
+  std::fflush(stdout);
+  std::setvbuf(f, nullptr, ::isatty(STDOUT_FILENO) ? _IOLBF : _IOFBF, BUFSIZ);
+  stdout = f;
+  buf = new __gnu_cxx::stdio_sync_filebuf<char>(f);
+  std::cout.rdbuf(buf);
+}
+
 // Every command's data goes to standard output; a regression script gates on the exit code, so
 // output that did not arrive (a full disk, /dev/full, an I/O error) must not exit 0. Flushes
 // and closes stdout and turns any error into exit 3 with one line. A reader that went away
 // (EPIPE, with SIGPIPE ignored; otherwise SIGPIPE ends the process first) is not an error of
 // ours: `povcodec info m.ph | head -1` keeps its code.
 int checkStandardOutput(int code) {
-  errno = 0;  // cout's flush is stdio's (sync_with_stdio): a failing write sets it here
   std::cout.flush();
   bool failed = std::cout.bad();
   failed |= std::fflush(stdout) != 0;
   failed |= std::ferror(stdout) != 0;
-  int why = errno;
+  int why = gStdoutErrno;
   if (::close(STDOUT_FILENO) != 0 && errno != EBADF) {
     failed = true;
     why = errno;
   }
   if (!failed || why == EPIPE) return code;
-  // stdio keeps no record of why an earlier write failed; errno is trusted only when it is one
-  // a write sets, else the line says just what is known.
-  const bool writeErrno = why == ENOSPC || why == EIO || why == EFBIG || why == EDQUOT ||
-                          why == EBADF || why == ENXIO || why == EINVAL || why == EAGAIN;
   std::cerr << "povcodec: (standard output): cannot write"
-            << (writeErrno ? std::string(": ") + std::strerror(why) : std::string())
+            << (why ? std::string(": ") + std::strerror(why) : std::string())
             << "; the output is incomplete\n";
   return povcodec::cli::kBadInput;
 }
@@ -52,6 +80,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   // Before any thread starts: temporary output files are removed on SIGINT, SIGTERM, ...
   povcodec::installOutputCleanup();
+  recordStdoutErrors();
 
   const std::vector<Command> commands = {
       setupConvert(app), setupInfo(app),  setupCompare(app), setupScheme(app),

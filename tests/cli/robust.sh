@@ -136,13 +136,13 @@ modes=$(stat -c %a out6/* | sort -u | tr '\n' ' ')
 # 7. Standard output that did not arrive is exit 3, one line: /dev/full and a full tmpfs.
 for cmd in "info m.ph" "info --json m.ph" "stats m.ph --format csv" \
   "compare m.ph fs.ph --max-angle 2" "scheme fs264 --csv" "convert m.ph - --to fs264 -q" "--help"; do
-  expect_error 3 "^povcodec: \(standard output\): cannot write(: No space left on device)?(; the output is incomplete)?$" \
+  expect_error 3 "^povcodec: \(standard output\): cannot write: No space left on device(; the output is incomplete)?$" \
     sh -c "\"$POVCODEC\" $cmd >/dev/full"
 done
 mkdir full
 if mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; then
   head -c 60000 /dev/zero >full/filler || true
-  expect_error 3 "^povcodec: \(standard output\): cannot write" sh -c "\"$POVCODEC\" scheme fs264 --csv >full/x.csv"
+  expect_error 3 "^povcodec: \(standard output\): cannot write: No space left on device; the output is incomplete" sh -c "\"$POVCODEC\" scheme fs264 --csv >full/x.csv"
   rm -f full/*
   expect_error 3 "cannot write: No space left on device" "$POVCODEC" convert "$MEDIA" full/x.ph --to fs264
   no_temp full "full tmpfs"
