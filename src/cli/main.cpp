@@ -1,9 +1,75 @@
 // povcodec: converter and analyser for POV-Ray's saved photon maps. Parses the command line
 // and hands over to one subcommand; all work is in the subcommand files and the core library.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <ext/stdio_sync_filebuf.h>
 #include <iostream>
+#include <new>
 #include <vector>
 
 #include "commands.h"
+#include "povcodec/io/output_file.h"
+
+namespace {
+
+// The errno of the first failed write to standard output: stdio keeps only a flag, and by the
+// time the command ends errno says something else.
+int gStdoutErrno = 0;
+
+ssize_t writeStdout(void*, const char* data, size_t n) {
+  size_t done = 0;
+  while (done < n) {
+    const ssize_t k = ::write(STDOUT_FILENO, data + done, n - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) {
+      if (!gStdoutErrno) gStdoutErrno = k < 0 ? errno : ENOSPC;
+      return done ? static_cast<ssize_t>(done) : -1;
+    }
+    done += static_cast<size_t>(k);
+  }
+  return static_cast<ssize_t>(n);
+}
+
+// stdout and std::cout (libstdc++'s stdio_sync_filebuf, as sync_with_stdio gives it) through
+// one stdio stream whose writes record why they failed; buffered as glibc buffers stdout.
+void recordStdoutErrors() {
+  static __gnu_cxx::stdio_sync_filebuf<char>* buf = nullptr;
+  FILE* f =
+      ::fopencookie(nullptr, "w", cookie_io_functions_t{nullptr, writeStdout, nullptr, nullptr});
+  if (!f) return;  // keep the plain stdout; errors are still seen, without their cause
+  std::fflush(stdout);
+  std::setvbuf(f, nullptr, ::isatty(STDOUT_FILENO) ? _IOLBF : _IOFBF, BUFSIZ);
+  stdout = f;
+  buf = new __gnu_cxx::stdio_sync_filebuf<char>(f);
+  std::cout.rdbuf(buf);
+}
+
+// Every command's data goes to standard output; a regression script gates on the exit code, so
+// output that did not arrive (a full disk, /dev/full, an I/O error) must not exit 0. Flushes
+// and closes stdout and turns any error into exit 3 with one line. A reader that went away
+// (EPIPE, with SIGPIPE ignored; otherwise SIGPIPE ends the process first) is not an error of
+// ours: `povcodec info m.ph | head -1` keeps its code.
+int checkStandardOutput(int code) {
+  std::cout.flush();
+  bool failed = std::cout.bad();
+  failed |= std::fflush(stdout) != 0;
+  failed |= std::ferror(stdout) != 0;
+  int why = gStdoutErrno;
+  if (::close(STDOUT_FILENO) != 0 && errno != EBADF) {
+    failed = true;
+    why = errno;
+  }
+  if (!failed || why == EPIPE) return code;
+  std::cerr << "povcodec: (standard output): cannot write"
+            << (why ? std::string(": ") + std::strerror(why) : std::string())
+            << "; the output is incomplete\n";
+  return povcodec::cli::kBadInput;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace povcodec::cli;
@@ -12,6 +78,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("povcodec ") + POVCODEC_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);
+  // Before any thread starts: temporary output files are removed on SIGINT, SIGTERM, ...
+  povcodec::installOutputCleanup();
+  recordStdoutErrors();
 
   const std::vector<Command> commands = {
       setupConvert(app), setupInfo(app),  setupCompare(app), setupScheme(app),
@@ -30,13 +99,23 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
-    return app.exit(e);  // --help or --version: printed on stdout, exit 0
+    return checkStandardOutput(app.exit(e));  // --help or --version: on stdout, exit 0
   } catch (const CLI::ParseError& e) {
     // One line on stderr, then the exit code every subcommand uses for usage errors.
     std::cerr << "povcodec: " << e.what() << " (see povcodec --help)\n";
     return kUsage;
   }
-  for (const auto& c : commands)
-    if (c.app->parsed()) return c.run();
+  for (const auto& c : commands) {
+    if (!c.app->parsed()) continue;
+    int code = kBadInput;
+    try {
+      code = c.run();
+    } catch (const std::bad_alloc&) {
+      std::cerr << "povcodec: out of memory\n";
+    } catch (const std::exception& e) {  // destructors have removed every temporary file
+      std::cerr << "povcodec: internal error: " << e.what() << "\n";
+    }
+    return checkStandardOutput(code);
+  }
   return kUsage;
 }

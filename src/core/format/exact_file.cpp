@@ -128,12 +128,12 @@ Result<ExactDirections> readExactFile(const std::string& path) {
 
 Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint32_t mediaCount,
                             uint32_t locationCrc, std::span<const double> xyz,
-                            Durability durability) {
+                            const OutputRules& rules) {
   const uint64_t n = uint64_t{surfaceCount} + mediaCount;
   if (xyz.size() != 3 * n)
     return fail(path, "internal error: " + std::to_string(xyz.size()) + " doubles given for " +
                           std::to_string(n) + " photons (3 each)");
-  auto file = AtomicFile::create(path, durability);
+  auto file = OutputFile::create(path, rules);
   if (!file) return povcodec::unexpected(file.error());
 
   uint8_t header[kExactHeaderBytes] = {};
@@ -143,7 +143,7 @@ Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint
   putLe32(header + 16, mediaCount);
   putLe32(header + 20, locationCrc);
   uint32_t crc = crc32Fast(0, header, sizeof header);
-  if (auto ok = file->write(header, sizeof header); !ok) return ok;
+  if (auto ok = file->writeAll(header, sizeof header); !ok) return ok;
 
   std::vector<uint8_t> buffer(kChunkRecords * kExactRecordBytes);
   for (uint64_t first = 0; first < n; first += kChunkRecords) {
@@ -154,11 +154,11 @@ Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint
                 std::bit_cast<uint64_t>(xyz[3 * (first + i) + k]));
     const size_t bytes = count * kExactRecordBytes;
     crc = crc32Fast(crc, buffer.data(), bytes);
-    if (auto ok = file->write(buffer.data(), bytes); !ok) return ok;
+    if (auto ok = file->writeAll(buffer.data(), bytes); !ok) return ok;
   }
   uint8_t tail[kExactCrcBytes];
   putLe32(tail, crc);
-  if (auto ok = file->write(tail, sizeof tail); !ok) return ok;
+  if (auto ok = file->writeAll(tail, sizeof tail); !ok) return ok;
   return file->commit();
 }
 

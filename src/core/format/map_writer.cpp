@@ -1,9 +1,13 @@
 #include "povcodec/format/map_writer.h"
 
+#include <fcntl.h>
 #include <isa-l/crc.h>
-#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <bit>
+#include <cerrno>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -14,6 +18,10 @@ namespace {
 constexpr Endian kNative =
     std::endian::native == std::endian::little ? Endian::little : Endian::big;
 
+// Writeback of the temporary file is started each time this much has been written since the
+// last start: large enough for big sequential requests, small enough that the disk starts
+// early and the final fsync has at most this much (plus what is still in flight) left.
+constexpr uint64_t kWritebackStep = 8u << 20;
 // Writes below this size are gathered (a caller writing record by record costs no system call
 // per record); larger ones go straight from the caller's buffer to write(2).
 constexpr size_t kGatherBytes = 64u << 10;
@@ -21,18 +29,45 @@ constexpr size_t kGatherBytes = 64u << 10;
 }  // namespace
 
 Result<MapWriter> MapWriter::create(const std::string& path, Endian endian, Durability durability) {
-  auto file = AtomicFile::create(path, durability);
-  if (!file) return povcodec::unexpected(file.error());
-  MapWriter w(std::move(*file));
+  OutputRules rules;
+  rules.durability = durability;
+  return create(path, endian, rules);
+}
+
+Result<MapWriter> MapWriter::create(const std::string& path, Endian endian,
+                                    const OutputRules& rules) {
+  auto out = OutputFile::create(path, rules);
+  if (!out) return povcodec::unexpected(out.error());
+  MapWriter w(std::move(*out));
   w.endian_ = endian;
   return w;
+}
+
+Result<void> MapWriter::writeAll(const void* data, uint64_t n) {
+  if (auto ok = out_.writeAll(data, n); !ok) return ok;
+  written_ += n;
+  if (written_ - writebackFrom_ >= kWritebackStep) startWriteback(false);
+  return {};
+}
+
+void MapWriter::startWriteback(bool all) {
+  // Only the temporary file: the data has to reach the disk before the rename anyway, and
+  // starting now overlaps the disk with the conversion. Whole pages only, except at the end.
+  // SYNC_FILE_RANGE_WRITE starts I/O without waiting for it; its errors are not checked
+  // because fsync in finish() reports any that matter (a failure here changes nothing).
+  if (out_.direct() || out_.durability() == Durability::none) return;
+  const uint64_t end = all ? written_ : written_ & ~uint64_t{4095};
+  if (end <= writebackFrom_) return;
+  ::sync_file_range(out_.fd(), static_cast<off_t>(writebackFrom_),
+                    static_cast<off_t>(end - writebackFrom_), SYNC_FILE_RANGE_WRITE);
+  writebackFrom_ = end;
 }
 
 Result<void> MapWriter::flushPending() {
   if (pending_.empty()) return {};
   std::string bytes;
   bytes.swap(pending_);
-  return file_.write(bytes.data(), bytes.size());
+  return writeAll(bytes.data(), bytes.size());
 }
 
 Result<void> MapWriter::put(const void* data, uint64_t n) {
@@ -42,16 +77,16 @@ Result<void> MapWriter::put(const void* data, uint64_t n) {
     return {};
   }
   if (auto ok = flushPending(); !ok) return ok;
-  return file_.write(data, n);
+  return writeAll(data, n);
 }
 
 Result<void> MapWriter::beginSection(Section s, uint64_t count) {
   const int expected = s == Section::surface ? 0 : 1;
   if (finished_ || sectionsBegun_ != expected || remaining_ != 0)
-    return fail(path(), "internal error: sections written out of order");
+    return fail(out_.name(), "internal error: sections written out of order");
   if (count > static_cast<uint64_t>(std::numeric_limits<int32_t>::max()))
-    return fail(path(), std::string(sectionName(s)) + " photon count " + std::to_string(count) +
-                            " does not fit POV-Ray's int count");
+    return fail(out_.name(), std::string(sectionName(s)) + " photon count " +
+                                 std::to_string(count) + " does not fit POV-Ray's int count");
   uint32_t v = static_cast<uint32_t>(count);
   if (endian_ != kNative) v = (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24);
   ++sectionsBegun_;
@@ -61,14 +96,14 @@ Result<void> MapWriter::beginSection(Section s, uint64_t count) {
 
 Result<void> MapWriter::write(std::span<const PhotonRecord> records) {
   if (records.size() > remaining_)
-    return fail(path(), "internal error: more records than the section's count");
+    return fail(out_.name(), "internal error: more records than the section's count");
   remaining_ -= records.size();
   return put(records.data(), records.size() * kRecordBytes);
 }
 
 Result<void> MapWriter::finish(DirectionScheme scheme) {
   if (finished_ || sectionsBegun_ != 2 || remaining_ != 0)
-    return fail(path(), "internal error: map finished before both sections were complete");
+    return fail(out_.name(), "internal error: map finished before both sections were complete");
   Trailer t;
   t.scheme = scheme;
   t.tableChecksum = schemeTableChecksum(scheme);
@@ -77,7 +112,7 @@ Result<void> MapWriter::finish(DirectionScheme scheme) {
   const auto bytes = serializeTrailer(t);
   if (auto ok = put(bytes.data(), bytes.size()); !ok) return ok;
   if (auto ok = flushPending(); !ok) return ok;
-  if (auto ok = file_.commit(); !ok) return ok;
+  if (auto ok = out_.commit(); !ok) return ok;
   finished_ = true;
   return {};
 }
@@ -86,12 +121,6 @@ uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size) {
   // ISA-L's reflected CRC-32 is zlib's (same polynomial, same pre- and post-inversion, so a
   // running value chains the same way); it picks its PCLMUL/AVX-512 code at run time.
   return crc32_gzip_refl(crc, static_cast<const unsigned char*>(data), size);
-}
-
-bool sameFile(const std::string& a, const std::string& b) {
-  struct stat sa, sb;
-  if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
-  return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
 }  // namespace povcodec

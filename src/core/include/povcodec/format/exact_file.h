@@ -29,9 +29,9 @@
 #include <vector>
 
 #include "povcodec/error.h"
-#include "povcodec/format/atomic_file.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/format/photon_map.h"
+#include "povcodec/io/output_file.h"
 #include "povcodec/vec3.h"
 
 namespace povcodec {
@@ -57,12 +57,13 @@ struct ExactDirections {
 // is not 32 + 24 n + 4 for the counts, a bad CRC-32, a direction that is not a finite unit vector.
 Result<ExactDirections> readExactFile(const std::string& path);
 
-// Writes a file atomically (atomic_file.h): `xyz` holds 3 x (surfaceCount + mediaCount) doubles,
-// x, y, z per photon, surface then media. The C++ side of what the patched POV-Ray writes, and
-// what tests and tools make exact files with. Directions are written as given (not checked).
+// Writes a file by the rules of every output (io/output_file.h: whole or not at all): `xyz` holds 3
+// x (surfaceCount + mediaCount) doubles, x, y, z per photon, surface then media. The C++ side of
+// what the patched POV-Ray writes, and what tests and tools make exact files with. Directions are
+// written as given (not checked).
 Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint32_t mediaCount,
                             uint32_t locationCrc, std::span<const double> xyz,
-                            Durability durability = Durability::sync);
+                            const OutputRules& rules = {});
 
 // The location CRC continued over `records` (start with 0): bytes 0-11 of each, as stored.
 uint32_t locationCrcUpdate(uint32_t crc, std::span<const PhotonRecord> records);

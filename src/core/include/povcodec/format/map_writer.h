@@ -1,21 +1,28 @@
-// The one photon map writer. Output appears whole or not at all (atomic_file.h: a temporary
-// file in OUT's folder, synced and renamed into place; devices, FIFOs and "-" written directly).
+// The one photon map writer. Output appears whole or not at all, by the rules of every output
+// file (io/output_file.h): a regular (or not yet existing) OUT is written to a temporary file
+// beside OUT's target, flushed, synced and renamed over it; on any failure the temporary file is
+// removed and OUT is untouched. A device, FIFO or "-" (standard output) is written directly.
 //
 // Speed (a 10M-photon map is 200 MB): records are written with write(2) straight from the
-// caller's buffer, and writeback of the temporary file is started every few MiB, so the disk
-// works while the map is still being converted and the final fsync only waits for the last
-// stretch instead of the whole file. Durability::none (convert --no-sync): atomic_file.h.
+// caller's buffer, and writeback of the temporary file is started every few MiB
+// (sync_file_range), so the disk works while the map is still being converted and the final
+// fsync only waits for the last stretch instead of the whole file.
+//
+// Durability::none (convert --no-sync) keeps the temporary file and the rename, so OUT still
+// appears whole or not at all to every other process, but does not wait for the disk: a crash
+// of the operating system soon after can leave OUT empty or partly written (the kernel writes
+// it later), as with cp. For batches followed by one `sync`, or scratch output; the same
+// trade and wording as PostgreSQL's pg_dump --no-sync.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <string>
-#include <utility>
 
 #include "povcodec/error.h"
-#include "povcodec/format/atomic_file.h"
 #include "povcodec/format/photon_map.h"
 #include "povcodec/format/trailer.h"
+#include "povcodec/io/output_file.h"
 
 namespace povcodec {
 
@@ -23,8 +30,11 @@ class MapWriter {
  public:
   static Result<MapWriter> create(const std::string& path, Endian endian,
                                   Durability durability = Durability::sync);
+  static Result<MapWriter> create(const std::string& path, Endian endian, const OutputRules& rules);
 
-  // Moves; destroying an unfinished writer discards the output (AtomicFile).
+  MapWriter(MapWriter&&) noexcept = default;
+  MapWriter& operator=(MapWriter&&) noexcept = default;
+  ~MapWriter() = default;  // the output is discarded unless finish() succeeded
 
   // Sections in order: surface then media; exactly `count` records must follow each.
   Result<void> beginSection(Section s, uint64_t count);
@@ -33,15 +43,19 @@ class MapWriter {
   // the file in place.
   Result<void> finish(DirectionScheme scheme);
 
-  const std::string& path() const { return file_.path(); }
+  const std::string& path() const { return out_.name(); }
 
  private:
-  explicit MapWriter(AtomicFile file) : file_(std::move(file)) {}
+  explicit MapWriter(OutputFile out) : out_(std::move(out)) {}
   Result<void> put(const void* data, uint64_t n);
+  Result<void> writeAll(const void* data, uint64_t n);
   Result<void> flushPending();
+  void startWriteback(bool all);
 
-  AtomicFile file_;
-  std::string pending_;  // small writes (counts, trailer) gathered into one write(2)
+  OutputFile out_;
+  std::string pending_;         // small writes (counts, trailer) gathered into one write(2)
+  uint64_t written_ = 0;        // bytes handed to the kernel
+  uint64_t writebackFrom_ = 0;  // start of the range whose writeback is not yet started
   Endian endian_ = Endian::little;
   uint32_t bodyCrc_ = 0;
   int sectionsBegun_ = 0;
@@ -53,8 +67,5 @@ class MapWriter {
 // ISA-L (carry-less multiply folding where the CPU has it). zlib 1.2.13's table code runs at
 // about 4 GB/s here, a quarter of convert's CPU time on a 200 MB map.
 uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size);
-
-// True when a and b name the same existing file (same device and inode).
-bool sameFile(const std::string& a, const std::string& b);
 
 }  // namespace povcodec
