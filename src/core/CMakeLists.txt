@@ -7,6 +7,11 @@ target_include_directories(povcodec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
                                                 $<INSTALL_INTERFACE:include>)
 target_link_libraries(povcodec_core PRIVATE ZLIB::ZLIB PkgConfig::ISAL PUBLIC Threads::Threads)
 set_target_properties(povcodec_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# What the public headers need (std::span, a defaulted operator==): C++20,
+# carried by the installed target so a renderer built in its compiler's default dialect (g++ 12:
+# gnu++17) gets it. The library itself is C++23 (the top-level CMAKE_CXX_STANDARD).
+# tests/consumer builds every installed header on its own with only this.
+target_compile_features(povcodec_core INTERFACE cxx_std_20)
 if(POVCODEC_FUZZ)
   # Coverage feedback from the library itself, not only from the fuzz target's own file.
   target_compile_options(povcodec_core PRIVATE -fsanitize=fuzzer-no-link)
