@@ -7,9 +7,14 @@
 measure() {
   local name=$1
   shift
-  local t0 t1
+  # The synthetic maps' records are not in kd-tree order, which `info` reports with exit 1
+  # (README, info): for info that is the expected verdict, not a failure.
+  local allowed=0
+  [[ $name == info ]] && allowed=1
+  local t0 t1 rc=0
   t0=$(date +%s%N)
-  if ! /usr/bin/time -v -o "$WORK/time.txt" "$@" >/dev/null 2>"$WORK/stderr.txt"; then
+  /usr/bin/time -v -o "$WORK/time.txt" "$@" >/dev/null 2>"$WORK/stderr.txt" || rc=$?
+  if ((rc > allowed)); then
     echo "$BENCH: $name failed: $(head -c 300 "$WORK/stderr.txt")" >&2
     exit 1
   fi

@@ -109,6 +109,19 @@ int run(const InfoFlags& f) {
     }
     for (const auto& w : info->warnings)
       std::cerr << "povcodec: " << path << ": warning: " << w << "\n";
+    // The kd-tree line is a check (README, exit codes): a record order POV-Ray's loader would
+    // take as its tree but that is not the tree it builds is exit 1, after the report.
+    std::string notTree;
+    for (const auto* s : {&info->surface, &info->media})
+      if (!s->kdTree.ok())
+        notTree += std::string(notTree.empty() ? "" : " and ") +
+                   (s == &info->surface ? "surface" : "media");
+    if (!notTree.empty()) {
+      std::cerr << "povcodec: " << path << ": kd-tree check failed: the " << notTree
+                << " record order is not the tree POV-Ray builds (its loader does not rebuild "
+                   "it)\n";
+      if (exit == kOk) exit = kCheckFailed;
+    }
   }
   if (f.json) std::cout << all.dump(2) << "\n";
   return exit;
@@ -120,6 +133,12 @@ Command setupInfo(CLI::App& root) {
   auto f = std::make_shared<InfoFlags>();
   CLI::App* app = root.add_subcommand(
       "info", "Describe photon maps: scheme, counts, size, bounds, flux, kd-tree, direction codes");
+  app->footer(
+      "Exit 0 every map read and its record order is POV-Ray's kd-tree; 1 a map's record order "
+      "is not the tree POV-Ray builds (reported, then one line on stderr); 3 a map unreadable or "
+      "malformed. Oddities that POV-Ray tolerates (NaN locations, RGBE exponent 0 with mantissas, "
+      "codes POV-Ray never writes) are warnings on stderr and do not change the exit code; an info "
+      "byte above 2 is no axis, so it also fails the kd-tree check.");
   app->add_option("maps", f->maps, "Photon maps ('-' for standard input)")->required();
   f->read.add(app);
   app->add_flag("--json", f->json, "JSON on stdout (an array, one object per map)");

@@ -37,6 +37,12 @@ odd[rec(3) + 16] = 7
 odd[rec(4) + 17] = 100
 odd[rec(5) + 18] = 0x80
 w("odd.ph", bytes(odd))
+# The same records in another order: every record valid, the order not POV-Ray's kd-tree.
+import random
+n = struct.unpack_from("<i", good, 0)[0]
+recs = [good[rec(i):rec(i) + 20] for i in range(n)]
+random.Random(1).shuffle(recs)
+w("shuffled.ph", good[:4] + b"".join(recs) + good[rec(n):])
 # A big-endian map: counts and floats byte-swapped.
 s = struct.unpack_from("<i", good, 0)[0]
 out = struct.pack(">i", s)
@@ -74,14 +80,29 @@ expect_error 3 "^povcodec: \(standard input\): byte 204: file ends inside surfac
   sh -c "\"$POVCODEC\" info - < '$TMP/truncrec.ph'"
 expect_error 3 "^povcodec: \(standard input\): byte 0: empty input" sh -c "\"$POVCODEC\" info - < /dev/null"
 
-# Odd but valid: read, with a warning for each oddity.
-expect 0 "$POVCODEC" info "$TMP/odd.ph"
+# Odd but valid: read, with a warning for each oddity; the info byte 7 is no kd-tree axis, so
+# the kd-tree check fails (exit 1, after the report).
+expect 1 "$POVCODEC" info "$TMP/odd.ph"
+contains "kd-tree: NOT as POV-Ray builds it" "$TMP/out"
+contains "^povcodec: $TMP/odd.ph: kd-tree check failed: the surface record order is not the tree POV-Ray builds" "$TMP/err"
 contains "warning: surface: 2 photons with a NaN or infinite location" "$TMP/err"
 contains "warning: surface: 1 photons with RGBE exponent 0 but non-zero mantissas" "$TMP/err"
 contains "warning: surface: 1 info bytes above 2" "$TMP/err"
 contains "warning: surface: 2 legacy direction codes that POV-Ray never writes" "$TMP/err"
 expect 0 "$POVCODEC" convert "$TMP/odd.ph" "$TMP/odd.fs.ph" --to fs264
 contains "2 legacy codes POV-Ray never writes" "$TMP/err"
+
+# info's kd-tree line is a check: a real map passes (exit 0), its records shuffled fail (exit 1,
+# the report still printed, the warnings and one line saying so on stderr), and a bad map among them still makes exit 3.
+expect 0 "$POVCODEC" info "$TMP/good.ph"
+contains "kd-tree: ok" "$TMP/out"
+expect 1 "$POVCODEC" info "$TMP/good.ph" "$TMP/shuffled.ph"
+contains "^povcodec: $TMP/shuffled.ph: kd-tree check failed: the surface record order is not the tree POV-Ray builds" "$TMP/err"
+grep -q "good.ph: kd-tree" "$TMP/err" && fail "the real map failed the kd-tree check"
+contains "kd-tree: NOT as POV-Ray builds it: [1-9][0-9]* axis mismatches" "$TMP/out"
+expect 1 "$POVCODEC" info --json "$TMP/shuffled.ph"
+contains '"ok": false' "$TMP/out"
+expect 3 "$POVCODEC" info "$TMP/shuffled.ph" "$TMP/negative.ph"
 
 # Big-endian: recognised from the counts, read right, written back in its own order.
 expect 0 "$POVCODEC" info "$TMP/bigendian.ph"
