@@ -120,6 +120,7 @@ void printStability(std::ostream& out, const StabilityReport& r, const std::stri
     j["format_version"] = 1;
     j["valid_inputs_pass"] = r.validInputsPass();
     j["all_pass"] = r.allPass();
+    j["not_run"] = r.notRun();
     j["families"] = nlohmann::ordered_json::array();
     for (size_t f = 0; f < r.families.size(); ++f)
       j["families"].push_back({{"name", r.families[f]}, {"valid", bool(r.familyValid[f])}});
@@ -175,8 +176,21 @@ void printStability(std::ostream& out, const StabilityReport& r, const std::stri
         out << "  " << row.codec << ", " << r.families[f] << ": " << row.cells[f].failures << " of "
             << row.cells[f].inputs << ": " << row.cells[f].failure << "\n";
       }
-  out << (r.validInputsPass() ? (r.allPass() ? "\nAll pass.\n" : "\nValid inputs pass.\n")
-                              : "\nValid-input failures.\n");
+  const std::vector<std::string> notRun = r.notRun();
+  if (!notRun.empty()) {
+    out << "\nNot run (no inputs for that codec): ";
+    for (size_t i = 0; i < notRun.size(); ++i) out << (i ? ", " : "") << notRun[i];
+    out << ".\n";
+  }
+  // "All pass." only when every cell ran: a cell without inputs checked nothing.
+  const std::string unrun =
+      notRun.empty() ? "" : "; " + std::to_string(notRun.size()) + " cells did not run (above)";
+  if (!r.validInputsPass())
+    out << "\nValid-input failures" << unrun << ".\n";
+  else if (!r.allPass())
+    out << "\nValid inputs pass" << unrun << ".\n";
+  else
+    out << (notRun.empty() ? "\nAll pass.\n" : "\nAll cells that ran pass" + unrun + ".\n");
 }
 
 int run(const BenchFlags& f) {

@@ -59,6 +59,9 @@ contains "^All pass\.$" "$TMP/out"
 expect 0 "$POVCODEC" bench --stability --codecs sf16 --format csv
 contains "^codec,family,valid,inputs,failures,worst_deg,result$" "$TMP/out"
 contains "^sf16,cells,1,[1-9][0-9]*,0,0\.6[01][0-9]*,ok$" "$TMP/out"
+# Every codec has a cell-boundary hook: ring codes and float3 too (no "-" in the cells column).
+expect 0 "$POVCODEC" bench --stability --codecs tuned16,fs264-seed,fs24,float3 --format csv
+for c in tuned16 fs264-seed fs24 float3; do contains "^$c,cells,1,[1-9][0-9]*,0,.*,ok$" "$TMP/out"; done
 expect_error 2 "unknown codec 'nope'" "$POVCODEC" bench --stability --codecs nope
 
 finish

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -21,8 +22,8 @@ TEST(Stability, ValidInputsPassForEveryCodec) {
   for (const auto& row : r->rows)
     for (size_t f = 0; f < row.cells.size(); ++f) {
       const StabilityCell& c = row.cells[f];
-      if (r->familyValid[f] && r->families[f] != "cells") {
-        EXPECT_GT(c.inputs, 0u);
+      if (r->familyValid[f]) {
+        EXPECT_GT(c.inputs, 0u) << row.codec << ", " << r->families[f] << " did not run";
       }
       if (!r->familyValid[f] || c.pass()) continue;
       ADD_FAILURE() << row.codec << ", " << r->families[f] << ": " << c.failure;
@@ -62,10 +63,56 @@ TEST(Stability, InvalidInputsAndCellHooksForTheseCodecs) {
       const StabilityCell& c = row.cells[f];
       EXPECT_TRUE(c.pass()) << row.codec << ", " << r->families[f] << ": " << c.failure;
       if (r->families[f] == "cells") {
-        EXPECT_EQ(c.inputs > 0, row.codec != "float3") << row.codec;
+        EXPECT_GT(c.inputs, 0u) << row.codec;
       }
     }
   EXPECT_FALSE(runStability(std::vector<std::string>{"nope"}));
+}
+
+// The ring codes' cell hook reaches each encoder's exact worst case (a cell corner for the
+// rounding encoder, a Voronoi vertex for the nearest ones), so a bound stated even 1e-6 degrees
+// too small fails the matrix; at 2^18 codes and beyond (no Voronoi search) it still runs.
+// Measured: fs264-nearest 0.568874, fs264-seed 0.645916, smith16 0.562227, tuned16 0.498411.
+TEST(Stability, RingCodeCellsReachTheExactWorstCase) {
+  const std::vector<std::string> names = {
+      "fs264-nearest", "fs264-seed", "fs264-table-i16", "smith16", "tuned16", "fs12", "fs24"};
+  auto r = runStability(names);
+  ASSERT_TRUE(r);
+  const size_t cells =
+      std::find(r->families.begin(), r->families.end(), "cells") - r->families.begin();
+  ASSERT_LT(cells, r->families.size());
+  for (const auto& row : r->rows) {
+    const StabilityCell& c = row.cells[cells];
+    EXPECT_GT(c.inputs, 500u) << row.codec;
+    EXPECT_TRUE(c.pass()) << row.codec << ": " << c.failure;
+    // fs24: no Voronoi search; fs264-table-i16: its int16 rounding moves the worst case to a
+    // vertex outside the sample (cells reach 0.56911 of its 0.56950).
+    if (row.codec == "fs24" || row.codec == "fs264-table-i16") continue;
+    EXPECT_NEAR(c.worstDeg, findCodec(row.codec)->maxError().maxDeg, 1e-6) << row.codec;
+  }
+  EXPECT_TRUE(r->notRun().empty());
+}
+
+// A codec of a kind no hook knows: its cells do not run, and the report says so instead of
+// counting them as passes.
+TEST(Stability, CellsWithoutInputsAreNamed) {
+  const OctahedralCodec oct(8, OctahedralEncode::rtn);
+  struct Unhooked final : CodecBase<Unhooked> {
+    const OctahedralCodec& o;
+    explicit Unhooked(const OctahedralCodec& c) : o(c) {}
+    std::string name() const override { return "unhooked"; }
+    std::string summary() const override { return "test"; }
+    int bits() const override { return 16; }
+    uint64_t codeCount() const override { return o.codeCount(); }
+    uint32_t invalidInputCode() const override { return o.invalidInputCode(); }
+    ErrorBound maxError() const override { return o.maxError(); }
+    uint32_t encodeOne(Vec3 d) const { return o.encode(d); }
+    Vec3 decodeOne(uint32_t c) const { return o.decode(c); }
+  } unhooked(oct);
+  auto w = wrapCodec(unhooked);
+  const StabilityReport r = runStability({w.get()});
+  EXPECT_TRUE(r.allPass());
+  EXPECT_EQ(r.notRun(), std::vector<std::string>{"unhooked: cells"});
 }
 
 // oct8-rtn with one fault each, to show the matrix catches it.

@@ -8,6 +8,7 @@
 #include "povcodec/codecs/fibonacci.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/codecs/octahedral.h"
+#include "povcodec/codecs/ring_code.h"
 #include "povcodec/codecs/snorm.h"
 
 namespace povcodec {
@@ -240,6 +241,78 @@ std::vector<Vec3> legacyBoundaries() {
   return out;
 }
 
+// Bisects from a to b (directions with different codes) down to adjacent doubles across one
+// cell edge and keeps both sides; nothing when a and b share a code.
+void addEdgeAcross(const BenchCodec& codec, Vec3 a, Vec3 b, std::vector<Vec3>& out) {
+  const std::string ca = codec.probe(a).code;
+  if (codec.probe(b).code == ca) return;
+  for (int i = 0; i < 80; ++i) {
+    const Vec3 m = normalized(a + b);
+    if ((m.x == a.x && m.y == a.y && m.z == a.z) || (m.x == b.x && m.y == b.y && m.z == b.z))
+      break;  // adjacent: nothing representable between them
+    (codec.probe(m).code == ca ? a : b) = m;
+  }
+  out.push_back(a), out.push_back(b);
+}
+
+// Ring codes (ring_code.h), whatever the encoder, on rows near both poles and spread between:
+// the longitude edge between adjacent codes of a row (the seam pair n-1, 0 included), on the
+// row and halfway to the next; the latitude edge to the next row, at a code's longitude and at a
+// cell edge's (with the rounding encoder the latter ends on a cell corner, its worst case); and,
+// for the nearest encoders up to 2^16 codes (the search is 0.04 s there, seconds beyond), the
+// Voronoi vertices of one code in 97 and of the first and last eight, where the nearest
+// encoder's worst case lies.
+std::vector<Vec3> ringBoundaries(const BenchCodec& codec, const RingCode& ring,
+                                 RingEncoder encoder) {
+  const auto lat = ring.latitude();
+  const auto count = ring.lngCount();
+  const auto offset = ring.lngOffset();
+  const int rows = ring.rowCount();
+  auto lngOf = [&](int r, double j) {
+    return ((j + (offset.empty() ? 0.0 : offset[r])) / count[r] - 0.5) * 2 * kPi;
+  };
+  SplitMix64 rng(19);
+  std::vector<Vec3> out;
+  const int stride = std::max(1, rows / 40);
+  for (int r = 0; r < rows; ++r) {
+    if (r >= 3 && r < rows - 3 && r % stride != 0) continue;
+    const uint32_t n = count[r];
+    const double between = r + 1 < rows ? (lat[r] + lat[r + 1]) / 2 : lat[r];
+    for (int k = 0; n > 1 && k < 4; ++k) {
+      const double j = k == 0 ? n - 1 : std::floor(rng.uniform() * n);
+      for (double l : {lat[r], between})
+        addEdgeAcross(codec, fromAngles(l, lngOf(r, j)), fromAngles(l, lngOf(r, j + 1)), out);
+    }
+    for (int k = 0; r + 1 < rows && k < 4; ++k) {
+      const double lng = lngOf(r, std::floor(rng.uniform() * n) + (k % 2 ? 0.5 : 0.0));
+      addEdgeAcross(codec, fromAngles(lat[r], lng), fromAngles(lat[r + 1], lng), out);
+    }
+  }
+  const uint32_t codes = ring.codeCount();
+  if (encoder != RingEncoder::rounding && codes <= 65536)
+    ring.forEachVoronoiVertex([&](Vec3 v, uint32_t code) {
+      if (code % 97 == 0 || code < 8 || code >= codes - 8) out.push_back(v);
+    });
+  return out;
+}
+
+// float3: components halfway between two adjacent floats, the ties of its round-to-nearest: x
+// and z such ties, y completing the unit vector (so normalising leaves them where they are).
+std::vector<Vec3> float3RoundingTies() {
+  SplitMix64 rng(23);
+  auto tie = [](double v) {
+    const float f = static_cast<float>(v);
+    return (double(f) + double(std::nextafter(f, v < f ? -2.0f : 2.0f))) / 2;
+  };
+  std::vector<Vec3> out;
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 d = uniformDirection(rng);
+    const double x = tie(d.x), z = tie(d.z);
+    out.push_back({x, std::copysign(std::sqrt(std::max(0.0, 1 - x * x - z * z)), d.y), z});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<StabilityFamily> genericStabilityFamilies() {
@@ -274,9 +347,19 @@ bool StabilityReport::allPass() const {
   return true;
 }
 
+std::vector<std::string> StabilityReport::notRun() const {
+  std::vector<std::string> out;
+  for (const auto& r : rows)
+    for (size_t f = 0; f < r.cells.size(); ++f)
+      if (familyValid[f] && r.cells[f].inputs == 0) out.push_back(r.codec + ": " + families[f]);
+  return out;
+}
+
 std::vector<Vec3> cellBoundaryInputs(const BenchCodec& codec) {
   const DirectionCodec* c = codec.codec();
-  if (!c) return {};
+  if (!c) return codec.name() == "float3" ? float3RoundingTies() : std::vector<Vec3>{};
+  RingEncoder encoder;
+  if (const RingCode* ring = ringCodeOf(*c, &encoder)) return ringBoundaries(codec, *ring, encoder);
   if (auto* oct = dynamic_cast<const OctahedralCodec*>(c)) return octahedralBoundaries(*oct);
   if (dynamic_cast<const SphericalFibonacciCodec*>(c)) return fibonacciBoundaries(*c);
   if (dynamic_cast<const SnormCodec*>(c)) return snormBoundaries();
@@ -290,18 +373,9 @@ std::vector<Vec3> edgeInputs(const BenchCodec& codec, size_t pairs, uint64_t see
   const double reach = 2 * std::max(codec.maxError().maxDeg, 1e-9) / kDegPerRad;
   std::vector<Vec3> out;
   for (size_t p = 0; p < pairs; ++p) {
-    Vec3 a = uniformDirection(rng);
+    const Vec3 a = uniformDirection(rng);
     const Vec3 t = uniformDirection(rng);
-    Vec3 b = normalized(a + reach * normalized(cross(a, t)));
-    const std::string ca = codec.probe(a).code;
-    if (codec.probe(b).code == ca) continue;
-    for (int i = 0; i < 80; ++i) {
-      const Vec3 m = normalized(a + b);
-      if ((m.x == a.x && m.y == a.y && m.z == a.z) || (m.x == b.x && m.y == b.y && m.z == b.z))
-        break;  // adjacent: nothing representable between them
-      (codec.probe(m).code == ca ? a : b) = m;
-    }
-    out.push_back(a), out.push_back(b);
+    addEdgeAcross(codec, a, normalized(a + reach * normalized(cross(a, t))), out);
   }
   return out;
 }

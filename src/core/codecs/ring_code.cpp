@@ -54,11 +54,23 @@ std::string ringDecoderName(RingDecoder d) {
 
 namespace {
 
+// What every RingCodec<E, D> can say about itself whatever E and D: ringCodeOf() finds it by
+// a cross-cast from DirectionCodec.
+class RingCodecIdentity {
+ public:
+  virtual ~RingCodecIdentity() = default;
+  virtual const RingCode& ringCode() const = 0;
+  virtual RingEncoder ringEncoder() const = 0;
+};
+
 template <RingEncoder E, RingDecoder D>
-class RingCodec final : public CodecBase<RingCodec<E, D>> {
+class RingCodec final : public CodecBase<RingCodec<E, D>>, public RingCodecIdentity {
  public:
   RingCodec(std::shared_ptr<const RingCode> code, RingCodecSpec spec)
       : code_(std::move(code)), spec_(std::move(spec)) {}
+
+  const RingCode& ringCode() const override { return *code_; }
+  RingEncoder ringEncoder() const override { return E; }
 
   std::string name() const override { return spec_.name; }
   std::string summary() const override { return spec_.summary; }
@@ -144,6 +156,13 @@ std::unique_ptr<DirectionCodec> makeWithEncoder(std::shared_ptr<const RingCode> 
 }
 
 }  // namespace
+
+const RingCode* ringCodeOf(const DirectionCodec& codec, RingEncoder* encoder) {
+  const auto* ring = dynamic_cast<const RingCodecIdentity*>(&codec);
+  if (!ring) return nullptr;
+  if (encoder) *encoder = ring->ringEncoder();
+  return &ring->ringCode();
+}
 
 std::unique_ptr<DirectionCodec> makeRingCodec(std::shared_ptr<const RingCode> code,
                                               RingCodecSpec spec) {

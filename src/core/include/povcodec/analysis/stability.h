@@ -21,10 +21,14 @@
 //   denormal  components that are subnormal (alone, or next to normal ones)
 //   edges     generic cell edges: pairs of nearby random directions with different codes,
 //             bisected down to adjacent doubles; both sides are checked (works for any codec)
-//   cells     codec-specific boundaries, when the codec has a hook here: octahedral rounding
+//   cells     codec-specific boundaries, from a hook per kind of codec: octahedral rounding
 //             ties, the fold and the axes of the square; spherical Fibonacci Voronoi corners
 //             (the farthest points from any code); snorm8x3 rounding ties; legacy latitude and
-//             longitude truncation edges. "-" for other codecs: their own unit tests cover them.
+//             longitude truncation edges; ring codes (fs264-*, fs12 .. fs24, smith16, tuned16)
+//             their longitude edges (the seam too), row-to-row edges and cell corners, and for
+//             the nearest encoders up to 2^16 codes Voronoi vertices; float3 its float rounding
+//             ties. A codec without a hook has no inputs there ("-"); `bench --stability`
+//             names such cells rather than call the matrix a pass.
 //   random    uniform random directions (a baseline)
 // Invalid families: nan, +inf, -inf, zero.
 #pragma once
@@ -71,6 +75,9 @@ struct StabilityReport {
   std::vector<StabilityRow> rows;
   bool validInputsPass() const;
   bool allPass() const;
+  // Valid-input cells with no inputs (a codec without a hook for that family), as
+  // "codec: family"; allPass() says nothing about them.
+  std::vector<std::string> notRun() const;
 };
 
 // The named codecs (empty: all of benchCodecNames()); an unknown name is an Error.

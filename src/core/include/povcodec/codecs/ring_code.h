@@ -372,6 +372,9 @@ struct RingCodecSpec {
 };
 std::unique_ptr<DirectionCodec> makeRingCodec(std::shared_ptr<const RingCode> code,
                                               RingCodecSpec spec);
+// The ring code (and, when `encoder` is given, the encoder) behind a codec makeRingCodec made;
+// nullptr for any other codec. For the stability matrix's cell boundaries (stability.h).
+const RingCode* ringCodeOf(const DirectionCodec& codec, RingEncoder* encoder = nullptr);
 
 std::string ringEncoderName(RingEncoder e);
 std::string ringDecoderName(RingDecoder d);
