@@ -36,7 +36,7 @@ if [[ ${#povs[@]} -eq 0 ]]; then
   exit 1
 fi
 
-# The map layout of shared/FORMAT.md: int count, count x 20 bytes, int count, count x 20 bytes.
+# The map layout of docs/format.md: int count, count x 20 bytes, int count, count x 20 bytes.
 # Prints "SURFACE MEDIA" and fails unless the sizes add up exactly.
 map_counts() {
   local size surface media

@@ -4,7 +4,7 @@ real-map behaviour): tools/synthetic_map.py PHOTONS FILE [SEED].
 
 90% surface and 10% media photons; random locations in [-10, 10]^3, random RGBE bytes and info
 bytes 0..2, direction codes uniform over the legacy codes POV-Ray writes (theta -63..63, phi
--126..126), padding 0. Layout of shared/FORMAT.md, little-endian, no trailer. Written in chunks
+-126..126), padding 0. Layout of docs/format.md, little-endian, no trailer. Written in chunks
 of 2^20 records, so memory stays small for any PHOTONS."""
 import sys
 

@@ -316,7 +316,7 @@ Command setupRender(CLI::App& root) {
       "surface photons are held in memory (at most 4,000,000; about 16 + 24 x (1 + codecs) bytes "
       "each); media photons are not gathered.");
   app->footer(
-      "Estimate per pixel, as POV-Ray's Trace::ComputePhotonDiffuseLight (shared/FORMAT.md): sum "
+      "Estimate per pixel, as POV-Ray's Trace::ComputePhotonDiffuseLight (docs/format.md): sum "
       "of flux x (N.d) / clamp(n.d, 0.1, 1) over the gathered photons, skipping N.d < 1e-10, "
       "divided by pi r^2; n the receiver's plane normal, N its bumped normal, d the photon's "
       "direction. Gather: POV-Ray's adaptive search for the --gather MIN..MAX nearest photons "

@@ -1,5 +1,5 @@
 // Code-space utilisation and intrinsic error (scheme_geometry.h): the exact figures against the
-// codecs' own exact bounds, against sampling, and against the figures FORMAT.md and the issue
+// codecs' own exact bounds, against sampling, and against the figures docs/format.md and the issue
 // quote for uniform directions.
 #include "povcodec/analysis/scheme_geometry.h"
 
@@ -96,8 +96,8 @@ TEST(Utilisation, MaxErrorsMatchTheCodecsExactBounds) {
 }
 
 // The figures the issue quotes for uniform directions. Legacy as stored (POV-Ray's edge decode):
-// mean about 0.98, max about 2.0 (FORMAT.md's measurement). FS264 nearest: mean about 0.302; the
-// issue's "max about 0.563" is not the exact supremum, which is 0.5689 at the Voronoi vertices
+// mean about 0.98, max about 2.0 (docs/format.md's measurement). FS264 nearest: mean about 0.302;
+// the issue's "max about 0.563" is not the exact supremum, which is 0.5689 at the Voronoi vertices
 // of rows 1 and 2 beside each pole; at the equator the rows' worst case is 0.5608, and 4 million
 // uniform samples stay near 0.560.
 TEST(Utilisation, IssueFigures) {

@@ -173,7 +173,7 @@ double entropyBits(const std::vector<uint64_t>& histogram) {
 size_t imagePixel(Vec3 u, int height) {
   const int width = 2 * height;
   const double lat = latitudeDeg(u);
-  const double lng = std::atan2(u.z, u.x) * kDegPerRad;  // from +X toward +Z, FORMAT.md
+  const double lng = std::atan2(u.z, u.x) * kDegPerRad;  // from +X toward +Z, docs/format.md
   const int row = std::clamp(static_cast<int>((90 - lat) / 180 * height), 0, height - 1);
   const int col = std::clamp(static_cast<int>((lng + 180) / 360 * width), 0, width - 1);
   return static_cast<size_t>(row) * width + col;

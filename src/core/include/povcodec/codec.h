@@ -1,7 +1,7 @@
 // The direction-codec interface that every encoding implements, and the registry that
 // `bench`, `stats` and the tests iterate.
 //
-// Conventions shared by every codec (they are POV-Ray's, see shared/FORMAT.md):
+// Conventions shared by every codec (they are POV-Ray's, see docs/format.md):
 //  - Y is the pole; longitude runs from +X toward +Z; a photon's stored direction points from
 //    its landing point back toward where it came from.
 //  - encode() takes any finite non-zero vector, unit length not required, and returns a code

@@ -1,5 +1,5 @@
 // Latitude bands: the rows of `stats`. A direction's latitude is asin(y) of the unit vector
-// (Y is the pole, shared/FORMAT.md), -90 .. 90 degrees. Bands tile that range without gaps:
+// (Y is the pole, docs/format.md), -90 .. 90 degrees. Bands tile that range without gaps:
 // band i is [lo, hi), the last one [lo, 90] so that the pole itself has a band.
 #pragma once
 

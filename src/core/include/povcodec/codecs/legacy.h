@@ -1,4 +1,4 @@
-// POV-Ray 3.7's photon direction: two truncated signed bytes (shared/FORMAT.md, from
+// POV-Ray 3.7's photon direction: two truncated signed bytes (docs/format.md, from
 // PhotonTrace::addSurfacePhoton and PhotonMediaFunction::addMediaPhoton).
 //
 //   r     = sqrt(x^2 + z^2)

@@ -3,7 +3,7 @@
 // at other sizes and Smith, Petrova & Schaefer 2012 (smith.h) are all tables for this one
 // structure; this file holds the machinery they share.
 //
-// Conventions (POV-Ray's, shared/FORMAT.md): Y is the pole; for a unit vector u
+// Conventions (POV-Ray's, docs/format.md): Y is the pole; for a unit vector u
 //   latitude  = atan2(u.y, sqrt(u.x^2 + u.z^2))   -pi/2 .. pi/2 (stable at the poles, unlike asin)
 //   longitude = atan2(u.z, u.x)                    -pi .. pi, from +X toward +Z
 //

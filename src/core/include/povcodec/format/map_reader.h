@@ -1,7 +1,7 @@
 // The one photon map reader. Streams a map in fixed-size chunks: memory does not grow with the
 // map, and nothing is allocated in proportion to a count before the bytes behind it are seen.
 //
-// Layout and validation (shared/FORMAT.md): int32 surface count, records, int32 media count,
+// Layout and validation (docs/format.md): int32 surface count, records, int32 media count,
 // records, then either nothing (a map as POV-Ray writes it) or povcodec's 32-byte trailer
 // (trailer.h). Anything else after the media section is an error. Records are handed out
 // exactly as stored (file byte order): a converter copies them bit for bit; photonLocation()

@@ -1,4 +1,4 @@
-// The photon map file format (shared/FORMAT.md, from POV-Ray's PhotonSortingTask::save/load):
+// The photon map file format (docs/format.md, from POV-Ray's PhotonSortingTask::save/load):
 //   int32 surfaceCount, surfaceCount x 20-byte records, int32 mediaCount, mediaCount x records,
 // native-endian, no header. povcodec appends a 32-byte trailer (trailer.h) to what it writes;
 // POV-Ray's loader ignores bytes after the media section.
@@ -76,7 +76,7 @@ inline constexpr std::array<double, 256> kRgbeScale = [] {
   return t;
 }();
 
-// Flux of one channel from RGBE (FORMAT.md: m * 2^(e - 258), 0 when e == 0).
+// Flux of one channel from RGBE (docs/format.md: m * 2^(e - 258), 0 when e == 0).
 inline double rgbeChannel(uint8_t mantissa, uint8_t exponent) {
   return static_cast<double>(mantissa) * kRgbeScale[exponent];
 }

@@ -4,17 +4,17 @@
 //
 // Per pixel (photon_gather.h has the details and POV-Ray's sources):
 //   E = sum over the gathered photons of  flux_i x surfacePhotonWeight(n, N, d_i)  /  (pi r^2)
-// flux the photon's RGBE colour decoded (FORMAT.md) and reduced to luminance (Rec. 709 weights:
-// POV-Ray weighs R, G and B alike, so this is the luminance of its RGB estimate), for a receiver
-// of diffuse 1, brilliance 1 and a white pigment. The gathered photons and r come from the
+// flux the photon's RGBE colour decoded (docs/format.md) and reduced to luminance (Rec. 709
+// weights: POV-Ray weighs R, G and B alike, so this is the luminance of its RGB estimate), for a
+// receiver of diffuse 1, brilliance 1 and a white pigment. The gathered photons and r come from the
 // locations alone and are shared by every direction set.
 //
 // Which directions per codec: each codec encoding the exact truth direction, decoded ("fresh" in
 // stats.h): what a POV-Ray built with that codec would have stored and read back. For
 // legacy-edge this is exactly what stock POV-Ray shows with the map: encoding the truth
-// reproduces every stored legacy byte of the bundled scenes (FORMAT.md; LoadReport counts it for
-// the map at hand). Transcoding the stored legacy codes instead would stack FS264's error on top
-// of legacy's and answer a different question ("what does converting my old map give").
+// reproduces every stored legacy byte of the bundled scenes (docs/format.md; LoadReport counts it
+// for the map at hand). Transcoding the stored legacy codes instead would stack FS264's error on
+// top of legacy's and answer a different question ("what does converting my old map give").
 //
 // Memory: the surface photons are held in memory (location, flux, and one direction per set:
 // 16 + 24 x (1 + codecs) bytes each, and the 20-byte records while loading); maps with more than

@@ -1,4 +1,4 @@
-// POV-Ray's surface photon gather, rebuilt from its description (shared/FORMAT.md; POV-Ray's
+// POV-Ray's surface photon gather, rebuilt from its description (docs/format.md; POV-Ray's
 // PhotonGatherer::gatherPhotons / gatherPhotonsAdaptive, PhotonMap::setGatherOptions and
 // Trace::ComputePhotonDiffuseLight): which photons a surface point sees, over what area, and
 // how much each one counts.

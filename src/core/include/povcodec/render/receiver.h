@@ -6,7 +6,7 @@
 // t = (j + 0.5) |v| / H: row 0 runs along u from the corner, rows step along v.
 //
 // Normals, as POV-Ray keeps two of them at every intersection (Trace::ComputePhotonDiffuseLight,
-// shared/FORMAT.md "Where the direction matters at render time"):
+// docs/format.md, "What POV-Ray does with the direction when it renders"):
 //  - raw normal n: the plane's, unperturbed. POV-Ray's Lambert compensation 1/clamp(n.d, 0.1, 1)
 //    uses it. It must point to the side the photons arrive on (POV-Ray turns the normal toward
 //    the viewer, who looks at the lit side).

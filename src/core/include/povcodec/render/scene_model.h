@@ -3,7 +3,7 @@
 // A scene is a point light, optionally seen through ONE flat mirror (scenes/*.pov with a
 // NAME.truth.json beside them; the CLI parses that file, the core stays dependency-free).
 // A photon's stored direction points from its landing point p back toward where its last
-// segment started (shared/FORMAT.md):
+// segment started (docs/format.md):
 //   no mirror:  d = normalize(L - p)
 //   mirror:     d = normalize(L' - p),  L' = L - 2 ((L - M) . n) n   (n the unit plane normal,
 //               M any point of the plane): the light's mirror image, from which every
