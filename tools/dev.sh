@@ -7,6 +7,10 @@
 #   tools/dev.sh test    build, then run the whole test suite (CTest)
 #   tools/dev.sh test-all  test, then the suite again under AddressSanitizer + UBSan (clang,
 #                        build-asan/) with a short libFuzzer run of the map reader: what CI runs
+#   tools/dev.sh docs    build, render scenes/ into out/, remake docs/'s deterministic files
+#                        (tools/docs.sh); `docs all` also the timing-dependent bench.csv/png
+#   tools/dev.sh packages  print the Debian packages deps installs, one a line (the README's
+#                        list; tests/cli/docs.sh checks that they agree)
 # Each step is idempotent and quick when everything is already in place.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -47,6 +51,14 @@ run_tests() {
   ctest --preset release -j"$(nproc)"
 }
 
+docs() {
+  build
+  mkdir -p out
+  bash tests/render_scenes.sh scenes out
+  bash tools/docs.sh "$BUILD" out docs "${1:-deterministic}"
+  git status --short docs/ 2>/dev/null || true  # what changed, when run in a git checkout
+}
+
 run_all_tests() {
   run_tests
   cmake --preset asan >/dev/null
@@ -60,5 +72,7 @@ case "${1:-}" in
   demo) demo ;;
   test) run_tests ;;
   test-all) run_all_tests ;;
-  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all" >&2; exit 2 ;;
+  docs) docs "${2:-deterministic}" ;;
+  packages) printf '%s\n' "${PACKAGES[@]}" ;;
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages" >&2; exit 2 ;;
 esac
