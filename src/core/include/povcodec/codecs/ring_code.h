@@ -3,7 +3,7 @@
 // at other sizes and Smith, Petrova & Schaefer 2012 (smith.h) are all tables for this one
 // structure; this file holds the machinery they share.
 //
-// Conventions (POV-Ray's, shared/FORMAT.md): Y is the pole; for a unit vector u
+// Conventions (POV-Ray's, docs/format.md): Y is the pole; for a unit vector u
 //   latitude  = atan2(u.y, sqrt(u.x^2 + u.z^2))   -pi/2 .. pi/2 (stable at the poles, unlike asin)
 //   longitude = atan2(u.z, u.x)                    -pi .. pi, from +X toward +Z
 //
@@ -372,6 +372,9 @@ struct RingCodecSpec {
 };
 std::unique_ptr<DirectionCodec> makeRingCodec(std::shared_ptr<const RingCode> code,
                                               RingCodecSpec spec);
+// The ring code (and, when `encoder` is given, the encoder) behind a codec makeRingCodec made;
+// nullptr for any other codec. For the stability matrix's cell boundaries (stability.h).
+const RingCode* ringCodeOf(const DirectionCodec& codec, RingEncoder* encoder = nullptr);
 
 std::string ringEncoderName(RingEncoder e);
 std::string ringDecoderName(RingDecoder d);
