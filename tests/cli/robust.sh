@@ -264,9 +264,10 @@ for i in range(s):  # every theta byte: 256 values, most of them beyond what POV
     u[4 + 20 * i + 19] = (i // 256) % 256
 open(sys.argv[3], "wb").write(u)
 PYEOF
-expect 0 "$POVCODEC" info nan.ph
+# No finite location: no widest axis either, so the kd-tree check fails (exit 1) after the report.
+expect 1 "$POVCODEC" info nan.ph
 contains "bounds: none \(no photon has a finite location\)" "$TMP/out"
-expect 0 "$POVCODEC" info --json nan.ph
+expect 1 "$POVCODEC" info --json nan.ph
 contains '"bounds_min": null' "$TMP/out"
 expect 0 "$POVCODEC" info undef.ph
 contains "distinct direction codes: [0-9]+ of 32131 defined \((100|[1-9]?[0-9](\.[0-9]+)?)%\), and [0-9]+ distinct codes POV-Ray never writes" "$TMP/out"
