@@ -1,13 +1,19 @@
 // povcodec render: what direction precision changes in the picture. Estimates POV-Ray's surface
 // photon light on a receiver with exact and with each codec's directions (irradiance.h), writes
 // the images to EXR (and a PNG preview) and prints RMSE and max difference per codec.
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "commands.h"
 #include "exr_image.h"
@@ -219,6 +225,52 @@ ExrImage toExr(const IrradianceImage& img, const RenderFlags& f) {
   return exr;
 }
 
+// ---- memory
+// ---------------------------------------------------------------------------------------
+
+// What the process may still allocate: the machine's physical memory (sysconf), and under an
+// address-space or data-segment rlimit (ulimit -v, ulimit -d) that limit less what the process
+// already maps (/proc/self/statm: total size, and data + stack, in pages; proc(5)).
+struct MemoryLimit {
+  uint64_t bytes = UINT64_MAX;
+  std::string what;
+  bool lessUsed = false;  // an rlimit's headroom: what the process holds already subtracted
+};
+
+MemoryLimit availableMemory() {
+  MemoryLimit m;
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && pageSize > 0)
+    m = {static_cast<uint64_t>(pages) * static_cast<uint64_t>(pageSize), "the physical memory",
+         false};
+  uint64_t statm[6] = {};
+  std::ifstream in("/proc/self/statm");
+  for (auto& v : statm) in >> v;
+  const uint64_t page = pageSize > 0 ? static_cast<uint64_t>(pageSize) : 4096;
+  auto limit = [&](int resource, uint64_t used, const char* what) {
+    rlimit r{};
+    if (getrlimit(resource, &r) != 0 || r.rlim_cur == RLIM_INFINITY) return;
+    const uint64_t left = r.rlim_cur > used ? r.rlim_cur - used : 0;
+    if (left < m.bytes) m = {left, what, true};
+  };
+  limit(RLIMIT_AS, statm[0] * page, "its address-space limit, ulimit -v");
+  limit(RLIMIT_DATA, statm[5] * page, "its data-segment limit, ulimit -d");
+  return m;
+}
+
+std::string gigabytes(uint64_t bytes) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.2f GB", bytes / 1e9);
+  return s;
+}
+
+// Beside renderPeakBytes: each thread's stack (8 MiB, glibc's default under Debian's
+// `ulimit -s`) and the reader's buffers and the program's own heap.
+uint64_t allowanceBytes(int threads) {
+  const unsigned n = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  return (16u + 8u * n) << 20;
+}
+
 // ---- the command
 // -----------------------------------------------------------------------------------
 
@@ -277,8 +329,19 @@ int run(const RenderFlags& f) {
       return kBadInput;
     }
     truth = *read;
-  } else if (!readExactOption(f.exact, &exact)) {
-    return kBadInput;
+  } else {
+    // The exact-direction file is held whole (24 bytes a photon, about its size): refuse one
+    // that cannot fit before reading it.
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(f.exact, ec);
+    const MemoryLimit available = availableMemory();
+    if (!ec && size + allowanceBytes(f.threads) > available.bytes) {
+      std::cerr << "povcodec: " << f.exact << ": render holds the exact-direction file in memory ("
+                << gigabytes(size) << "), more than the " << gigabytes(available.bytes)
+                << " the process may use (" << available.what << ")\n";
+      return kBadInput;
+    }
+    if (!readExactOption(f.exact, &exact)) return kBadInput;
   }
   auto receiver = readReceiverFile(f.receiver);
   if (!receiver) {
@@ -290,10 +353,29 @@ int run(const RenderFlags& f) {
     o.width = u >= v ? 200 : std::max(1, static_cast<int>(std::lround(200 * u / v)));
     o.height = v >= u ? 200 : std::max(1, static_cast<int>(std::lround(200 * v / u)));
   }
+  // Refuse a map that would not fit before reading it (renderPeakBytes says what is counted).
+  const uint64_t pixels = static_cast<uint64_t>(o.width) * o.height;
+  auto fits = [&](const MapLayout& layout) -> Result<void> {
+    const RenderMemory need = renderPeakBytes(layout.surfaceCount, codecs.size(), exact.has_value(),
+                                              exact ? exact->mediaCount : 0, pixels);
+    const uint64_t exactHeld =
+        exact ? static_cast<uint64_t>(exact->directions.capacity()) * sizeof(Vec3) : 0;
+    const MemoryLimit available = availableMemory();
+    // The exact directions are already held: RLIMIT_AS/DATA's headroom has them subtracted.
+    const uint64_t total =
+        need.bytes + allowanceBytes(f.threads) - (available.lessUsed ? exactHeld : 0);
+    if (total <= available.bytes) return {};
+    return fail(f.map, std::to_string(layout.surfaceCount) + " surface photons need about " +
+                           gigabytes(total) + " to render (" + std::to_string(need.perPhoton) +
+                           " bytes a photon with " + std::to_string(codecs.size()) +
+                           " codecs; render --help), more than the " + gigabytes(available.bytes) +
+                           " the process may use (" + available.what + ")");
+  };
   LoadReport load;
-  auto photons = truth
-                     ? loadRenderPhotons(f.map, f.read.options(), *truth, codecs, &load, f.threads)
-                     : loadRenderPhotons(f.map, f.read.options(), *exact, codecs, &load, f.threads);
+  auto photons =
+      truth ? loadRenderPhotons(f.map, f.read.options(), *truth, codecs, &load, f.threads, fits)
+            : loadRenderPhotons(f.map, f.read.options(), *exact, codecs, &load, f.threads, fits);
+  exact.reset();  // copied into the photons' truth: not held through the render
   if (!photons) {
     std::cerr << "povcodec: " << photons.error().describe() << "\n";
     return kBadInput;
@@ -338,8 +420,7 @@ Command setupRender(CLI::App& root) {
       "on a receiver (a plane, optionally bumped) with each photon's exact direction from the "
       "scene's truth and with each codec's encoding of it; writes the estimates and their "
       "differences to EXR, a side-by-side PNG, and RMSE and max difference per codec. The map's "
-      "surface photons are held in memory (at most 4,000,000; about 16 + 24 x (1 + codecs) bytes "
-      "each); media photons are not gathered.");
+      "surface photons are held in memory; media photons are not gathered.");
   app->footer(
       "Estimate per pixel, as POV-Ray's Trace::ComputePhotonDiffuseLight (docs/format.md): sum "
       "of flux x (N.d) / clamp(n.d, 0.1, 1) over the gathered photons, skipping N.d < 1e-10, "
@@ -355,8 +436,18 @@ Command setupRender(CLI::App& root) {
       "\"bump\": {\"amplitude\": A, \"frequency\": F}}: the rectangle corner + s u + t v (image "
       "rows along u, rows stepping along v), the normal toward the lit side, bump height A "
       "sin(2 pi F s) sin(2 pi F t) (optional).\n"
+      "Memory: the surface photons are held in memory, at the peak (the render, with the "
+      "kd-tree) 64 + 24 x C bytes a surface photon, C the number of --codecs (112 for the "
+      "default two: location 12, flux 8, the truth's and each codec's direction 24 each, "
+      "kd-tree node 20); while reading, each photon's 20-byte record and 2 bytes of flags beside "
+      "the first three (66); with --exact, 24 more a photon (surface and media) while reading "
+      "and decoding. Per pixel about 40 + 16 x C bytes. Before the map is read this is checked "
+      "against the physical memory and the process's address-space and data limits (ulimit -v, "
+      "-d); a map that would not fit is refused (exit 3). 10^8 surface photons with two codecs: "
+      "about 11.2 GB.\n"
       "Exit 0 done, 2 bad arguments, 3 unreadable or malformed map, truth, exact-direction or "
-      "receiver file, an exact-direction file of another map, or an unwritable output.");
+      "receiver file, an exact-direction file of another map, a map that would not fit in memory, "
+      "or an unwritable output.");
   app->add_option("map", f->map, "Photon map (POV-Ray's, or converted by povcodec)")->required();
   auto* truthOption =
       app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)");

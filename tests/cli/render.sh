@@ -107,15 +107,38 @@ expect_error 3 "none.truth.json" "$POVCODEC" render "$MAP" --truth "$TMP/none.tr
   --receiver "$RECEIVER" --exr "$TMP/x.exr"
 expect_error 3 "^povcodec: $TMP/nodir/m.exr: " "$POVCODEC" render "$MAP" --truth "$TRUTH" \
   --receiver "$RECEIVER" --size 10x10 --exr "$TMP/nodir/m.exr"
-# A map above the in-memory limit is refused before it is read (a sparse file: 4,000,001 zero
-# records claim 80 MB but take no disk).
-"$PY" - "$TMP/huge.ph" <<'PYEOF'
+# Memory (render --help: 112 bytes a surface photon with two codecs, checked before reading).
+# Sparse files of zero records: they claim 20 bytes a photon but take no disk.
+sparse_map() {
+  "$PY" - "$1" "$2" <<'PYEOF'
 import struct, sys
-n = 4000001
+n = int(sys.argv[2])
 with open(sys.argv[1], "wb") as f:
     f.write(struct.pack("<i", n)); f.seek(4 + 20 * n); f.write(struct.pack("<i", 0))
 PYEOF
-expect_error 3 "4000001 surface photons; render holds the map in memory and takes at most 4000000" \
-  "$POVCODEC" render "$TMP/huge.ph" --truth "$TRUTH" --receiver "$RECEIVER" --exr "$TMP/x.exr"
+}
+# Every photon at the origin, lit straight from above: the model explains all of them.
+echo '{"light": [0, 40, 0]}' >"$TMP/light.truth.json"
+# Above the old 4,000,000-photon limit: rendered (0.45 GB).
+sparse_map "$TMP/big.ph" 4000001
+expect 0 "$POVCODEC" render "$TMP/big.ph" --truth "$TMP/light.truth.json" --receiver "$RECEIVER" \
+  --size 10x10 --exr "$TMP/big.exr" --threads 2
+contains "^$TMP/big.ph: legacy map, 4000001 surface photons, 4000001 rendered" "$TMP/out"
+# More than the machine's physical memory (2^31 - 1 photons: 240 GB) is refused before reading.
+sparse_map "$TMP/huge.ph" 2147483647
+expect_error 3 "^povcodec: $TMP/huge.ph: 2147483647 surface photons need about 240.5[0-9] GB to render \(112 bytes a photon with 2 codecs; render --help\), more than the [0-9.]+ GB the process may use \(the physical memory\)$" \
+  "$POVCODEC" render "$TMP/huge.ph" --truth "$TMP/light.truth.json" --receiver "$RECEIVER" \
+  --exr "$TMP/x.exr"
+# Under an address-space limit of 1 GB (ulimit -v): 20,000,001 photons (2.24 GB) are refused,
+# the fixture's small map still renders.
+sparse_map "$TMP/large.ph" 20000001
+limited() { (ulimit -v 1000000 && "$@"); }
+expect_error 3 "^povcodec: $TMP/large.ph: 20000001 surface photons need about 2.2[0-9] GB to render .*, more than the [0-9.]+ GB the process may use \(its address-space limit, ulimit -v\)$" \
+  limited "$POVCODEC" render "$TMP/large.ph" --truth "$TMP/light.truth.json" \
+  --receiver "$RECEIVER" --exr "$TMP/x.exr" --threads 2
+expect 0 limited "$POVCODEC" render "$MAP" --truth "$TRUTH" --receiver "$RECEIVER" --size 30x50 \
+  --exr "$TMP/small.exr" --threads 2
+[[ -e $TMP/x.exr ]] && fail "an EXR was written for a refused map"
+checks=$((checks + 1))
 
 finish

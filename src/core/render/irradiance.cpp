@@ -51,21 +51,36 @@ RenderPhotons makeRenderPhotons(std::vector<std::array<float, 3>> locations,
   return p;
 }
 
+RenderMemory renderPeakBytes(uint64_t surface, size_t codecs, bool exact, uint64_t mediaExact,
+                             uint64_t pixels) {
+  // The phases of irradiance.h's count; sizes from the types held (PhotonRecord, float[3],
+  // double, Vec3, PhotonTree's node).
+  const uint64_t c = codecs, e = exact ? kExactRecordBytes : 0;
+  const uint64_t reading = sizeof(PhotonRecord) + 12 + 8 + sizeof(Vec3) + 2 + e;
+  const uint64_t decoding = 12 + 8 + sizeof(Vec3) * (1 + c) + e;
+  const uint64_t rendering = 12 + 8 + sizeof(Vec3) * (1 + c) + PhotonTree::kNodeBytes;
+  RenderMemory m;
+  m.perPhoton = std::max({reading, decoding, rendering});
+  const uint64_t sets = 1 + c;
+  const uint64_t perPixel = 8 * sets + 4 + 8 + 4 * (2 * sets + 1) + 8;  // + toExr's difference
+  m.bytes =
+      surface * m.perPhoton + (exact ? mediaExact * kExactRecordBytes : 0) + pixels * perPixel;
+  return m;
+}
+
 namespace {
 
 // The truth from the scene model, or (exact set) from the map's exact-direction file.
 Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& read,
                                     const SceneModel* model, const ExactDirections* exact,
                                     const std::vector<const DirectionCodec*>& codecs,
-                                    LoadReport* report, int threads) {
+                                    LoadReport* report, int threads, const LayoutCheck& check) {
   auto reader = MapReader::open(path, read);
   if (!reader) return povcodec::unexpected(reader.error());
   LoadReport r;
   r.layout = reader->layout();
-  if (r.layout.surfaceCount > kMaxRenderPhotons)
-    return fail(path, "map has " + std::to_string(r.layout.surfaceCount) +
-                          " surface photons; render holds the map in memory and takes at most " +
-                          std::to_string(kMaxRenderPhotons));
+  if (check)
+    if (auto ok = check(r.layout); !ok) return povcodec::unexpected(ok.error());
 
   // Read the surface records (media photons are not gathered here) ...
   std::optional<ExactMatch> match;
@@ -119,7 +134,9 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
     }
   });
 
-  // ... and the ones the model cannot explain left out, in order.
+  // ... and the ones the model cannot explain left out, in order (the records freed first:
+  // renderPeakBytes counts them in the reading phase only).
+  records = {};
   uint64_t excluded[8] = {};
   size_t kept = 0;
   for (size_t i = 0; i < n; ++i) {
@@ -136,6 +153,8 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
   locations.resize(kept);
   flux.resize(kept);
   directions.resize(kept);
+  why = {};
+  matches = {};
   r.used = kept;
   for (int k = 0; k < 8; ++k)
     if (excluded[k]) r.excluded.emplace_back(static_cast<Unexplained>(k), excluded[k]);
@@ -149,15 +168,15 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
 Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
                                         const SceneModel& truth,
                                         const std::vector<const DirectionCodec*>& codecs,
-                                        LoadReport* report, int threads) {
-  return loadWithTruth(path, read, &truth, nullptr, codecs, report, threads);
+                                        LoadReport* report, int threads, const LayoutCheck& check) {
+  return loadWithTruth(path, read, &truth, nullptr, codecs, report, threads, check);
 }
 
 Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
                                         const ExactDirections& exact,
                                         const std::vector<const DirectionCodec*>& codecs,
-                                        LoadReport* report, int threads) {
-  return loadWithTruth(path, read, nullptr, &exact, codecs, report, threads);
+                                        LoadReport* report, int threads, const LayoutCheck& check) {
+  return loadWithTruth(path, read, nullptr, &exact, codecs, report, threads, check);
 }
 
 // ---- the render

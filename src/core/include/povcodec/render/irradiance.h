@@ -16,14 +16,15 @@
 // for the map at hand). Transcoding the stored legacy codes instead would stack FS264's error on
 // top of legacy's and answer a different question ("what does converting my old map give").
 //
-// Memory: the surface photons are held in memory (location, flux, and one direction per set:
-// 16 + 24 x (1 + codecs) bytes each, and the 20-byte records while loading); maps with more than
-// kMaxRenderPhotons surface photons are refused before anything is read. Media photons are not
-// gathered (surface photons only).
+// Memory: the surface photons are held in memory; renderPeakBytes counts what, per photon and
+// per phase, and loadRenderPhotons's `check` is given that count (with the map's layout) before
+// anything is read, so a map that would not fit is refused instead of failing part way. Media
+// photons are not gathered (surface photons only).
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,7 +39,23 @@
 
 namespace povcodec {
 
-inline constexpr uint64_t kMaxRenderPhotons = 4'000'000;
+// The peak memory of a render, in bytes: `surface` photons, `codecs` codecs, `mediaExact` media
+// photons' exact directions (0 without an exact-direction file) and `pixels` pixels. Per surface
+// photon, by phase (irradiance.cpp keeps them in this order, freeing each phase's scratch):
+//   reading:    the 20-byte record, location 12, flux 8, truth direction 24, 2 bytes of flags
+//               = 66
+//   decoding:   location, flux, truth + one 24-byte direction per codec (the records freed)
+//               = 44 + 24 x codecs
+//   rendering:  the same + the kd-tree node (location 12, index 4, axis 4) = 64 + 24 x codecs
+// and with an exact-direction file (exact = true) its 24 bytes a photon (surface and media) held
+// through reading and decoding. Per pixel: one double per set (truth + codecs), the gather
+// count (4) and radius (8), and the EXR's float copy of its 2 x sets + 1 channels.
+struct RenderMemory {
+  uint64_t bytes = 0;      // the peak
+  uint64_t perPhoton = 0;  // of it, per surface photon
+};
+RenderMemory renderPeakBytes(uint64_t surface, size_t codecs, bool exact, uint64_t mediaExact,
+                             uint64_t pixels);
 
 // Rec. 709 luminance of an RGB flux.
 inline double luminance(double r, double g, double b) {
@@ -52,6 +69,8 @@ struct PhotonDirections {
   std::string name;              // "truth" or a codec's registry name
   std::vector<Vec3> directions;  // one unit direction per photon
 };
+
+using LayoutCheck = std::function<Result<void>(const MapLayout&)>;
 
 struct RenderPhotons {
   std::vector<std::array<float, 3>> locations;
@@ -72,19 +91,22 @@ struct LoadReport {
 
 // Reads the map's surface photons and gives each its exact direction under `truth` and each
 // codec's fresh encode of it, decoded. Photons the model cannot explain are left out (counted in
-// the report). Errors: the reader's; more than kMaxRenderPhotons surface photons.
+// the report). Errors: the reader's; `check`'s, called with the layout at open before anything
+// is read (the caller's memory check: renderPeakBytes against what the process may use).
 // `threads` (0: every core) share out the per-photon work; the result does not depend on it.
 Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
                                         const SceneModel& truth,
                                         const std::vector<const DirectionCodec*>& codecs,
-                                        LoadReport* report = nullptr, int threads = 0);
+                                        LoadReport* report = nullptr, int threads = 0,
+                                        const LayoutCheck& check = {});
 // The same with the exact directions of the map's exact-direction file as the truth (any
 // scene; none excluded). The file must belong to the map (exact_file.h's ExactMatch), else the
 // error says so and nothing is rendered.
 Result<RenderPhotons> loadRenderPhotons(const std::string& path, const ReadOptions& read,
                                         const ExactDirections& exact,
                                         const std::vector<const DirectionCodec*>& codecs,
-                                        LoadReport* report = nullptr, int threads = 0);
+                                        LoadReport* report = nullptr, int threads = 0,
+                                        const LayoutCheck& check = {});
 
 // Synthetic photons (tests): the codecs' directions are each codec's fresh encode of `truth`.
 RenderPhotons makeRenderPhotons(std::vector<std::array<float, 3>> locations,

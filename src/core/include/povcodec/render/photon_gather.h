@@ -93,6 +93,10 @@ class PhotonTree {
   struct Search;
   void build(size_t lo, size_t hi, int threads);
   std::vector<Node> nodes_;
+
+ public:
+  // Memory per photon (irradiance.h's renderPeakBytes counts it).
+  static constexpr size_t kNodeBytes = sizeof(Node);
 };
 
 // gatherPhotonsAdaptive: `baseRadius` is minGatherRad, the step 2 x baseRadius.
