@@ -286,5 +286,33 @@ TEST(LoadRenderPhotons, RefusesWhatItCannotRead) {
   EXPECT_EQ(r.error().path, "/nonexistent/map.ph");
 }
 
+// The memory check's count covers what the render holds: the photons' vectors as allocated
+// and the kd-tree's nodes, for 1 to 3 codecs (a field added without counting it fails here).
+TEST(RenderPeakBytes, CoversThePhotonsAndTheTree) {
+  const std::vector<const DirectionCodec*> all = {
+      findCodec("legacy-edge"), findCodec("fs264-nearest"), findCodec("oct8-rtn")};
+  for (size_t c = 1; c <= all.size(); ++c) {
+    const std::vector<const DirectionCodec*> codecs(all.begin(), all.begin() + c);
+    // Sized as the loader sizes them (one allocation of the surface count each).
+    const size_t count = 6561;
+    std::vector<std::array<float, 3>> l(count);
+    for (size_t i = 0; i < count; ++i)
+      l[i] = {static_cast<float>(i % 81) * 0.05f, 0.0f, static_cast<float>(i / 81) * 0.05f};
+    const RenderPhotons p = makeRenderPhotons(std::move(l), std::vector<double>(count, 1.0),
+                                              std::vector<Vec3>(count, Vec3{0, 1, 0}), codecs);
+    const size_t n = p.locations.size();
+    uint64_t held = p.locations.capacity() * sizeof(p.locations[0]) +
+                    p.flux.capacity() * sizeof(double) +
+                    p.truth.directions.capacity() * sizeof(Vec3) + n * PhotonTree::kNodeBytes;
+    for (const auto& set : p.codecs) held += set.directions.capacity() * sizeof(Vec3);
+    const RenderMemory m = renderPeakBytes(n, c, false, 0, 0);
+    EXPECT_GE(m.bytes, held) << c << " codecs";
+    EXPECT_EQ(m.perPhoton, 64 + 24 * c) << "render --help states 64 + 24 x C";
+    EXPECT_EQ(renderPeakBytes(n, c, true, 10, 0).bytes,
+              n * std::max<uint64_t>(90, 68 + 24 * c) + 240);
+  }
+  EXPECT_EQ(renderPeakBytes(1, 0, false, 0, 0).perPhoton, 66u) << "no codec: reading is the peak";
+}
+
 }  // namespace
 }  // namespace povcodec
