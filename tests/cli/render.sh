@@ -138,6 +138,12 @@ expect_error 3 "^povcodec: $TMP/large.ph: 20000001 surface photons need about 2.
   --receiver "$RECEIVER" --exr "$TMP/x.exr" --threads 2
 expect 0 limited "$POVCODEC" render "$MAP" --truth "$TRUTH" --receiver "$RECEIVER" --size 30x50 \
   --exr "$TMP/small.exr" --threads 2
+# An exact-direction file is held whole: one larger than the limit is refused before reading
+# (sparse, and not even a valid file: the size decides first).
+truncate -s 2G "$TMP/big.exact"
+expect_error 3 "^povcodec: $TMP/big.exact: render holds the exact-direction file in memory \(2.15 GB\), more than the [0-9.]+ GB the process may use \(its address-space limit, ulimit -v\)$" \
+  limited "$POVCODEC" render "$MAP" --exact "$TMP/big.exact" --receiver "$RECEIVER" \
+  --exr "$TMP/x.exr"
 [[ -e $TMP/x.exr ]] && fail "an EXR was written for a refused map"
 checks=$((checks + 1))
 
