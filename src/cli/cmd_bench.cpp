@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "options.h"
 #include "povcodec/analysis/bench.h"
 #include "povcodec/analysis/stability.h"
 
@@ -179,7 +180,8 @@ void printStability(std::ostream& out, const StabilityReport& r, const std::stri
                               : "\nValid-input failures.\n");
 }
 
-int run(const BenchFlags& f) {
+int run(BenchFlags f) {
+  f.codecs = codecNamesOf(f.codecs);  // oct24 for oct12-rtn (options.h)
   if (f.list) {
     for (const auto& name : benchCodecNames()) std::cout << name << "\n";
     return kOk;
@@ -226,7 +228,9 @@ Command setupBench(CLI::App& root) {
       "bench",
       "Every direction codec side by side: angular error and encode/decode speed, or "
       "with --stability the adversarial-input matrix");
-  app->add_option("--codecs", f->codecs, "Comma-separated codec names (default: all; --list)")
+  app->add_option("--codecs", f->codecs,
+                  "Comma-separated codec names (default: all; --list), or a map scheme's name for "
+                  "its coder (oct24: oct12-rtn)")
       ->delimiter(',');
   app->add_option("--count", f->count, "Directions per set for the error statistics")
       ->check(CLI::Range(size_t(1), size_t(100000000)))

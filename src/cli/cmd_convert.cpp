@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "commands.h"
@@ -33,8 +34,22 @@ std::string describe(const std::string& in, const std::string& out, const Conver
                   std::to_string(r.media) + " media photons";
   if (r.undefinedSourceCodes)
     s += ", " + std::to_string(r.undefinedSourceCodes) +
-         " legacy codes POV-Ray never writes (decoded as documented)";
+         (r.from == DirectionScheme::oct24
+              ? " oct24 codes above the last direction (decoded as +X, as documented)"
+              : " legacy codes POV-Ray never writes (decoded as documented)");
   return s;
+}
+
+// Transcoding into a finer scheme keeps the source's error: say so, once per run.
+std::string precisionNote(const std::set<DirectionScheme>& sources, DirectionScheme to) {
+  std::string from;
+  for (DirectionScheme s : sources)
+    if (schemeCodeBits(s) < schemeCodeBits(to))
+      from += (from.empty() ? "" : ", ") + std::string(schemeName(s));
+  if (from.empty()) return "";
+  return "note: " + std::string(schemeName(to)) + " cannot add precision to directions read from " +
+         from + ": they keep the error they had (" + std::string(schemeName(to)) +
+         " is for maps shot by a POV-Ray patched for it, or written with convert --exact)";
 }
 
 int run(const ConvertFlags& f) {
@@ -78,6 +93,7 @@ int run(const ConvertFlags& f) {
   std::atomic<size_t> done{0};
   std::atomic<bool> anyFailed{false};
   std::vector<std::string> lines(work.size());
+  std::set<DirectionScheme> sources;  // of the maps converted
   std::mutex io;
   auto worker = [&] {
     for (size_t j; (j = nextJob++) < work.size();) {
@@ -86,6 +102,7 @@ int run(const ConvertFlags& f) {
       std::lock_guard lock(io);
       if (r) {
         lines[j] = describe(in, out, *r);
+        sources.insert(r->from);
       } else {
         anyFailed = true;
         lines[j] = "error: " + r.error().describe();
@@ -111,6 +128,8 @@ int run(const ConvertFlags& f) {
     else if (!f.quiet)
       std::cerr << "povcodec: " << line << "\n";
   }
+  if (const std::string note = precisionNote(sources, options.to); !note.empty())
+    std::cerr << "povcodec: " << note << "\n";
   return anyFailed ? kBadInput : kOk;
 }
 
@@ -120,14 +139,15 @@ Command setupConvert(CLI::App& root) {
   auto f = std::make_shared<ConvertFlags>();
   CLI::App* app = root.add_subcommand(
       "convert",
-      "Re-encode photon directions (legacy, FS264, tuned16), keeping record order, locations, "
+      "Re-encode photon directions (legacy, FS264, tuned16, oct24), keeping record order, "
+      "locations, "
       "colours "
       "and info bytes bit for bit. IN OUT, or IN... -o DIR. '-' is standard input or output.");
   app->add_option("files", f->files, "IN OUT, or the inputs when -o DIR is given")->required();
   app->add_option("-o,--output-dir", f->outDir, "Write each IN to DIR/basename(IN)");
   app->add_option("--to", f->to, "Direction scheme to write")
       ->required()
-      ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}));
+      ->check(CLI::IsMember({"legacy", "fs264", "tuned16", "oct24"}));
   f->read.add(app);
   addLegacyDecode(app, f->legacyDecode);
   addEncoder(app, f->encoder);

@@ -232,7 +232,7 @@ bool parseSize(const std::string& s, int* w, int* h) {
 int run(const RenderFlags& f) {
   std::vector<const DirectionCodec*> codecs;
   for (const auto& name : f.codecs) {
-    const DirectionCodec* c = findCodec(name);
+    const DirectionCodec* c = findCodec(codecNameOf(name));  // oct24 for oct12-rtn (options.h)
     if (!c) {
       std::cerr << "povcodec: --codecs: unknown codec \"" << name
                 << "\" (povcodec bench lists them)\n";
@@ -336,7 +336,9 @@ Command setupRender(CLI::App& root) {
   app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)")
       ->required();
   app->add_option("--receiver", f->receiver, "Receiver file (JSON; see below)")->required();
-  app->add_option("--codecs", f->codecs, "Codecs to compare, comma-separated registry names")
+  app->add_option("--codecs", f->codecs,
+                  "Codecs to compare, comma-separated registry names, or a map scheme's name for "
+                  "its coder (oct24: oct12-rtn)")
       ->delimiter(',')
       ->capture_default_str();
   app->add_option("--size", f->size,

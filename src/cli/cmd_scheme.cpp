@@ -1,5 +1,6 @@
-// povcodec scheme: a direction scheme's row table (legacy, FS264 or tuned16) with each row's exact
-// worst case, mean error and cell area, and how much of the 16-bit code space it uses.
+// povcodec scheme: a direction scheme's row table (legacy, FS264 or tuned16; for oct24, whose
+// cells are not in rows, 1-degree latitude strips) with each row's exact worst case, mean error
+// and cell area, and how much of the scheme's code space it uses.
 #include <cstdio>
 #include <iostream>
 
@@ -26,6 +27,7 @@ struct SchemeFlags {
 std::vector<std::string> codersOf(const std::string& scheme) {
   if (scheme == "legacy") return {"legacy-edge", "legacy-centre"};
   if (scheme == "tuned16") return {"tuned16"};
+  if (scheme == "oct24") return {"oct12-rtn"};  // its one coder (octahedral.h)
   return {"fs264-nearest", "fs264-seed"};
 }
 
@@ -47,18 +49,28 @@ void printTable(const std::vector<const CoderGeometry*>& g, const SchemeFlags& f
     out << "\n";
   } else {
     const uint64_t defined = first.codesDefined;
-    out << f.scheme << ": " << first.rows.size() << " rows, " << defined << " of " << kCodeSpace
-        << " codes defined (" << fmt("%.1f", 100.0 * first.utilisation())
-        << "% of the 16-bit code space)\n";
+    const uint64_t space = codeSpaceSize(first.scheme);
+    out << f.scheme << ": " << first.rows.size()
+        << (first.rowsAreLatitudeStrips ? " latitude strips, " : " rows, ") << defined << " of "
+        << space << " codes defined ("
+        << fmt(space > kCodeSpace ? "%.2f" : "%.1f", 100.0 * first.utilisation()) << "% of the "
+        << schemeCodeBits(first.scheme) << "-bit code space)\n";
     for (const CoderGeometry* c : g) {
       const DirectionCodec* codec = findCodec(c->codec);
       const ErrorBound bound = codec->maxError();
       out << "  " << c->codec << ": max " << fmt("%.6f", c->maxErrorDeg) << " deg ("
           << (bound.exact ? "exact: " : "estimate: ") << bound.how << "), mean "
-          << fmt("%.6f", c->meanErrorDeg) << " deg over the sphere\n";
+          << fmt("%.6f", c->meanErrorDeg) << " deg over the sphere";
+      if (!c->meanHow.empty()) out << " (" << c->meanHow << ")";
+      out << "\n";
     }
+    if (first.rowsAreLatitudeStrips)
+      out << "  rows: 1-degree latitude strips (octahedral cells are not in rows): lng_count the "
+             "codes decoded in the strip, lat_base those below; max over the cells reaching into "
+             "the strip, mean sampled\n";
     out << "  cell area: square degrees (the sphere is " << fmt("%.0f", 4 * kPi * kDeg2PerSr)
-        << ", " << fmt("%.4f", 4 * kPi * kDeg2PerSr / kCodeSpace) << " per code of 65536)\n";
+        << ", " << fmt(space > kCodeSpace ? "%.6f" : "%.4f", 4 * kPi * kDeg2PerSr / space)
+        << " per code of " << space << ")\n";
     if (f.scheme == "legacy")
       out << "  lat_deg: POV-Ray's decode of the theta byte (code * 180/127); row_code is the "
              "byte\n";
@@ -131,10 +143,11 @@ Command setupScheme(CLI::App& root) {
   CLI::App* app = root.add_subcommand(
       "scheme",
       "Print a direction scheme's rows: latitude, LngCount, LatBase, each row's exact worst-case "
-      "and mean error and cell area, and how much of the 16-bit code space the scheme uses");
-  app->add_option("scheme", f->scheme, "legacy, fs264 or tuned16")
+      "and mean error and cell area, and how much of its code space the scheme uses (oct24: "
+      "1-degree latitude strips, exact max, sampled mean)");
+  app->add_option("scheme", f->scheme, "legacy, fs264, tuned16 or oct24")
       ->required()
-      ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}));
+      ->check(CLI::IsMember({"legacy", "fs264", "tuned16", "oct24"}));
   app->add_flag("--csv", f->csv, "CSV on stdout (one line per row) instead of the table");
   app->add_option("--exr", f->exr,
                   std::string("Also write the intrinsic error over the sphere as an OpenEXR "

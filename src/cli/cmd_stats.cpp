@@ -184,15 +184,20 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   out << "  stored codes: " << r.distinctCodes << " distinct of " << defined << " the "
       << schemeName(l.scheme) << " scheme defines ("
       << fmt("%.1f", 100.0 * r.distinctCodes / defined) << "%; "
-      << fmt("%.1f", 100.0 * defined / kCodeSpace) << "% of the 16-bit code space)\n";
+      << fmt(schemeCodeBits(l.scheme) > 16 ? "%.2f" : "%.1f",
+             100.0 * defined / codeSpaceSize(l.scheme))
+      << "% of the " << schemeCodeBits(l.scheme) << "-bit code space)\n";
   out << "  entropy of the stored codes: " << fmt("%.3f", r.entropyBits) << " bits per photon";
   if (r.surface && r.media)
     out << " (surface " << fmt("%.3f", r.entropySurfaceBits) << ", media "
         << fmt("%.3f", r.entropyMediaBits) << ")";
   out << "\n";
   if (r.undefinedCodes)
-    out << "  " << r.undefinedCodes
-        << " photons hold legacy codes POV-Ray never writes (decoded as legacy.h documents)\n";
+    out << "  " << r.undefinedCodes << " photons hold "
+        << (l.scheme == DirectionScheme::oct24
+                ? "oct24 codes above the last direction (decoded as +X, as octahedral.h "
+                  "documents)\n"
+                : "legacy codes POV-Ray never writes (decoded as legacy.h documents)\n");
 }
 
 // --- csv and json -----------------------------------------------------------------------------
@@ -394,7 +399,7 @@ Command setupStats(CLI::App& root) {
       "transcoded, and a fresh encode of the truth)");
   app->add_option("map", f->map, "Photon map ('-' for standard input)")->required();
   app->add_option("--against", f->against, "Schemes to compare (default: fs264 legacy)")
-      ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}))
+      ->check(CLI::IsMember({"legacy", "fs264", "tuned16", "oct24"}))
       ->expected(1, 2);
   app->add_option("--bands", f->bands,
                   "Latitude bands: 10 or 5 degrees, or rows (one per FS264 row)")

@@ -5,7 +5,9 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "povcodec/analysis/scheme_geometry.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/format/convert.h"
 #include "povcodec/format/map_reader.h"
@@ -15,9 +17,24 @@ namespace povcodec::cli {
 inline const std::map<std::string, DirectionScheme> kSchemeNames = {
     {"legacy", DirectionScheme::legacy},
     {"fs264", DirectionScheme::fs264},
-    {"tuned16", DirectionScheme::tuned16}};
+    {"tuned16", DirectionScheme::tuned16},
+    {"oct24", DirectionScheme::oct24}};
 
-// --from auto|legacy|fs264|tuned16 and --endian auto|little|big, filling ReadOptions.
+// A --codecs entry of bench or render: a codec registry name, or a map scheme's name standing for
+// the coder that reads and writes it (oct24 is oct12-rtn, fs264 fs264-nearest, legacy
+// legacy-centre: scheme_geometry.h's defaultCoder).
+inline std::string codecNameOf(const std::string& name) {
+  if (auto it = kSchemeNames.find(name); it != kSchemeNames.end())
+    return std::string(defaultCoder(it->second));
+  return name;
+}
+inline std::vector<std::string> codecNamesOf(const std::vector<std::string>& names) {
+  std::vector<std::string> v;
+  for (const auto& n : names) v.push_back(codecNameOf(n));
+  return v;
+}
+
+// --from auto|legacy|fs264|tuned16|oct24 and --endian auto|little|big, filling ReadOptions.
 struct ReadFlags {
   std::string from = "auto";
   std::string endian = "auto";
@@ -25,7 +42,7 @@ struct ReadFlags {
     app->add_option("--from", from,
                     "Direction scheme of the input: auto reads povcodec's trailer (a map without "
                     "one is legacy); a scheme named here overrides it")
-        ->check(CLI::IsMember({"auto", "legacy", "fs264", "tuned16"}))
+        ->check(CLI::IsMember({"auto", "legacy", "fs264", "tuned16", "oct24"}))
         ->capture_default_str();
     app->add_option("--endian", endian,
                     "Byte order of the input: auto recognises a big-endian map by its counts")
@@ -55,7 +72,7 @@ inline void addLegacyDecode(CLI::App* app, LegacyDecode& target) {
 inline void addEncoder(CLI::App* app, Fs264Encoder& target) {
   app->add_option("--encoder", target,
                   "FS264 encoder: nearest (the closest code; default) or seed (FS264's formulas "
-                  "to the letter); tuned16 always encodes to the nearest code")
+                  "to the letter); tuned16 always encodes to the nearest code, oct24 by rounding")
       ->transform(CLI::CheckedTransformer(
           std::map<std::string, Fs264Encoder>{{"nearest", Fs264Encoder::nearest},
                                               {"seed", Fs264Encoder::seed}},

@@ -4,6 +4,7 @@
 source "$SRC/tests/lib.sh"
 cp "$SCENE_MAPS/mirror.ph" "$TMP/good.ph"
 "$POVCODEC" convert "$TMP/good.ph" "$TMP/good.fs.ph" --to fs264 -q
+"$POVCODEC" convert "$TMP/good.ph" "$TMP/good.oct.ph" --to oct24 -q
 
 "$PY" - "$TMP" <<'PYEOF'
 import os, struct, sys, zlib
@@ -26,6 +27,17 @@ bad = bytearray(fs); bad[t + 28] ^= 1; w("badcrc.ph", bytes(bad))
 tr = bytearray(fs[t:]); tr[8] = 9; w("badversion.ph", retrailer(fs[:t], tr))
 tr = bytearray(fs[t:]); tr[16] ^= 0xff; w("badtable.ph", retrailer(fs[:t], tr))
 body = bytearray(fs); body[100] ^= 1; w("badbody.ph", bytes(body))
+# The same faults in an oct24 map's trailer (scheme id 3), and trailers that mix its id with
+# another scheme's checksum or name an id beyond it.
+oc = open(os.path.join(d, "good.oct.ph"), "rb").read()
+assert struct.unpack_from("<I", oc, t + 12)[0] == 3
+tr = bytearray(oc[t:]); tr[16] ^= 0x01; w("oct_badtable.ph", retrailer(oc[:t], tr))
+tr = bytearray(oc[t:]); tr[16:20] = fs[t + 16:t + 20]; w("oct_fstable.ph", retrailer(oc[:t], tr))
+tr = bytearray(fs[t:]); tr[12:16] = struct.pack("<I", 3); w("fs_as_oct.ph", retrailer(fs[:t], tr))
+tr = bytearray(oc[t:]); tr[12:16] = struct.pack("<I", 4); w("oct_id4.ph", retrailer(oc[:t], tr))
+bad = bytearray(oc); bad[t + 20] ^= 1; w("oct_badcrc.ph", bytes(bad))
+body = bytearray(oc); body[4 + 19] ^= 1; w("oct_badbody.ph", bytes(body))
+w("oct_truncated.ph", oc[:-5])
 # Odd but valid: NaN and Inf locations, exponent 0 with mantissas, info byte 7, legacy theta 100
 # and phi -128 (codes POV-Ray never writes).
 odd = bytearray(good)
@@ -67,6 +79,13 @@ bad badcrc.ph "byte [0-9]+: trailer CRC mismatch"
 bad badversion.ph "byte [0-9]+: unknown trailer version 9"
 bad badtable.ph "byte [0-9]+: table checksum does not match this build's fs264 table"
 bad badbody.ph "byte [0-9]+: body CRC mismatch"
+bad oct_badtable.ph "byte [0-9]+: table checksum does not match this build's oct24 table"
+bad oct_fstable.ph "byte [0-9]+: table checksum does not match this build's oct24 table"
+bad fs_as_oct.ph "byte [0-9]+: table checksum does not match this build's oct24 table"
+bad oct_id4.ph "byte [0-9]+: unknown direction scheme id 4"
+bad oct_badcrc.ph "byte [0-9]+: trailer CRC mismatch"
+bad oct_badbody.ph "byte [0-9]+: body CRC mismatch"
+bad oct_truncated.ph "byte [0-9]+: 27 bytes after the media section are not a povcodec trailer"
 expect_error 3 "^povcodec: $TMP: is a directory" "$POVCODEC" info "$TMP"
 
 # Through a pipe the reader cannot look ahead: a truncated record is found where it ends.

@@ -5,7 +5,9 @@
 #include <cstring>
 #include <random>
 
+#include "povcodec/analysis/direction_sets.h"
 #include "povcodec/codec.h"
+#include "povcodec/codecs/octahedral.h"
 #include "povcodec/format/convert.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/format/map_writer.h"
@@ -305,7 +307,7 @@ TEST(MapWriter, RecordByRecordAndLargeWritesGiveTheSameFile) {
 // other byte as it was.
 void expectTranslated(const std::vector<PhotonRecord>& in, const std::vector<PhotonRecord>& got,
                       DirectionScheme from, DirectionScheme to,
-                      const std::vector<uint16_t>& table) {
+                      const std::vector<uint32_t>& table) {
   ASSERT_EQ(got.size(), in.size());
   for (size_t i = 0; i < in.size(); ++i) {
     PhotonRecord expect = in[i];
@@ -369,6 +371,10 @@ TEST(Convert, TranslationTableIsEncodeOfDecodeForEveryCode) {
        "fs264-nearest"},
       {S::fs264, S::tuned16, LegacyDecode::centre, Fs264Encoder::nearest, "fs264-nearest",
        "tuned16"},
+      {S::legacy, S::oct24, LegacyDecode::edge, Fs264Encoder::nearest, "legacy-edge", "oct12-rtn"},
+      {S::fs264, S::oct24, LegacyDecode::centre, Fs264Encoder::nearest, "fs264-nearest",
+       "oct12-rtn"},
+      {S::tuned16, S::oct24, LegacyDecode::centre, Fs264Encoder::nearest, "tuned16", "oct12-rtn"},
   };
   for (const Pair& p : pairs) {
     const auto table = buildTranslation(p.from, p.to, p.legacyDecode, p.encoder);
@@ -383,6 +389,137 @@ TEST(Convert, TranslationTableIsEncodeOfDecodeForEveryCode) {
   const auto same =
       buildTranslation(S::fs264, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest);
   for (uint32_t c = 0; c < same.size(); ++c) ASSERT_EQ(same[c], c);
+  // From oct24's 2^24 codes there is no table: translateCodes decodes and encodes each code,
+  // the same function (codes above the last direction included, which decode as +X).
+  EXPECT_TRUE(
+      buildTranslation(S::oct24, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest).empty());
+  const DirectionCodec* oct = findCodec("oct12-rtn");
+  ASSERT_TRUE(oct);
+  SplitMix64 rng(5);
+  std::vector<uint32_t> codes(5000), out(5000);
+  for (uint32_t& c : codes) c = static_cast<uint32_t>(rng.next() & 0xffffff);
+  codes[0] = kOct24CodeCount - 1, codes[1] = kOct24CodeCount, codes[2] = 0xffffff;
+  for (auto [to, name] :
+       {std::pair{S::fs264, "fs264-nearest"}, std::pair{S::legacy, "legacy-centre"},
+        std::pair{S::tuned16, "tuned16"}}) {
+    translateCodes(S::oct24, to, LegacyDecode::centre, Fs264Encoder::nearest, codes, out);
+    const DirectionCodec* target = findCodec(name);
+    for (size_t i = 0; i < codes.size(); ++i)
+      ASSERT_EQ(out[i], target->encode(oct->decode(codes[i]))) << name << ", code " << codes[i];
+  }
+  translateCodes(S::oct24, S::oct24, LegacyDecode::centre, Fs264Encoder::nearest, codes, out);
+  EXPECT_EQ(out, codes);
+}
+
+// oct24 maps through convert: a legacy map to oct24 and back, record by record against the
+// codecs; oct24 to oct24 copies every byte of the records; 24-bit codes in bytes 17-19 LE.
+TEST(Convert, Oct24ThereAndBack) {
+  TempDir dir;
+  using S = DirectionScheme;
+  auto s = test::syntheticRecords(20000, 31), m = test::syntheticRecords(3001, 32);
+  for (auto* v : {&s, &m})
+    for (auto& r : *v) r.direction[0] = static_cast<uint8_t>(int8_t(r.direction[0]) % 64);
+  test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, m));
+  ConvertOptions o;
+  o.to = S::oct24;
+  auto rep = convertMap(dir.file("in.ph"), dir.file("oct.ph"), o);
+  ASSERT_TRUE(rep) << rep.error().describe();
+  EXPECT_EQ(rep->from, S::legacy);
+  const auto oct = readAll(dir.file("oct.ph"));
+  ASSERT_TRUE(oct) << oct.error().describe();
+  EXPECT_EQ(oct->layout.scheme, S::oct24);
+  ASSERT_NO_FATAL_FAILURE(
+      expectTranslated(s, oct->surface, S::legacy, S::oct24,
+                       buildTranslation(S::legacy, S::oct24, o.legacyDecode, o.encoder)));
+  const DirectionCodec* legacy = findCodec("legacy-centre");
+  const DirectionCodec* octCodec = findCodec("oct12-rtn");
+  for (size_t i = 0; i < m.size(); ++i) {
+    const PhotonRecord& r = oct->media[i];
+    const uint32_t want = octCodec->encode(legacy->decode(readDirectionCode(S::legacy, m[i])));
+    ASSERT_EQ(r.direction[0] | (r.direction[1] << 8) | (r.direction[2] << 16), int(want)) << i;
+  }
+  // Back to legacy: per record, legacy's encode of oct24's decode (no table from 24 bits).
+  o.to = S::legacy;
+  rep = convertMap(dir.file("oct.ph"), dir.file("back.ph"), o);
+  ASSERT_TRUE(rep) << rep.error().describe();
+  EXPECT_EQ(rep->from, S::oct24);
+  EXPECT_EQ(rep->undefinedSourceCodes, 0u);
+  const auto back = readAll(dir.file("back.ph"));
+  ASSERT_TRUE(back) << back.error().describe();
+  for (auto [in, got] :
+       {std::pair{&oct->surface, &back->surface}, std::pair{&oct->media, &back->media}}) {
+    ASSERT_EQ(in->size(), got->size());
+    for (size_t i = 0; i < in->size(); ++i) {
+      PhotonRecord expect = (*in)[i];
+      writeDirectionCode(
+          S::legacy, legacy->encode(octCodec->decode(readDirectionCode(S::oct24, expect))), expect);
+      ASSERT_EQ(std::memcmp(&expect, &(*got)[i], sizeof expect), 0) << "record " << i;
+    }
+  }
+  // oct24 to oct24: the records as they were, codes above the last direction counted.
+  auto b = test::readBytes(dir.file("oct.ph"));
+  b.resize(b.size() - kTrailerBytes);
+  b[4 + 17] = 0xff, b[4 + 18] = 0xff, b[4 + 19] = 0xff;  // the first record: code 2^24 - 1
+  test::writeBytes(dir.file("raw.ph"), b);
+  o.to = S::oct24;
+  o.read.scheme = S::oct24;
+  rep = convertMap(dir.file("raw.ph"), dir.file("same.ph"), o);
+  ASSERT_TRUE(rep) << rep.error().describe();
+  EXPECT_EQ(rep->undefinedSourceCodes, 1u);
+  const auto same = test::readBytes(dir.file("same.ph"));
+  ASSERT_EQ(same.size(), b.size() + kTrailerBytes);
+  EXPECT_TRUE(std::equal(b.begin(), b.end(), same.begin()));
+}
+
+// The oct24 trailer: scheme id 3 and a checksum of its own constants; a wrong checksum, an
+// unknown scheme id or another scheme's checksum are refused with one line.
+TEST(MapReader, Oct24TrailerIsChecked) {
+  TempDir dir;
+  test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(test::syntheticRecords(5, 33), {}));
+  ConvertOptions o;
+  o.to = DirectionScheme::oct24;
+  ASSERT_TRUE(convertMap(dir.file("in.ph"), dir.file("out.ph"), o));
+  const auto good = test::readBytes(dir.file("out.ph"));
+  const uint64_t t = good.size() - kTrailerBytes;
+  auto le32 = [&](const std::vector<uint8_t>& b, uint64_t at) {
+    return b[at] | (b[at + 1] << 8) | (b[at + 2] << 16) | (uint32_t(b[at + 3]) << 24);
+  };
+  EXPECT_EQ(le32(good, t + 12), 3u);
+  EXPECT_EQ(le32(good, t + 16), schemeTableChecksum(DirectionScheme::oct24));
+  for (DirectionScheme other :
+       {DirectionScheme::legacy, DirectionScheme::fs264, DirectionScheme::tuned16})
+    EXPECT_NE(schemeTableChecksum(DirectionScheme::oct24), schemeTableChecksum(other));
+  auto put = [](std::vector<uint8_t>& b, uint64_t at, uint32_t v) {
+    for (int i = 0; i < 4; ++i) b[at + i] = static_cast<uint8_t>(v >> (8 * i));
+  };
+  struct Case {
+    uint64_t field;
+    uint32_t value;
+    const char* expect;
+  };
+  for (Case c : {Case{16, schemeTableChecksum(DirectionScheme::oct24) ^ 1,
+                      "table checksum does not match this build's oct24 table"},
+                 Case{16, schemeTableChecksum(DirectionScheme::fs264),
+                      "table checksum does not match this build's oct24 table"},
+                 Case{12, 4, "unknown direction scheme id 4"}}) {
+    auto b = good;
+    put(b, t + c.field, c.value);
+    put(b, t + 28, crc32Update(0, &b[t], 28));
+    test::writeBytes(dir.file("bad.ph"), b);
+    const std::string e = errorOf(dir.file("bad.ph"));
+    EXPECT_NE(e.find(c.expect), std::string::npos) << e;
+    EXPECT_NE(e.find("byte " + std::to_string(t + c.field)), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos);
+  }
+  // A damaged oct24 trailer (its CRC no longer holds) and a damaged body.
+  for (auto [at, expect] : {std::pair{t + 13, "trailer CRC mismatch"},
+                            std::pair{uint64_t{4 + 18}, "body CRC mismatch"}}) {
+    auto b = good;
+    b[at] ^= 0x10;
+    test::writeBytes(dir.file("bad.ph"), b);
+    const std::string e = errorOf(dir.file("bad.ph"));
+    EXPECT_NE(e.find(expect), std::string::npos) << e;
+  }
 }
 
 // A map of many chunks in both sections, the surface ending inside a chunk: every record comes

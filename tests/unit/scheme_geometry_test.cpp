@@ -50,11 +50,23 @@ TEST(Utilisation, CodesDefined) {
   EXPECT_EQ(coderGeometry("tuned16")->utilisation(), 1.0);
   EXPECT_EQ(coderGeometry("tuned16")->scheme, DirectionScheme::tuned16);
   EXPECT_EQ(coderGeometry("octahedral-made-up"), nullptr);
+  // oct24: 1-degree latitude strips for rows, 4095^2 of the 2^24 codes.
+  EXPECT_EQ(codesDefined(DirectionScheme::oct24), 16769025u);
+  EXPECT_TRUE(isDefinedCode(DirectionScheme::oct24, 16769024));
+  EXPECT_FALSE(isDefinedCode(DirectionScheme::oct24, 16769025));
+  const CoderGeometry* oct = coderGeometry("oct12-rtn");
+  ASSERT_NE(oct, nullptr);
+  EXPECT_EQ(oct->scheme, DirectionScheme::oct24);
+  EXPECT_TRUE(oct->rowsAreLatitudeStrips);
+  EXPECT_FALSE(oct->meanHow.empty());
+  EXPECT_EQ(oct->rows.size(), 180u);
+  EXPECT_NEAR(oct->utilisation(), 16769025.0 / 16777216, 1e-15);
+  EXPECT_EQ(defaultCoder(DirectionScheme::oct24), "oct12-rtn");
 }
 
 TEST(Utilisation, RowsTileTheSphereAndCountTheCodes) {
   for (const char* name :
-       {"legacy-edge", "legacy-centre", "fs264-seed", "fs264-nearest", "tuned16"}) {
+       {"legacy-edge", "legacy-centre", "fs264-seed", "fs264-nearest", "tuned16", "oct12-rtn"}) {
     SCOPED_TRACE(name);
     const CoderGeometry& g = *coderGeometry(name);
     EXPECT_EQ(g.rows.front().latLoDeg, -90.0);
@@ -81,7 +93,7 @@ TEST(Utilisation, RowsTileTheSphereAndCountTheCodes) {
 // is tabulated from it, to 1e-8 degrees).
 TEST(Utilisation, MaxErrorsMatchTheCodecsExactBounds) {
   for (const char* name :
-       {"legacy-edge", "legacy-centre", "fs264-seed", "fs264-nearest", "tuned16"}) {
+       {"legacy-edge", "legacy-centre", "fs264-seed", "fs264-nearest", "tuned16", "oct12-rtn"}) {
     SCOPED_TRACE(name);
     const ErrorBound b = findCodec(name)->maxError();
     ASSERT_TRUE(b.exact);
@@ -114,7 +126,7 @@ TEST(Utilisation, IssueFigures) {
 // geometry's mean, over the sphere and within a latitude band; no sample beats the exact max.
 TEST(Utilisation, MeansAgreeWithSampling) {
   for (const char* name :
-       {"legacy-edge", "legacy-centre", "fs264-seed", "fs264-nearest", "tuned16"}) {
+       {"legacy-edge", "legacy-centre", "fs264-seed", "fs264-nearest", "tuned16", "oct12-rtn"}) {
     SCOPED_TRACE(name);
     const DirectionCodec& c = *findCodec(name);
     const CoderGeometry& g = *coderGeometry(name);

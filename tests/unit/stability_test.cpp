@@ -54,8 +54,8 @@ TEST(Precision, Int8TableWithoutRenormalisationMissesUnitLength) {
 
 TEST(Stability, InvalidInputsAndCellHooksForTheseCodecs) {
   auto r = runStability(std::vector<std::string>{"oct8-rtn", "oct8-precise", "oct10-rtn",
-                                                 "oct12-precise", "sf16", "sf16-table", "snorm8x3",
-                                                 "float3", "legacy-centre"});
+                                                 "oct12-precise", "oct12-rtn", "sf16", "sf16-table",
+                                                 "snorm8x3", "float3", "legacy-centre"});
   ASSERT_TRUE(r);
   for (const auto& row : r->rows)
     for (size_t f = 0; f < row.cells.size(); ++f) {

@@ -49,8 +49,8 @@ Result<CompareReport> compareMaps(const std::string& a, const std::string& b,
       if (std::memcmp(la, lb, sizeof la) != 0) ++report.locationsDiffer;
       if (std::memcmp(pa.rgbe, pb.rgbe, 4) != 0) ++report.coloursDiffer;
       if (pa.info != pb.info) ++report.infoDiffer;
-      const uint16_t codeA = readDirectionCode(report.schemeA, pa);
-      const uint16_t codeB = readDirectionCode(report.schemeB, pb);
+      const uint32_t codeA = readDirectionCode(report.schemeA, pa);
+      const uint32_t codeB = readDirectionCode(report.schemeB, pb);
       if (codeA != codeB) ++report.codesDiffer;
       const Vec3 da = decA.decode(codeA), db = decB.decode(codeB);
       const double deg = angleDeg(da, db);

@@ -1,12 +1,14 @@
 #include "povcodec/analysis/map_info.h"
 
 #include <algorithm>
-#include <bitset>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
 
+#include "povcodec/analysis/code_space.h"
+#include "povcodec/codecs/octahedral.h"
 #include "povcodec/format/convert.h"
 
 namespace povcodec {
@@ -17,7 +19,8 @@ constexpr size_t kChunkRecords = 1 << 16;
 
 struct SectionScan {
   SectionInfo info;
-  std::unique_ptr<std::bitset<65536>> codes = std::make_unique<std::bitset<65536>>();
+  // Which codes occur: one bit per code of the scheme (8 KiB; 2 MiB for oct24's 24 bits).
+  std::vector<uint64_t> codes;
   std::optional<KdTreeCheck> kd;
   bool anyFinite = false;
   bool anyFlux = false;
@@ -49,10 +52,11 @@ struct SectionScan {
       if (!anyFlux || vmax > info.fluxMax) info.fluxMax = vmax;
       anyFlux = true;
     }
-    const uint16_t code = readDirectionCode(scheme, r);
-    codes->set(code);
-    if (scheme == DirectionScheme::legacy && isUndefinedLegacyCode(code))
+    const uint32_t code = readDirectionCode(scheme, r);
+    codes[code >> 6] |= uint64_t{1} << (code & 63);
+    if (scheme == DirectionScheme::legacy && isUndefinedLegacyCode(static_cast<uint16_t>(code)))
       ++info.undefinedLegacyCodes;
+    if (scheme == DirectionScheme::oct24 && code >= kOct24CodeCount) ++info.undefinedOct24Codes;
     kd->add(loc, r.info);
   }
 };
@@ -68,6 +72,7 @@ void warnSection(const SectionInfo& s, Section which, std::vector<std::string>& 
   say(s.kdTree.leafNonZero, "kd-tree leaves with a non-zero info byte");
   say(s.kdTree.axisMismatches, "kd-tree nodes not split on their widest axis");
   say(s.undefinedLegacyCodes, "legacy direction codes that POV-Ray never writes");
+  say(s.undefinedOct24Codes, "oct24 direction codes above the last direction (decoded as +X)");
 }
 
 }  // namespace
@@ -79,6 +84,7 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
   info.path = path;
   const MapLayout& layout = reader->layout();
   SectionScan scans[2];
+  for (SectionScan& scan : scans) scan.codes.assign(codeSpaceSize(layout.scheme) / 64, 0);
   scans[0].kd.emplace(layout.surfaceCount);
   std::vector<PhotonRecord> buffer(kChunkRecords);
   for (;;) {
@@ -91,17 +97,16 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
   }
   if (!scans[1].kd) scans[1].kd.emplace(0);
   info.layout = layout;
-  std::bitset<65536> all;
   for (int s = 0; s < 2; ++s) {
     SectionInfo& si = s == 0 ? info.surface : info.media;
     si = scans[s].info;
     si.count = s == 0 ? layout.surfaceCount : layout.mediaCount.value_or(0);
-    si.distinctCodes = scans[s].codes->count();
+    for (uint64_t w : scans[s].codes) si.distinctCodes += std::popcount(w);
     si.kdTree = scans[s].kd->finish();
-    all |= *scans[s].codes;
     warnSection(si, s == 0 ? Section::surface : Section::media, info.warnings);
   }
-  info.distinctCodes = all.count();
+  for (size_t i = 0; i < scans[0].codes.size(); ++i)
+    info.distinctCodes += std::popcount(scans[0].codes[i] | scans[1].codes[i]);
   info.fileSize =
       layout.fileSize.value_or(8 + kRecordBytes * (info.surface.count + info.media.count) +
                                (layout.trailer ? kTrailerBytes : 0));

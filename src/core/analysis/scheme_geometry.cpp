@@ -14,6 +14,7 @@
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
+#include "povcodec/codecs/octahedral.h"
 #include "povcodec/codecs/tuned16.h"
 
 namespace povcodec {
@@ -128,6 +129,7 @@ double cellErrorIntegral(const LatLngCell& c) {
 
 std::string_view defaultCoder(DirectionScheme s) {
   if (s == DirectionScheme::tuned16) return "tuned16";
+  if (s == DirectionScheme::oct24) return "oct12-rtn";
   return s == DirectionScheme::legacy ? "legacy-centre" : "fs264-nearest";
 }
 
@@ -525,15 +527,85 @@ std::optional<CoderGeometry> tabulatedFs264Nearest(const DirectionCodec& codec,
   return g;
 }
 
+// oct24 (octahedral.h): its cells are not in rows, so the rows are 1-degree latitude strips.
+// Per strip: the codes whose decoded direction lies in it, the exact worst case over the cells
+// that reach into it (octahedralRoundedMaxErrorByLatitude), and the mean error sampled on
+// kOctMeanSamples spherical Fibonacci directions (y = 1 - (2i + 1)/N, longitude 2 pi i / phi:
+// equal area, so each strip gets samples in proportion to its area; 2^22 leave the sphere's
+// mean within about 1e-4 relative of the exact integral, the polar strips' within a few %).
+constexpr uint32_t kOctMeanSamples = 1u << 22;
+
+CoderGeometry octahedralGeometry(const OctahedralCodec& codec) {
+  constexpr int kStrips = 180;
+  CoderGeometry g;
+  g.codec = codec.name();
+  g.scheme = DirectionScheme::oct24;
+  g.codesDefined = codec.codeCount();
+  g.rowsAreLatitudeStrips = true;
+  g.meanHow = "sampled: " + std::to_string(kOctMeanSamples) + " spherical Fibonacci directions";
+  auto stripOf = [](Vec3 u) {
+    return std::clamp(static_cast<int>(latitudeDeg(u) + 90), 0, kStrips - 1);
+  };
+  const std::vector<double> stripMax =
+      octahedralRoundedMaxErrorByLatitude(codec.bitsPerAxis(), kStrips);
+  std::vector<uint32_t> codes(kStrips, 0);
+  std::vector<double> errorSum(kStrips, 0), samples(kStrips, 0);
+  constexpr uint32_t kBlock = 4096;
+  std::vector<uint32_t> in(kBlock);
+  std::vector<Vec3> out(kBlock), dirs(kBlock);
+  for (uint64_t first = 0; first < codec.codeCount(); first += kBlock) {
+    const size_t n = std::min<uint64_t>(kBlock, codec.codeCount() - first);
+    for (size_t i = 0; i < n; ++i) in[i] = static_cast<uint32_t>(first + i);
+    codec.decodeMany(std::span(in.data(), n), std::span(out.data(), n));
+    for (size_t i = 0; i < n; ++i) ++codes[stripOf(out[i])];
+  }
+  const double goldenFraction = (std::sqrt(5.0) - 1) / 2;
+  for (uint32_t first = 0; first < kOctMeanSamples; first += kBlock) {
+    for (uint32_t i = 0; i < kBlock; ++i) {
+      const double k = first + i;
+      const double y = 1 - (2 * k + 1) / kOctMeanSamples, r = std::sqrt(1 - y * y);
+      const double lng = 2 * kPi * (k * goldenFraction - std::floor(k * goldenFraction));
+      dirs[i] = {r * std::cos(lng), y, r * std::sin(lng)};
+    }
+    codec.encodeMany(dirs, in);
+    codec.decodeMany(in, out);
+    for (uint32_t i = 0; i < kBlock; ++i) {
+      const int strip = stripOf(dirs[i]);
+      errorSum[strip] += angleDeg(dirs[i], out[i]);
+      samples[strip] += 1;
+    }
+  }
+  for (int k = 0; k < kStrips; ++k) {
+    RowGeometry row;
+    row.row = row.rowCode = k;
+    row.latLoDeg = k - 90.0;
+    row.latHiDeg = k - 89.0;
+    row.latDeg = k - 89.5;
+    row.lngCount = codes[k];
+    row.maxErrorDeg = stripMax[k];
+    row.meanErrorDeg = samples[k] ? errorSum[k] / samples[k] : 0;
+    g.rows.push_back(row);
+  }
+  finishGeometry(g);
+  // The sphere's mean from all samples at once (each the same area), not the strips' rounding.
+  double total = 0, count = 0;
+  for (int k = 0; k < kStrips; ++k) total += errorSum[k], count += samples[k];
+  g.meanErrorDeg = total / count;
+  return g;
+}
+
 }  // namespace
 
 std::optional<CoderGeometry> computeCoderGeometry(std::string_view codecName) {
   if (codecName == "legacy-edge") return legacyGeometry(LegacyDecode::edge);
   if (codecName == "legacy-centre") return legacyGeometry(LegacyDecode::centre);
-  if (codecName != "fs264-seed" && codecName != "fs264-nearest" && codecName != "tuned16")
+  if (codecName != "fs264-seed" && codecName != "fs264-nearest" && codecName != "tuned16" &&
+      codecName != "oct12-rtn")
     return std::nullopt;
   const DirectionCodec* codec = findCodec(codecName);
   if (!codec) return std::nullopt;
+  if (codecName == "oct12-rtn")
+    return octahedralGeometry(dynamic_cast<const OctahedralCodec&>(*codec));
   if (codecName == "fs264-seed") return roundingGeometry(*codec, fs264RingCode());
   if (codecName == "tuned16")
     return nearestGeometry(*codec, tuned16RingCode(), DirectionScheme::tuned16);

@@ -3,9 +3,15 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdlib>
 #include <map>
+#include <memory>
+#include <new>
+#include <optional>
+#include <span>
 
 #include "povcodec/codec.h"
+#include "povcodec/codecs/octahedral.h"
 
 namespace povcodec {
 
@@ -13,29 +19,57 @@ namespace {
 
 // Records per read: 1.25 MiB of buffer, whatever the map's size.
 constexpr size_t kChunkRecords = 1 << 16;
-constexpr size_t kCodes = 1 << 16;
 
-// A set of 16-bit codes.
+// Zeroed memory from calloc: a 24-bit code space's arrays (64 MiB of counts, 2 MiB a code set)
+// cost only the pages a map's codes touch, where a std::vector would write them all.
+template <class T>
+struct CallocArray {
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::unique_ptr<T[], Free> data;
+  size_t size = 0;
+  explicit CallocArray(size_t n) : data(static_cast<T*>(std::calloc(n, sizeof(T)))), size(n) {
+    if (!data) throw std::bad_alloc();
+  }
+  T& operator[](size_t i) { return data[i]; }
+  T operator[](size_t i) const { return data[i]; }
+};
+
+// A set of codes of one scheme (16 or 24 bits).
 struct CodeSet {
-  std::vector<uint64_t> words = std::vector<uint64_t>(kCodes / 64, 0);
-  void insert(uint16_t c) { words[c >> 6] |= uint64_t{1} << (c & 63); }
+  CallocArray<uint64_t> words;
+  explicit CodeSet(DirectionScheme s) : words(codeSpaceSize(s) / 64) {}
+  void insert(uint32_t c) { words[c >> 6] |= uint64_t{1} << (c & 63); }
   uint64_t size() const {
     uint64_t n = 0;
-    for (uint64_t w : words) n += std::popcount(w);
+    for (size_t i = 0; i < words.size; ++i) n += std::popcount(words[i]);
     return n;
   }
 };
 
-// Every code's decoded direction under one coder, shared by the comparisons that use it.
+// Every code's decoded direction under one coder: a table for a 16-bit coder, shared by the
+// comparisons that use it; a 24-bit coder (oct12-rtn: a 400 MB table) decodes when asked.
+class Directions {
+ public:
+  Directions(const DirectionCodec& c, const std::vector<Vec3>* table) : codec_(&c), table_(table) {}
+  Vec3 operator[](uint32_t code) const { return table_ ? (*table_)[code] : codec_->decode(code); }
+
+ private:
+  const DirectionCodec* codec_;
+  const std::vector<Vec3>* table_;
+};
+
 class DecodeCache {
  public:
-  const std::vector<Vec3>& of(const DirectionCodec& c) {
+  Directions of(const DirectionCodec& c) {
+    if (c.bits() > 16) return {c, nullptr};
     auto [it, added] = tables_.try_emplace(c.name());
     if (added) {
-      it->second.resize(kCodes);
-      for (uint32_t code = 0; code < kCodes; ++code) it->second[code] = c.decode(code);
+      it->second.resize(kCodeSpace);
+      for (uint32_t code = 0; code < kCodeSpace; ++code) it->second[code] = c.decode(code);
     }
-    return it->second;
+    return {c, &it->second};
   }
 
  private:
@@ -47,13 +81,30 @@ struct Plan {
   Comparison comparison;
   const DirectionCodec* measured = nullptr;  // decodes (fresh: also encodes) the compared codes
   DirectionScheme measuredScheme = DirectionScheme::legacy;
-  std::vector<uint16_t> table;  // conversion, transcoded: stored code -> compared code
-  const std::vector<Vec3>* decoded = nullptr;
+  // conversion, transcoded: stored code -> compared code, by a table from a 16-bit scheme,
+  // else by translateCodes with these arguments.
+  std::vector<uint32_t> table;
+  DirectionScheme from = DirectionScheme::legacy;
+  LegacyDecode legacyDecode = LegacyDecode::centre;
+  Fs264Encoder encoder = Fs264Encoder::nearest;
+  std::optional<Directions> decoded;
   std::vector<ErrorFigures> bands;
   std::vector<CodeSet> usedInBand;
-  CodeSet used;
+  std::optional<CodeSet> used;
   ErrorFigures overall;
   std::vector<double> imageSum;  // per pixel: sum of errors
+
+  uint32_t translate(uint32_t code) const {
+    if (!table.empty()) return table[code];
+    uint32_t out = 0;
+    translateCodes(from, measuredScheme, legacyDecode, encoder, std::span(&code, 1),
+                   std::span(&out, 1));
+    return out;
+  }
+  void setTranslation(DirectionScheme stored, LegacyDecode how, Fs264Encoder enc) {
+    from = stored, legacyDecode = how, encoder = enc;
+    table = buildTranslation(stored, measuredScheme, how, enc);
+  }
 };
 
 LegacyDecode decodeOf(std::string_view legacyCoder) {
@@ -95,7 +146,7 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
     for (DirectionScheme t : against) {
       auto p = add(Measure::conversion, coderName(t, o.legacyDecode, o.encoder), source, t);
       if (!p) return povcodec::unexpected(p.error());
-      (*p)->table = buildTranslation(stored, t, o.legacyDecode, o.encoder);
+      (*p)->setTranslation(stored, o.legacyDecode, o.encoder);
     }
     return plans;
   }
@@ -108,7 +159,7 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
         auto p = add(Measure::transcoded, dst, src, t);
         if (!p) return povcodec::unexpected(p.error());
         const LegacyDecode how = stored == DirectionScheme::legacy ? decodeOf(src) : o.legacyDecode;
-        (*p)->table = buildTranslation(stored, t, how, o.encoder);
+        (*p)->setTranslation(stored, how, o.encoder);
       }
   }
   for (DirectionScheme t : against) {
@@ -154,10 +205,13 @@ std::string coderName(DirectionScheme s, LegacyDecode legacyDecode, Fs264Encoder
   if (s == DirectionScheme::legacy)
     return legacyDecode == LegacyDecode::edge ? "legacy-edge" : "legacy-centre";
   if (s == DirectionScheme::tuned16) return "tuned16";
+  if (s == DirectionScheme::oct24) return "oct12-rtn";
   return encoder == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
 }
 
-double entropyBits(const std::vector<uint64_t>& histogram) {
+namespace {
+template <class Count>
+double entropyOf(std::span<const Count> histogram) {
   uint64_t total = 0;
   for (uint64_t h : histogram) total += h;
   if (total == 0) return 0;
@@ -168,6 +222,11 @@ double entropyBits(const std::vector<uint64_t>& histogram) {
       bits -= p * std::log2(p);
     }
   return bits;
+}
+}  // namespace
+
+double entropyBits(const std::vector<uint64_t>& histogram) {
+  return entropyOf<uint64_t>(histogram);
 }
 
 size_t imagePixel(Vec3 u, int height) {
@@ -235,18 +294,26 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   const size_t nBands = o.bands.size();
   const size_t pixels = o.imageHeight > 0 ? size_t{2} * o.imageHeight * o.imageHeight : 0;
   for (Plan& p : plans) {
-    p.decoded = &cache.of(*p.measured);
+    p.decoded = cache.of(*p.measured);
     p.bands.resize(nBands);
-    p.usedInBand.resize(nBands);
+    for (size_t b = 0; b < nBands; ++b) p.usedInBand.emplace_back(p.measuredScheme);
+    p.used.emplace(p.measuredScheme);
     p.imageSum.assign(pixels, 0);
   }
   std::vector<double> imageCount(pixels, 0);
 
-  std::vector<uint64_t> histogram[2] = {std::vector<uint64_t>(kCodes, 0),
-                                        std::vector<uint64_t>(kCodes, 0)};
+  // Photons per stored code, per section: counts fit 32 bits (a section's count is a C int).
+  const size_t kCodes = codeSpaceSize(stored);
+  CallocArray<uint32_t> histogram[2] = {CallocArray<uint32_t>(kCodes),
+                                        CallocArray<uint32_t>(kCodes)};
   std::map<Unexplained, uint64_t> excluded;
   std::vector<PhotonRecord> buffer(kChunkRecords);
-  const bool countUndefined = stored == DirectionScheme::legacy;
+  // Codes the stored scheme's encoder never writes: legacy's outside POV-Ray's range, oct24's
+  // from 4095^2 up.
+  auto undefinedCode = [stored](uint32_t c) {
+    if (stored == DirectionScheme::legacy) return isUndefinedLegacyCode(static_cast<uint16_t>(c));
+    return stored == DirectionScheme::oct24 && c >= kOct24CodeCount;
+  };
 
   for (;;) {
     auto chunk = reader->next(buffer);
@@ -255,7 +322,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     const bool surface = chunk->section == Section::surface;
     if (!(surface ? o.surface : o.media)) continue;
     (surface ? report.surface : report.media) += chunk->count;
-    std::vector<uint64_t>& h = histogram[surface ? 0 : 1];
+    CallocArray<uint32_t>& h = histogram[surface ? 0 : 1];
     if (!o.truth) {
       // Without a truth everything follows from the codes: just count them.
       for (size_t i = 0; i < chunk->count; ++i) ++h[readDirectionCode(stored, buffer[i])];
@@ -263,7 +330,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     }
     for (size_t i = 0; i < chunk->count; ++i) {
       const PhotonRecord& r = buffer[i];
-      const uint16_t code = readDirectionCode(stored, r);
+      const uint32_t code = readDirectionCode(stored, r);
       ++h[code];
       float loc[3];
       photonLocation(r, endian, loc);
@@ -277,14 +344,13 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
       const size_t pixel = pixels ? imagePixel(*truth, o.imageHeight) : 0;
       if (pixels) imageCount[pixel] += 1;
       for (Plan& p : plans) {
-        uint16_t c = code;
-        if (p.comparison.measure == Measure::transcoded) c = p.table[code];
-        if (p.comparison.measure == Measure::fresh)
-          c = static_cast<uint16_t>(p.measured->encode(*truth));
+        uint32_t c = code;
+        if (p.comparison.measure == Measure::transcoded) c = p.translate(code);
+        if (p.comparison.measure == Measure::fresh) c = p.measured->encode(*truth);
         const double err = angleDeg(*truth, (*p.decoded)[c]);
         p.bands[band].add(err);
         p.usedInBand[band].insert(c);
-        p.used.insert(c);
+        p.used->insert(c);
         if (pixels) p.imageSum[pixel] += err;
       }
     }
@@ -293,34 +359,36 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
 
   // The code histogram: entropy, distinct codes, undefined codes and, without a truth, every
   // figure (each code's photons share one reference direction and one converted code).
-  const std::vector<Vec3>& reference = cache.of(**referenceCodec);
-  std::vector<uint64_t> combined(kCodes);
+  const Directions reference = cache.of(**referenceCodec);
+  CallocArray<uint32_t> combined(kCodes);
   for (uint32_t c = 0; c < kCodes; ++c) {
-    const uint64_t n = histogram[0][c] + histogram[1][c];
-    combined[c] = n;
+    const uint64_t n = uint64_t{histogram[0][c]} + histogram[1][c];
     if (!n) continue;
+    combined[c] = static_cast<uint32_t>(n);  // both sections: below 2^32
     ++report.distinctCodes;
-    if (countUndefined && isUndefinedLegacyCode(static_cast<uint16_t>(c)))
-      report.undefinedCodes += n;
+    if (undefinedCode(c)) report.undefinedCodes += n;
     if (o.truth) continue;
     const Vec3 ref = reference[c];
     const size_t band = o.bands.bandOf(latitudeDeg(ref));
     const size_t pixel = pixels ? imagePixel(ref, o.imageHeight) : 0;
     if (pixels) imageCount[pixel] += n;
     for (Plan& p : plans) {
-      const uint16_t t = p.table[c];
+      const uint32_t t = p.translate(c);
       const double err = angleDeg(ref, (*p.decoded)[t]);
       p.bands[band].add(err, n);
       p.usedInBand[band].insert(t);
-      p.used.insert(t);
+      p.used->insert(t);
       if (pixels) p.imageSum[pixel] += err * n;
     }
   }
   if (!o.truth) report.measured = report.surface + report.media;
   report.reference = o.truth ? "truth" : coderName(stored, o.legacyDecode, o.encoder);
-  report.entropyBits = entropyBits(combined);
-  report.entropySurfaceBits = entropyBits(histogram[0]);
-  report.entropyMediaBits = entropyBits(histogram[1]);
+  auto entropy = [&](const CallocArray<uint32_t>& h) {
+    return entropyOf<uint32_t>(std::span<const uint32_t>(h.data.get(), h.size));
+  };
+  report.entropyBits = entropy(combined);
+  report.entropySurfaceBits = entropy(histogram[0]);
+  report.entropyMediaBits = entropy(histogram[1]);
   for (const auto& [why, n] : excluded) report.excluded.emplace_back(why, n);
 
   // Codes each compared coder has in each band, by their decoded latitude.
@@ -329,9 +397,10 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     auto [it, added] = available.try_emplace(p.comparison.scheme);
     if (!added) continue;
     it->second.assign(nBands, 0);
-    for (uint32_t c = 0; c < kCodes; ++c)
-      if (isDefinedCode(p.measuredScheme, static_cast<uint16_t>(c)))
-        ++it->second[o.bands.bandOf(latitudeDeg((*p.decoded)[c]))];
+    const uint64_t space = codeSpaceSize(p.measuredScheme);
+    for (uint64_t c = 0; c < space; ++c)
+      if (isDefinedCode(p.measuredScheme, static_cast<uint32_t>(c)))
+        ++it->second[o.bands.bandOf(latitudeDeg((*p.decoded)[static_cast<uint32_t>(c)]))];
   }
 
   for (Plan& p : plans) {
@@ -341,7 +410,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     s.intrinsicKnown = g != nullptr;
     if (g) s.intrinsic = {g->meanErrorDeg, g->maxErrorDeg};
     s.codesAvailable = codesDefined(p.measuredScheme);
-    s.codesUsed = p.used.size();
+    s.codesUsed = p.used->size();
     for (size_t b = 0; b < nBands; ++b) {
       BandStats bs;
       bs.error = p.bands[b];

@@ -17,17 +17,16 @@ double chord2(Vec3 a, Vec3 b) {
 
 }  // namespace
 
-double octahedralRoundedMaxErrorDeg(int bitsPerAxis) {
-  // Remembered per size: the rtn and precise codecs of one size share it.
-  static std::mutex mutex;
-  static std::map<int, double> known;
-  std::lock_guard lock(mutex);
-  if (auto it = known.find(bitsPerAxis); it != known.end()) return it->second;
+namespace {
+
+// Calls visit(centre, points, n) for every rounding cell with k_u, k_v >= 0 (the map, the grid
+// and the rounding are symmetric under u -> -u and v -> -v, so those cells, the ones on the
+// axes included, whole, cover every case): its decoded centre and the n square points whose
+// images bound its error (octahedral.h: corners, and where the edges cross the map's pieces).
+template <class Visit>
+void visitRoundedCells(int bitsPerAxis, Visit visit) {
   const int m = (1 << (bitsPerAxis - 1)) - 1;
   const double invM = 1.0 / m;
-  // The map, the grid and the rounding are symmetric under u -> -u and v -> -v, so the cells
-  // with k_u, k_v >= 0 (those on the axes included, whole) cover every case.
-  double worst = 0;  // squared chord
   std::array<OctPoint, 32> pts;
   for (int ku = 0; ku <= m; ++ku) {
     const double u0 = std::max(-1.0, (ku - 0.5) * invM), u1 = std::min(1.0, (ku + 0.5) * invM);
@@ -57,11 +56,56 @@ double octahedralRoundedMaxErrorDeg(int bitsPerAxis) {
       for (OctPoint q :
            {OctPoint{0, 0}, OctPoint{0, 1}, OctPoint{1, 0}, OctPoint{0, -1}, OctPoint{-1, 0}})
         if (inU(q.u) && inV(q.v)) pts[n++] = q;
-      for (size_t i = 0; i < n; ++i)
-        worst = std::max(worst, chord2(centre, octahedralUnproject(pts[i])));
+      visit(centre, pts.data(), n);
     }
   }
-  return known[bitsPerAxis] = 2 * std::asin(std::sqrt(worst) / 2) * kDegPerRad;
+}
+
+double chordToDeg(double chord2) {
+  return 2 * std::asin(std::sqrt(chord2) / 2) * kDegPerRad;
+}
+
+}  // namespace
+
+double octahedralRoundedMaxErrorDeg(int bitsPerAxis) {
+  // Remembered per size: the rtn and precise codecs of one size share it.
+  static std::mutex mutex;
+  static std::map<int, double> known;
+  std::lock_guard lock(mutex);
+  if (auto it = known.find(bitsPerAxis); it != known.end()) return it->second;
+  double worst = 0;  // squared chord
+  visitRoundedCells(bitsPerAxis, [&](Vec3 centre, const OctPoint* pts, size_t n) {
+    for (size_t i = 0; i < n; ++i)
+      worst = std::max(worst, chord2(centre, octahedralUnproject(pts[i])));
+  });
+  return known[bitsPerAxis] = chordToDeg(worst);
+}
+
+std::vector<double> octahedralRoundedMaxErrorByLatitude(int bitsPerAxis, int strips) {
+  std::vector<double> worst(strips, 0);  // squared chords
+  const double perDeg = strips / 180.0;
+  auto stripOf = [&](Vec3 p) {
+    const double lat = std::atan2(p.y, std::hypot(p.x, p.z)) * kDegPerRad;
+    return std::clamp(static_cast<int>((lat + 90) * perDeg), 0, strips - 1);
+  };
+  visitRoundedCells(bitsPerAxis, [&](Vec3 centre, const OctPoint* pts, size_t n) {
+    double cell = 0;
+    int lo = stripOf(centre), hi = lo;
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 p = octahedralUnproject(pts[i]);
+      cell = std::max(cell, chord2(centre, p));
+      const int s = stripOf(p);
+      lo = std::min(lo, s), hi = std::max(hi, s);
+    }
+    for (int s = lo; s <= hi; ++s) worst[s] = std::max(worst[s], cell);
+  });
+  for (double& w : worst) w = chordToDeg(w);
+  return worst;
+}
+
+const OctahedralCodec& oct24Codec() {
+  static const OctahedralCodec codec(kOct24BitsPerAxis, OctahedralEncode::rtn);
+  return codec;
 }
 
 OctahedralCodec::OctahedralCodec(int bitsPerAxis, OctahedralEncode how)

@@ -1,5 +1,6 @@
 #include "povcodec/format/convert.h"
 
+#include <algorithm>
 #include <array>
 #include <condition_variable>
 #include <deque>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "povcodec/codec.h"
+#include "povcodec/codecs/octahedral.h"
 #include "povcodec/format/map_writer.h"
 
 namespace povcodec {
@@ -20,17 +22,6 @@ namespace {
 // write(2)'s copy find the records read(2) just put there: 80-82 ms against 89 ms with 2^16
 // records per chunk for a 10M-photon map here (--no-sync, best of 5, same run).
 constexpr size_t kChunkRecords = 1 << 14;
-
-const DirectionCodec& codecFor(DirectionScheme s, LegacyDecode legacyDecode, Fs264Encoder enc) {
-  const char* name = nullptr;
-  if (s == DirectionScheme::legacy)
-    name = legacyDecode == LegacyDecode::centre ? "legacy-centre" : "legacy-edge";
-  else if (s == DirectionScheme::tuned16)
-    name = "tuned16";  // one encoder: nearest
-  else
-    name = enc == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
-  return *findCodec(name);
-}
 
 // Write-behind: the map's writes run on a second thread, in the order posted, while the
 // calling thread reads and translates the next chunk. A page-cached 200 MB map costs about as
@@ -118,28 +109,48 @@ class WriteBehind {
 
 }  // namespace
 
-std::vector<uint16_t> buildTranslation(DirectionScheme from, DirectionScheme to,
-                                       LegacyDecode legacyDecode, Fs264Encoder encoder) {
-  std::vector<uint16_t> table(1 << 16);
+const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
+                                  Fs264Encoder encoder) {
+  const char* name = nullptr;
+  if (s == DirectionScheme::legacy)
+    name = legacyDecode == LegacyDecode::centre ? "legacy-centre" : "legacy-edge";
+  else if (s == DirectionScheme::tuned16)
+    name = "tuned16";  // one encoder: nearest
+  else if (s == DirectionScheme::oct24)
+    name = "oct12-rtn";  // one encoder: rounding (octahedral.h)
+  else
+    name = encoder == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
+  return *findCodec(name);
+}
+
+void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
+                    Fs264Encoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out) {
   if (from == to) {
-    for (uint32_t c = 0; c < table.size(); ++c) table[c] = static_cast<uint16_t>(c);
-    return table;
+    std::copy(in.begin(), in.end(), out.begin());
+    return;
   }
-  const DirectionCodec& source = codecFor(from, legacyDecode, encoder);
-  const DirectionCodec& target = codecFor(to, legacyDecode, encoder);
+  const DirectionCodec& source = schemeCodec(from, legacyDecode, encoder);
+  const DirectionCodec& target = schemeCodec(to, legacyDecode, encoder);
   // The batch forms: no virtual call per code, and FS264's encoder runs its vector kernel
   // (the same codes as encode(), which the fast encoder's identity tests hold it to). In
   // blocks: 1.5 MB of directions at once would be fresh memory, and page faults cost more than
   // the 65536 encodes on the VMs this was measured on.
-  constexpr uint32_t kBlock = 2048;
-  std::vector<uint32_t> codes(kBlock);
-  std::vector<Vec3> directions(kBlock);
-  for (uint32_t first = 0; first < table.size(); first += kBlock) {
-    for (uint32_t i = 0; i < kBlock; ++i) codes[i] = first + i;
-    source.decodeMany(codes, directions);
-    target.encodeMany(directions, codes);
-    for (uint32_t i = 0; i < kBlock; ++i) table[first + i] = static_cast<uint16_t>(codes[i]);
+  constexpr size_t kBlock = 2048;
+  std::array<Vec3, kBlock> directions;
+  for (size_t first = 0; first < in.size(); first += kBlock) {
+    const size_t n = std::min(kBlock, in.size() - first);
+    source.decodeMany(in.subspan(first, n), std::span(directions.data(), n));
+    target.encodeMany(std::span<const Vec3>(directions.data(), n), out.subspan(first, n));
   }
+}
+
+std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
+                                       LegacyDecode legacyDecode, Fs264Encoder encoder) {
+  if (schemeCodeBits(from) > 16) return {};
+  std::vector<uint32_t> codes(1 << 16);
+  for (uint32_t c = 0; c < codes.size(); ++c) codes[c] = c;
+  std::vector<uint32_t> table(codes.size());
+  translateCodes(from, to, legacyDecode, encoder, codes, table);
   return table;
 }
 
@@ -158,15 +169,18 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   const auto table =
       buildTranslation(report.from, report.to, options.legacyDecode, options.encoder);
 
-  // One lookup per record: bits 0-15 the target code, bit 16 set for a legacy source code
-  // POV-Ray never writes (the loop runs 10 million times on a 10M-photon map; with the inline
-  // byte accessors of photon_map.h it is a few instructions).
+  // From a 16-bit scheme, one lookup per record: bits 0-23 the target code, bit 31 set for a
+  // legacy source code POV-Ray never writes (the loop runs 10 million times on a 10M-photon
+  // map; with the inline byte accessors of photon_map.h it is a few instructions). From oct24
+  // (no table) the chunk's codes are translated by translateCodes.
   std::vector<uint32_t> lookup(table.size());
   const bool fromLegacy = report.from == DirectionScheme::legacy;
   for (uint32_t c = 0; c < table.size(); ++c) {
     const bool undefined = fromLegacy && isUndefinedLegacyCode(static_cast<uint16_t>(c));
-    lookup[c] = table[c] | (undefined ? 1u << 16 : 0u);
+    lookup[c] = table[c] | (undefined ? 1u << 31 : 0u);
   }
+  std::vector<uint32_t> sourceCodes, targetCodes;
+  if (lookup.empty()) sourceCodes.resize(kChunkRecords), targetCodes.resize(kChunkRecords);
 
   // Chunk k is read into buffer k % kBuffers once the write of chunk k - kBuffers is done.
   constexpr size_t kBuffers = 3;
@@ -194,11 +208,24 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
       behind.post([&, mediaCount] { return writer->beginSection(Section::media, mediaCount); });
     }
     uint64_t undefined = 0;
-    for (size_t i = 0; i < chunk->count; ++i) {
-      PhotonRecord& r = buffer[i];
-      const uint32_t t = lookup[readDirectionCode(report.from, r)];
-      undefined += t >> 16;
-      writeDirectionCode(report.to, static_cast<uint16_t>(t), r);
+    if (!lookup.empty()) {
+      // Locals, so the compiler keeps the schemes in registers across the records' stores.
+      const DirectionScheme from = report.from, to = report.to;
+      for (size_t i = 0; i < chunk->count; ++i) {
+        PhotonRecord& r = buffer[i];
+        const uint32_t t = lookup[readDirectionCode(from, r)];
+        undefined += t >> 31;
+        writeDirectionCode(to, t & 0xffffff, r);
+      }
+    } else {
+      const size_t n = chunk->count;
+      for (size_t i = 0; i < n; ++i) {
+        sourceCodes[i] = readDirectionCode(report.from, buffer[i]);
+        undefined += sourceCodes[i] >= kOct24CodeCount;
+      }
+      translateCodes(report.from, report.to, options.legacyDecode, options.encoder,
+                     std::span(sourceCodes.data(), n), targetCodes);
+      for (size_t i = 0; i < n; ++i) writeDirectionCode(report.to, targetCodes[i], buffer[i]);
     }
     report.undefinedSourceCodes += undefined;
     (chunk->section == Section::surface ? report.surface : report.media) += chunk->count;

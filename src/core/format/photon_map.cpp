@@ -14,13 +14,15 @@ std::string_view schemeName(DirectionScheme s) {
       return "fs264";
     case DirectionScheme::tuned16:
       return "tuned16";
+    case DirectionScheme::oct24:
+      return "oct24";
   }
   return "unknown";
 }
 
 bool parseScheme(std::string_view name, DirectionScheme* out) {
-  for (DirectionScheme s :
-       {DirectionScheme::legacy, DirectionScheme::fs264, DirectionScheme::tuned16})
+  for (DirectionScheme s : {DirectionScheme::legacy, DirectionScheme::fs264,
+                            DirectionScheme::tuned16, DirectionScheme::oct24})
     if (schemeName(s) == name) {
       *out = s;
       return true;

@@ -19,8 +19,9 @@ struct SectionInfo {
   double fluxMin = 0, fluxMax = 0;        // over the r, g, b channels of the photons with flux
   uint64_t zeroFlux = 0;                  // exponent 0: no flux
   uint64_t zeroExponentWithMantissa = 0;  // exponent 0 but mantissas set: decodes as no flux
-  uint64_t distinctCodes = 0;             // distinct 16-bit direction codes
+  uint64_t distinctCodes = 0;             // distinct direction codes
   uint64_t undefinedLegacyCodes = 0;      // legacy codes POV-Ray never writes
+  uint64_t undefinedOct24Codes = 0;       // oct24 codes from 4095^2 up (no direction)
   KdTreeReport kdTree;
 };
 

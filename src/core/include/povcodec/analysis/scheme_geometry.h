@@ -6,7 +6,8 @@
 // legacy-edge and legacy-centre (POV-Ray's truncating encoder, two decoders), fs264-seed (the
 // seed's rounding encoder), fs264-nearest (the closest code) and tuned16 (the closest code,
 // the only tuned16 coder in the registry and the one convert writes; its rounding encoder,
-// worst case Eseed = 0.5740 deg by tuned16.h, is no codec and nothing writes it). A coder's
+// worst case Eseed = 0.5740 deg by tuned16.h, is no codec and nothing writes it), and oct12-rtn
+// (oct24's, rows replaced by latitude strips: see CoderGeometry). A coder's
 // cell for a code is the set of directions it encodes to that code; its intrinsic error at a
 // direction is the angle between the direction and the decoded code. For each row of the code
 // space:
@@ -67,8 +68,13 @@ struct CoderGeometry {
   std::vector<RowGeometry> rows;
   double maxErrorDeg = 0;   // over the sphere
   double meanErrorDeg = 0;  // over the sphere, uniform directions
+  // oct12-rtn (oct24): the rows are 1-degree latitude strips, not the scheme's own (octahedral
+  // cells are not in rows); each strip's max is exact over the cells reaching into it, the means
+  // are sampled, meanHow says how. Empty meanHow: means integrated as above.
+  bool rowsAreLatitudeStrips = false;
+  std::string meanHow;
 
-  double utilisation() const { return static_cast<double>(codesDefined) / kCodeSpace; }
+  double utilisation() const { return static_cast<double>(codesDefined) / codeSpaceSize(scheme); }
   // Strips are weighted by their overlap with [loDeg, hiDeg] (the mean within a strip is taken
   // as uniform in latitude); the max is over every row whose strip meets the range.
   IntrinsicError inRange(double loDeg, double hiDeg) const;

@@ -5,9 +5,10 @@
 // Two references:
 //  - Without a truth model, the reference is the map's own decoded direction (its codes read
 //    by the map scheme's coder), and each compared scheme's row says what converting the map to
-//    it costs (measure "conversion"). Every figure is then a function of the photon's 16-bit code
-//    alone, so the map is streamed once into a 65536-entry histogram and all figures come from
-//    it: constant memory, one pass, no per-photon trigonometry.
+//    it costs (measure "conversion"). Every figure is then a function of the photon's code
+//    alone, so the map is streamed once into a histogram of its code space (65536 entries;
+//    2^24 for oct24, 64 MiB of which only the pages a map's codes touch are used) and all
+//    figures come from it: constant memory, one pass, no per-photon trigonometry.
 //  - With a truth model (scene_model.h) every photon has an exact direction, and the rows are:
 //      stored      the map's codes, decoded (legacy: by POV-Ray's edge decode and by the
 //                  cell centre)
@@ -130,9 +131,11 @@ struct StatsReport {
   std::string reference;  // "truth", or the coder that decoded the map's codes
   uint64_t surface = 0;   // photons read per included section
   uint64_t media = 0;
-  uint64_t measured = 0;        // photons in every figure (all read, less those excluded)
-  uint64_t distinctCodes = 0;   // distinct stored codes
-  uint64_t undefinedCodes = 0;  // legacy codes POV-Ray never writes (decoded as legacy.h says)
+  uint64_t measured = 0;       // photons in every figure (all read, less those excluded)
+  uint64_t distinctCodes = 0;  // distinct stored codes
+  // Codes the scheme never writes (legacy's outside POV-Ray's range, oct24's from 4095^2 up),
+  // decoded as legacy.h and octahedral.h say.
+  uint64_t undefinedCodes = 0;
   // Shannon entropy of the stored codes, bits per photon: -sum p log2 p over the code histogram.
   double entropyBits = 0;
   double entropySurfaceBits = 0;

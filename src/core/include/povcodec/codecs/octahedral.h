@@ -30,12 +30,20 @@
 // the map is projective, so a cell's image is a spherical polygon with great-circle edges and its
 // farthest point from the decoded centre is a vertex (a cell corner or where a cell edge crosses
 // u = 0, v = 0 or |u| + |v| = 1). octahedralRoundedMaxErrorDeg() visits every cell.
+//
+// The map scheme oct24 (format/photon_map.h, bytes 17-19 of a photon record): 12 bits per axis
+// with the rounding encoder, oct12-rtn. M = 2047, 4095 levels per axis, codes
+// 0 .. 4095^2 - 1 = 16769024 (99.95% of the 24-bit space; codes above decode as +X). Its decode
+// is the inverse above and one square root, no table, and its worst case is exact (0.0592 deg,
+// against FS264's 0.569): README "bench" has the measured choice against the precise encoder
+// and the FS ring code at 24 bits.
 #pragma once
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <mutex>
+#include <vector>
 
 #include "povcodec/codec.h"
 
@@ -51,6 +59,12 @@ struct OctPoint {
 // Exact largest angular error of the rtn encoder with bitsPerAxis bits per axis, in degrees
 // (every cell's vertices; about 4^bitsPerAxis / 4 cells, 0.1 s for 12 bits).
 double octahedralRoundedMaxErrorDeg(int bitsPerAxis);
+
+// The same per latitude strip: strips of 180 / `strips` degrees from the south pole, each the
+// largest error over the cells that reach into it (a cell's latitudes taken from the vertices
+// above and its centre; its great-circle edges can bulge beyond them by a few 1e-7 degrees at 12
+// bits). Same cost as octahedralRoundedMaxErrorDeg; the largest entry equals it.
+std::vector<double> octahedralRoundedMaxErrorByLatitude(int bitsPerAxis, int strips);
 
 namespace octahedral_detail {
 // (1 - |b|) * signNotZero(a), without a branch: a + 0.0 turns -0.0 into +0.0.
@@ -144,5 +158,20 @@ class OctahedralCodec final : public CodecBase<OctahedralCodec> {
   mutable std::once_flag boundOnce_;
   mutable double roundedBoundDeg_ = 0;
 };
+
+// oct24, the map scheme (see the header comment): oct12-rtn under a fixed name, for renderers.
+inline constexpr int kOct24BitsPerAxis = 12;
+inline constexpr uint32_t kOct24CodeCount = 4095u * 4095u;
+// +X, what NaN, infinite and zero input encode to: u = 1, v = 0 (the fold side, y = 0 is not
+// y > 0), so i = 4094, j = 2047.
+inline constexpr uint32_t kOct24InvalidInputCode = 4094u * 4095u + 2047u;
+// The codec, built on first use (the registry's oct12-rtn is an equal object).
+const OctahedralCodec& oct24Codec();
+inline uint32_t oct24Encode(Vec3 d) {
+  return oct24Codec().encodeOne(d);
+}
+inline Vec3 oct24Decode(uint32_t code) {
+  return oct24Codec().decodeOne(code);
+}
 
 }  // namespace povcodec

@@ -1,14 +1,18 @@
 // Map conversion: re-encode every photon's direction in another scheme, keeping everything
 // else (record order = the kd-tree, location, colour, info byte) bit for bit.
 //
-// A direction code is 16 bits, so the whole conversion is a fixed function of the source code:
-// it is tabulated once (65536 decodes and encodes) and each photon costs one table lookup.
+// From a 16-bit scheme the whole conversion is a fixed function of the source code: it is
+// tabulated once (65536 decodes and encodes) and each photon costs one table lookup. From oct24
+// (2^24 codes, a table would be 64 MiB and 16.8M encodes) each photon's code is decoded and
+// encoded, a chunk at a time through the codecs' batch forms.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "povcodec/codec.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/error.h"
 #include "povcodec/format/map_reader.h"
@@ -32,14 +36,26 @@ struct ConvertReport {
   Endian endian = Endian::little;
   uint64_t surface = 0;
   uint64_t media = 0;
-  // Legacy codes POV-Ray never writes (theta beyond +-63, or -128): converted by the documented
-  // decode of legacy.h, and counted so the user hears of them.
+  // Legacy codes POV-Ray never writes (theta beyond +-63, or -128), or oct24 codes from
+  // 4095^2 up: converted by the documented decode (legacy.h, octahedral.h), and counted so the
+  // user hears of them.
   uint64_t undefinedSourceCodes = 0;
 };
 
-// table[source code] = target code.
-std::vector<uint16_t> buildTranslation(DirectionScheme from, DirectionScheme to,
+// The coder convert reads or writes scheme s with: legacy-centre or legacy-edge, fs264-nearest
+// or fs264-seed, tuned16, oct12-rtn (the codec registry's names).
+const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
+                                  Fs264Encoder encoder);
+
+// table[source code] = target code, for a 16-bit source scheme (65536 entries); empty when the
+// source is oct24 (translateCodes then does the same code by code).
+std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
                                        LegacyDecode legacyDecode, Fs264Encoder encoder);
+
+// out[i] = target code of in[i] (out.size() >= in.size()), whatever the source: the code itself
+// when from == to, else the target's encode of the source's decode (what the table holds).
+void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
+                    Fs264Encoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out);
 
 // Converts IN to OUT ("-" for standard input or output). OUT is written atomically
 // (map_writer.h); IN is never modified. OUT naming the same file as IN is refused.

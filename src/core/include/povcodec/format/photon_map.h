@@ -35,22 +35,37 @@ std::string_view sectionName(Section s);
 //          built with FS264 would keep it in place of the two angle bytes.
 //  tuned16: the same layout as fs264, holding a tuned16 code (codecs/tuned16.h: povcodec's own
 //          ring table with a smaller worst case than FS264's at the same cost to decode).
-enum class DirectionScheme : uint32_t { legacy = 0, fs264 = 1, tuned16 = 2 };
+//  oct24:  bytes 17-19 = a 24-bit octahedral 12:12 code (codecs/octahedral.h, oct12-rtn), little-
+//          endian: byte 17 the low byte, byte 19 the high one. It uses byte 19, the padding the
+//          compiler adds to POV-Ray's 19-byte struct, so it costs no memory and no file size.
+enum class DirectionScheme : uint32_t { legacy = 0, fs264 = 1, tuned16 = 2, oct24 = 3 };
 std::string_view schemeName(DirectionScheme s);
 bool parseScheme(std::string_view name, DirectionScheme* out);
 
-// Inline: convert runs them once per record (10 million times on a 10M-photon map).
-inline uint16_t readDirectionCode(DirectionScheme s, const PhotonRecord& r) {
-  if (s == DirectionScheme::legacy)
-    return static_cast<uint16_t>((r.direction[0] << 8) | r.direction[1]);
-  return static_cast<uint16_t>(r.direction[1] | (r.direction[2] << 8));
+// Bits of a scheme's direction code: 24 for oct24, 16 for the others.
+inline int schemeCodeBits(DirectionScheme s) {
+  return s == DirectionScheme::oct24 ? 24 : 16;
 }
 
-inline void writeDirectionCode(DirectionScheme s, uint16_t code, PhotonRecord& r) {
+// Inline: convert runs them once per record (10 million times on a 10M-photon map).
+inline uint32_t readDirectionCode(DirectionScheme s, const PhotonRecord& r) {
+  if (s == DirectionScheme::legacy)
+    return static_cast<uint32_t>((r.direction[0] << 8) | r.direction[1]);
+  if (s == DirectionScheme::oct24)
+    return r.direction[0] | (r.direction[1] << 8) | (static_cast<uint32_t>(r.direction[2]) << 16);
+  return static_cast<uint32_t>(r.direction[1] | (r.direction[2] << 8));
+}
+
+// Writes the low 16 bits of `code` (24 for oct24).
+inline void writeDirectionCode(DirectionScheme s, uint32_t code, PhotonRecord& r) {
   if (s == DirectionScheme::legacy) {
     r.direction[0] = static_cast<uint8_t>(code >> 8);  // theta
     r.direction[1] = static_cast<uint8_t>(code);       // phi
     r.direction[2] = 0;  // POV-Ray's uninitialised padding; zero so output is reproducible
+  } else if (s == DirectionScheme::oct24) {
+    r.direction[0] = static_cast<uint8_t>(code);
+    r.direction[1] = static_cast<uint8_t>(code >> 8);
+    r.direction[2] = static_cast<uint8_t>(code >> 16);
   } else {
     r.direction[0] = 0;
     r.direction[1] = static_cast<uint8_t>(code);
