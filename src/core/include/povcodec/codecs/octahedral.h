@@ -34,7 +34,7 @@
 // The map scheme oct24 (format/photon_map.h, bytes 17-19 of a photon record): 12 bits per axis
 // with the rounding encoder, oct12-rtn. M = 2047, 4095 levels per axis, codes
 // 0 .. 4095^2 - 1 = 16769024 (99.95% of the 24-bit space; codes above decode as +X). Its decode
-// is the inverse above and one square root, no table, and its worst case is exact (0.0592 deg,
+// is the inverse above and one square root, no table, and its worst case is exact (0.05938 deg,
 // against FS264's 0.569): README "bench" has the measured choice against the precise encoder
 // and the FS ring code at 24 bits.
 #pragma once
