@@ -61,7 +61,7 @@ grep -aq "tuned16.error_deg" "$TMP/t16.exr" || fail "no tuned16.error_deg channe
 
 # An unknown scheme is a usage error, one line naming the ones there are.
 expect_error 2 "scheme" "$POVCODEC" scheme octahedral
-expect_error 2 "tuned17 not in \{legacy,fs264,tuned16\}" "$POVCODEC" scheme tuned17
+expect_error 2 "tuned17 not in \{legacy,fs264,tuned16,oct24\}" "$POVCODEC" scheme tuned17
 expect_error 3 "cannot write EXR" "$POVCODEC" scheme legacy --exr "$TMP/no/such/dir/x.exr"
 
 finish
