@@ -360,11 +360,14 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   // The code histogram: entropy, distinct codes, undefined codes and, without a truth, every
   // figure (each code's photons share one reference direction and one converted code).
   const Directions reference = cache.of(**referenceCodec);
-  CallocArray<uint32_t> combined(kCodes);
+  // The entropy of both sections together, summed here rather than from a third histogram
+  // (another 64 MiB for oct24).
+  const double total = static_cast<double>(report.surface + report.media);
+  double combinedBits = 0;
   for (uint32_t c = 0; c < kCodes; ++c) {
     const uint64_t n = uint64_t{histogram[0][c]} + histogram[1][c];
     if (!n) continue;
-    combined[c] = static_cast<uint32_t>(n);  // both sections: below 2^32
+    combinedBits -= n / total * std::log2(n / total);
     ++report.distinctCodes;
     if (undefinedCode(c)) report.undefinedCodes += n;
     if (o.truth) continue;
@@ -386,7 +389,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   auto entropy = [&](const CallocArray<uint32_t>& h) {
     return entropyOf<uint32_t>(std::span<const uint32_t>(h.data.get(), h.size));
   };
-  report.entropyBits = entropy(combined);
+  report.entropyBits = combinedBits;
   report.entropySurfaceBits = entropy(histogram[0]);
   report.entropyMediaBits = entropy(histogram[1]);
   for (const auto& [why, n] : excluded) report.excluded.emplace_back(why, n);
