@@ -85,7 +85,10 @@ expect 1 "$POVCODEC" compare "$TMP/back.fs264.ph" "$TMP/fsoct.ph" --max-angle 0.
 
 # stats of an oct24 map: its own coder's floor in the table (intrinsic max = the scheme's exact
 # worst case), codes counted in the 24-bit space; against oct24 from a legacy map.
+# scheme oct24: its header (180 strips), exact max, sampled mean.
 expect 0 "$POVCODEC" scheme oct24
+contains "^oct24: 180 latitude strips, 16769025 of 16777216 codes defined \(99.95% of the 24-bit code space\)$" "$TMP/out"
+contains "^  oct12-rtn: max 0.05[0-9]+ deg \(exact: farthest vertex of every cell from its decoded centre\), mean 0.02[0-9]+ deg over the sphere \(sampled: 4194304 spherical Fibonacci directions\)$" "$TMP/out"
 MAXDEG=$(sed -nE 's/^  oct12-rtn: max ([0-9.]+) deg \(exact: .*/\1/p' "$TMP/out")
 [[ -n $MAXDEG ]] || fail "scheme oct24: no exact max line: $(head -3 "$TMP/out")"
 expect 0 "$POVCODEC" stats "$TMP/oct.ph" --against oct24 fs264
@@ -119,10 +122,7 @@ assert m["transcoded oct12-rtn from legacy-centre"]["mean_deg"] > 0.4, m
 PYEOF
 checks=$((checks + 1))
 
-# scheme oct24: its header, 180 strips of codes adding up to the defined ones, sampled mean.
-expect 0 "$POVCODEC" scheme oct24
-contains "^oct24: 180 latitude strips, 16769025 of 16777216 codes defined \(99.95% of the 24-bit code space\)$" "$TMP/out"
-contains "^  oct12-rtn: max 0.05[0-9]+ deg \(exact: farthest vertex of every cell from its decoded centre\), mean 0.02[0-9]+ deg over the sphere \(sampled: 4194304 spherical Fibonacci directions\)$" "$TMP/out"
+# scheme oct24 --csv: 180 strips of codes adding up to the defined ones, the same max.
 expect 0 "$POVCODEC" scheme oct24 --csv
 "$PY" - "$TMP/out" "$MAXDEG" <<'PYEOF' || fail "scheme oct24 --csv"
 import csv, sys
