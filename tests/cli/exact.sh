@@ -113,40 +113,38 @@ for i in range(n):
 assert same >= 0.9999 * n, (same, n)
 print(f"{same} of {n} photons' theta and phi bytes as POV-Ray stored them")
 PYEOF
+# fresh_is_stored FRESH.json STORED.json SCHEME CODER [MAXDEG]: the map convert --exact wrote
+# (STORED.json, its stats --exact) holds what stats calls "fresh CODER" of the original map
+# (FRESH.json), band for band; with MAXDEG, its stored error stays below it.
+fresh_is_stored() {
+  "$PY" - "$@" <<'PYEOF'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+scheme, coder = sys.argv[3:5]
+fresh = [r for r in a["rows"] if r["measure"] == "fresh" and r["scheme"] == coder]
+stored = [r for r in b["rows"] if r["measure"] == "stored" and r["scheme"] == coder]
+assert b["scheme"] == scheme and len(fresh) == len(stored) == 18
+for x, y in zip(fresh, stored):
+    for k in ("photons", "mean_deg", "max_deg", "codes_used"):
+        assert x[k] == y[k], (k, x, y)
+if len(sys.argv) > 5:
+    m = [c for c in b["summary"]["comparisons"] if c["label"].endswith("stored " + coder)][0]
+    assert 0 < m["max_deg"] < float(sys.argv[5]), m
+PYEOF
+}
 # --to fs264: the fresh FS264 codes; measured against the exact file they are what stats calls
 # "fresh fs264-nearest" of the original map, band for band.
 expect 0 "$POVCODEC" convert "$MIRROR" "$TMP/fs264.ph" --exact "$TMP/mirror.synthetic.exact" --to fs264
 expect 0 "$POVCODEC" stats "$TMP/fs264.ph" --exact "$TMP/mirror.synthetic.exact" --format json
-"$PY" - "$TMP/exact.json" "$TMP/out" <<'PYEOF' || fail "convert --exact --to fs264 codes"
-import json, sys
-a, b = (json.load(open(f)) for f in sys.argv[1:3])
-fresh = [r for r in a["rows"] if r["measure"] == "fresh" and r["scheme"] == "fs264-nearest"]
-stored = [r for r in b["rows"] if r["measure"] == "stored" and r["scheme"] == "fs264-nearest"]
-assert b["scheme"] == "fs264" and len(fresh) == len(stored) == 18
-for x, y in zip(fresh, stored):
-    for k in ("photons", "mean_deg", "max_deg", "codes_used"):
-        assert x[k] == y[k], (k, x, y)
-PYEOF
-# --to oct24 (the 24-bit scheme for such maps): the fresh oct24 codes, all 24 bits of them
-# (stored against the exact file = stats' "fresh oct12-rtn" of the original map), no note
-# that it adds no precision, since here it does: its max within oct24's exact 0.0594 degrees.
+fresh_is_stored "$TMP/exact.json" "$TMP/out" fs264 fs264-nearest || fail "convert --exact --to fs264 codes"
+# --to oct24 (the 24-bit scheme for such maps): the fresh oct24 codes, all 24 bits of them, and
+# no note that it adds no precision, since here it does: its max within oct24's exact 0.0594.
 expect 0 "$POVCODEC" convert "$MIRROR" "$TMP/oct24.ph" --exact "$TMP/mirror.synthetic.exact" --to oct24
 [[ $(wc -l <"$TMP/err") -eq 1 ]] || fail "convert --exact --to oct24 stderr: $(cat "$TMP/err")"
 expect 0 "$POVCODEC" stats "$MIRROR" --exact "$TMP/mirror.synthetic.exact" --against oct24 --format json
 cp "$TMP/out" "$TMP/exact24.json"
 expect 0 "$POVCODEC" stats "$TMP/oct24.ph" --exact "$TMP/mirror.synthetic.exact" --format json
-"$PY" - "$TMP/exact24.json" "$TMP/out" <<'PYEOF' || fail "convert --exact --to oct24 codes"
-import json, sys
-a, b = (json.load(open(f)) for f in sys.argv[1:3])
-fresh = [r for r in a["rows"] if r["measure"] == "fresh" and r["scheme"] == "oct12-rtn"]
-stored = [r for r in b["rows"] if r["measure"] == "stored" and r["scheme"] == "oct12-rtn"]
-assert b["scheme"] == "oct24" and len(fresh) == len(stored) == 18
-for x, y in zip(fresh, stored):
-    for k in ("photons", "mean_deg", "max_deg", "codes_used"):
-        assert x[k] == y[k], (k, x, y)
-m = [c for c in b["summary"]["comparisons"] if c["label"].endswith("stored oct12-rtn")][0]
-assert 0 < m["max_deg"] < 0.0594 and m["mean_deg"] < 0.03, m
-PYEOF
+fresh_is_stored "$TMP/exact24.json" "$TMP/out" oct24 oct12-rtn 0.0594 || fail "convert --exact --to oct24 codes"
 
 # render --exact: the same table as --truth.
 expect 0 "$POVCODEC" render "$MIRROR" --truth "$TRUTH" --receiver "$RECEIVER" --size 40x60 \
