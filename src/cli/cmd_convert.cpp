@@ -6,6 +6,7 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <system_error>
 #include <thread>
 
@@ -43,8 +44,22 @@ std::string describe(const std::string& in, const std::string& out, const Conver
                   " media photons";
   if (r.undefinedSourceCodes)
     s += ", " + std::to_string(r.undefinedSourceCodes) +
-         " legacy codes POV-Ray never writes (decoded as documented)";
+         (r.from == DirectionScheme::oct24
+              ? " oct24 codes above the last direction (decoded as +X, as documented)"
+              : " legacy codes POV-Ray never writes (decoded as documented)");
   return s;
+}
+
+// Transcoding into a finer scheme keeps the source's error: say so, once per run.
+std::string precisionNote(const std::set<DirectionScheme>& sources, DirectionScheme to) {
+  std::string from;
+  for (DirectionScheme s : sources)
+    if (schemeCodeBits(s) < schemeCodeBits(to))
+      from += (from.empty() ? "" : ", ") + std::string(schemeName(s));
+  if (from.empty()) return "";
+  return "note: " + std::string(schemeName(to)) + " cannot add precision to directions read from " +
+         from + ": they keep the error they had (" + std::string(schemeName(to)) +
+         " is for maps shot by a POV-Ray patched for it, or written with convert --exact)";
 }
 
 int run(const ConvertFlags& f) {
@@ -110,6 +125,7 @@ int run(const ConvertFlags& f) {
   std::atomic<size_t> done{0};
   std::atomic<bool> anyFailed{false};
   std::vector<std::string> lines(work.size());
+  std::set<DirectionScheme> sources;  // of the maps converted
   std::mutex io;
   auto worker = [&] {
     for (size_t j; (j = nextJob++) < work.size();) {
@@ -127,6 +143,7 @@ int run(const ConvertFlags& f) {
       std::lock_guard lock(io);
       if (r) {
         lines[j] = describe(in, out, *r, f.exact);
+        if (!r->fromExact) sources.insert(r->from);  // exact directions: no note
       } else {
         anyFailed = true;
         lines[j] = "error: " + r.error().describe();
@@ -157,6 +174,8 @@ int run(const ConvertFlags& f) {
     else if (!f.quiet)
       std::cerr << "povcodec: " << line << "\n";
   }
+  if (const std::string note = precisionNote(sources, options.to); !note.empty())
+    std::cerr << "povcodec: " << note << "\n";
   return anyFailed ? kBadInput : kOk;
 }
 
@@ -166,7 +185,8 @@ Command setupConvert(CLI::App& root) {
   auto f = std::make_shared<ConvertFlags>();
   CLI::App* app = root.add_subcommand(
       "convert",
-      "Re-encode photon directions (legacy, FS264, tuned16), keeping record order, locations, "
+      "Re-encode photon directions (legacy, FS264, tuned16, oct24), keeping record order, "
+      "locations, "
       "colours "
       "and info bytes bit for bit. IN OUT, or IN... -o DIR. '-' is standard input or output. "
       "OUT appears whole or not at all: a regular OUT is written to a temporary file beside it "
@@ -184,7 +204,7 @@ Command setupConvert(CLI::App& root) {
   app->add_flag("-n,--no-clobber", f->noClobber, "Refuse an existing OUT (exit 3, OUT untouched)");
   app->add_option("--to", f->to, "Direction scheme to write")
       ->required()
-      ->check(CLI::IsMember({"legacy", "fs264", "tuned16"}));
+      ->check(CLI::IsMember({"legacy", "fs264", "tuned16", "oct24"}));
   app->add_option("--exact", f->exact,
                   "Exact-direction file of IN (POV-Ray's save_exact; format in the README): "
                   "write the map a POV-Ray with --to would have stored, every direction a fresh "

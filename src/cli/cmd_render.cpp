@@ -236,7 +236,7 @@ bool parseSize(const std::string& s, int* w, int* h) {
 int run(const RenderFlags& f) {
   std::vector<const DirectionCodec*> codecs;
   for (const auto& name : f.codecs) {
-    const DirectionCodec* c = findCodec(name);
+    const DirectionCodec* c = findCodec(codecNameOf(name));  // oct24 for oct12-rtn (options.h)
     if (!c) {
       std::cerr << "povcodec: --codecs: unknown codec \"" << name
                 << "\" (povcodec bench lists them)\n";
@@ -365,7 +365,9 @@ Command setupRender(CLI::App& root) {
                   "format in the README), any scene; a file of another map is refused (exit 3)")
       ->excludes(truthOption);
   app->add_option("--receiver", f->receiver, "Receiver file (JSON; see below)")->required();
-  app->add_option("--codecs", f->codecs, "Codecs to compare, comma-separated registry names")
+  app->add_option("--codecs", f->codecs,
+                  "Codecs to compare, comma-separated registry names, or a map scheme's name for "
+                  "its coder (oct24: oct12-rtn)")
       ->delimiter(',')
       ->capture_default_str();
   app->add_option("--size", f->size,
