@@ -1,0 +1,215 @@
+// The C interface (c_api.h): thin wrappers over the codecs, the trailer and the map reader. No
+// exception crosses it: every entry point that can allocate catches and reports failure.
+#include "povcodec/c_api.h"
+
+#include <algorithm>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "povcodec/codecs/fs264.h"
+#include "povcodec/codecs/legacy.h"
+#include "povcodec/codecs/tuned16.h"
+#include "povcodec/format/map_reader.h"
+#include "povcodec/format/photon_map.h"
+#include "povcodec/format/trailer.h"
+
+namespace {
+
+using povcodec::DirectionScheme;
+
+// Scheme ids are the trailer's; whatever photon_map.h names is a scheme. 256 is far above any
+// id povcodec will define.
+constexpr uint32_t kSchemeIdLimit = 256;
+
+bool knownScheme(int scheme) {
+  return scheme >= 0 && static_cast<uint32_t>(scheme) < kSchemeIdLimit &&
+         povcodec::schemeName(static_cast<DirectionScheme>(scheme)) != "unknown";
+}
+
+// The names, NUL-terminated, built once.
+struct SchemeNames {
+  std::vector<std::string> names;  // by id, "" when unknown
+  std::string choices;             // "legacy", "fs264" or "tuned16"
+  SchemeNames() {
+    std::vector<std::string> quoted;
+    for (uint32_t id = 0; id < kSchemeIdLimit; ++id) {
+      const bool known = knownScheme(static_cast<int>(id));
+      names.emplace_back(known ? povcodec::schemeName(static_cast<DirectionScheme>(id)) : "");
+      if (known) quoted.push_back('"' + names.back() + '"');
+    }
+    for (size_t i = 0; i < quoted.size(); ++i) {
+      if (i > 0) choices += i + 1 == quoted.size() ? " or " : ", ";
+      choices += quoted[i];
+    }
+  }
+};
+
+const SchemeNames& schemeNames() {
+  static const SchemeNames names;
+  return names;
+}
+
+void setPlusX(double out[3]) {
+  out[0] = 1;
+  out[1] = 0;
+  out[2] = 0;
+}
+
+void copyMessage(const std::string& text, char* message, size_t size) {
+  if (message == nullptr || size == 0) return;
+  const size_t n = std::min(text.size(), size - 1);
+  std::memcpy(message, text.data(), n);
+  message[n] = '\0';
+}
+
+}  // namespace
+
+extern "C" {
+
+int povcodec_scheme_id(const char* name) {
+  if (name == nullptr) return -1;
+  DirectionScheme s;
+  if (!povcodec::parseScheme(name, &s)) return -1;
+  return static_cast<int>(s);
+}
+
+const char* povcodec_scheme_name(int scheme) {
+  if (!knownScheme(scheme)) return nullptr;
+  return schemeNames().names[static_cast<size_t>(scheme)].c_str();
+}
+
+const char* povcodec_scheme_choices(void) {
+  return schemeNames().choices.c_str();
+}
+
+uint32_t povcodec_encode(int scheme, double x, double y, double z) {
+  const povcodec::Vec3 d{x, y, z};
+  switch (scheme) {
+    case POVCODEC_LEGACY:
+      return povcodec::legacyCode(povcodec::legacyEncodeAngles(d));
+    case POVCODEC_FS264:
+      return povcodec::fs264Encode(d);
+    case POVCODEC_TUNED16:
+      return povcodec::tuned16Encode(d);
+  }
+  return 0;
+}
+
+int povcodec_decode(int scheme, uint32_t code, double out[3]) {
+  povcodec::Vec3 d;
+  switch (scheme) {
+    case POVCODEC_LEGACY:
+      d = povcodec::legacyDecodeAngles(povcodec::legacyAngles(code), povcodec::LegacyDecode::edge);
+      break;
+    case POVCODEC_FS264:
+      d = povcodec::fs264Decode(static_cast<uint16_t>(code));
+      break;
+    case POVCODEC_TUNED16:
+      d = povcodec::tuned16Decode(static_cast<uint16_t>(code));
+      break;
+    default:
+      setPlusX(out);
+      return -1;
+  }
+  out[0] = d.x;
+  out[1] = d.y;
+  out[2] = d.z;
+  return 0;
+}
+
+int povcodec_put_direction(int scheme, uint32_t code, unsigned char bytes[3]) {
+  switch (scheme) {
+    case POVCODEC_LEGACY:
+      bytes[0] = static_cast<unsigned char>(code >> 8);  // theta; byte 19 stays as it is
+      bytes[1] = static_cast<unsigned char>(code);       // phi
+      return 0;
+    case POVCODEC_FS264:
+    case POVCODEC_TUNED16:
+      bytes[0] = 0;
+      bytes[1] = static_cast<unsigned char>(code);
+      bytes[2] = static_cast<unsigned char>(code >> 8);
+      return 0;
+  }
+  return -1;
+}
+
+uint32_t povcodec_get_direction(int scheme, const unsigned char bytes[3]) {
+  switch (scheme) {
+    case POVCODEC_LEGACY:
+      return static_cast<uint32_t>(bytes[0]) << 8 | bytes[1];
+    case POVCODEC_FS264:
+    case POVCODEC_TUNED16:
+      return bytes[1] | static_cast<uint32_t>(bytes[2]) << 8;
+  }
+  return 0;
+}
+
+int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned char bytes[3]) {
+  if (!knownScheme(scheme)) return -1;
+  return povcodec_put_direction(scheme, povcodec_encode(scheme, x, y, z), bytes);
+}
+
+int povcodec_decode_direction(int scheme, const unsigned char bytes[3], double out[3]) {
+  return povcodec_decode(scheme, povcodec_get_direction(scheme, bytes), out);
+}
+
+uint32_t povcodec_crc32(uint32_t crc, const void* data, size_t size) {
+  return povcodec::crc32Update(crc, data, size);
+}
+
+int povcodec_trailer(int scheme, uint32_t body_crc, int big_endian,
+                     unsigned char out[POVCODEC_TRAILER_BYTES]) {
+  if (!knownScheme(scheme)) return -1;
+  povcodec::Trailer t;
+  t.scheme = static_cast<DirectionScheme>(scheme);
+  t.tableChecksum = povcodec::schemeTableChecksum(t.scheme);
+  t.bodyCrc = body_crc;
+  t.endian = big_endian ? povcodec::Endian::big : povcodec::Endian::little;
+  const auto bytes = povcodec::serializeTrailer(t);
+  static_assert(bytes.size() == POVCODEC_TRAILER_BYTES);
+  std::memcpy(out, bytes.data(), bytes.size());
+  return 0;
+}
+
+int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char* message,
+                       size_t message_size) {
+  try {
+    if (path == nullptr || facts == nullptr) {
+      copyMessage("povcodec_check_map: no path or no facts to fill", message, message_size);
+      return -1;
+    }
+    auto reader = povcodec::MapReader::open(path);
+    if (!reader) {
+      copyMessage(reader.error().describe(), message, message_size);
+      return -1;
+    }
+    std::vector<povcodec::PhotonRecord> buffer(4096);
+    uint64_t records[2] = {0, 0};  // surface, media
+    for (;;) {
+      auto chunk = reader->next(buffer);
+      if (!chunk) {
+        copyMessage(chunk.error().describe(), message, message_size);
+        return -1;
+      }
+      if (chunk->count == 0) break;
+      records[chunk->section == povcodec::Section::surface ? 0 : 1] += chunk->count;
+    }
+    const povcodec::MapLayout& layout = reader->layout();
+    facts->scheme = static_cast<int>(layout.scheme);
+    facts->has_trailer = layout.trailer.has_value() ? 1 : 0;
+    facts->big_endian = layout.endian == povcodec::Endian::big ? 1 : 0;
+    facts->surface_count = records[0];
+    facts->media_count = records[1];
+    return 0;
+  } catch (const std::exception& e) {
+    copyMessage(std::string(path ? path : "(no path)") + ": " + e.what(), message, message_size);
+  } catch (...) {
+    copyMessage(std::string(path ? path : "(no path)") + ": unexpected failure", message,
+                message_size);
+  }
+  return -1;
+}
+
+}  // extern "C"

@@ -1,0 +1,101 @@
+/* povcodec's C interface: the direction schemes of a photon map and the trailer, for a renderer
+ * that is not built as C++23 (POV-Ray 3.7 compiles as gnu++17 with its own flags and Boost).
+ * Plain C declarations over <stdint.h> and <stddef.h>; the implementation is c_api.cpp in
+ * povcodec::core, which calls the same codec, trailer and reader code as the povcodec tool (one
+ * implementation of each scheme). Link povcodec::core and its libraries (zlib, ISA-L) with a C++
+ * linker.
+ *
+ * Conventions (codec.h): Y is the pole, longitude runs from +X toward +Z, and a photon's
+ * direction points from where it landed back toward where it came from.
+ *
+ * A photon record is 20 bytes; its direction is in bytes 17-19 (photon_map.h), passed here as
+ * `bytes` = the record's byte 17 onwards:
+ *   POVCODEC_LEGACY  bytes[0] = signed char theta, bytes[1] = signed char phi, bytes[2] is not
+ *                    touched (POV-Ray's padding)
+ *   POVCODEC_FS264, POVCODEC_TUNED16
+ *                    bytes[0] = 0, bytes[1..2] = the 16-bit code, little-endian
+ * A scheme with more bits may use all three bytes (a 24-bit code, little-endian); the functions
+ * below are the one place that knows each layout, so a renderer that goes through them needs
+ * no change for it.
+ *
+ * Every function is thread-safe; the codec tables are built on first use. Any int is a valid
+ * scheme argument: an unknown id is reported (-1, NULL or 0 as stated), never undefined
+ * behaviour. Pointers must be valid unless NULL is allowed below. */
+#ifndef POVCODEC_C_API_H
+#define POVCODEC_C_API_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Direction scheme ids, as stored in the trailer. */
+enum {
+  POVCODEC_LEGACY = 0, /* POV-Ray 3.7's two truncated angle bytes */
+  POVCODEC_FS264 = 1,  /* FS264 (POV-Ray task 264), nearest encoder */
+  POVCODEC_TUNED16 = 2 /* povcodec's tuned 16-bit ring table, nearest encoder */
+};
+
+/* The id of a scheme name ("legacy", "fs264", "tuned16"), or -1 for any other string or NULL. */
+int povcodec_scheme_id(const char* name);
+
+/* The name of a scheme id, or NULL when the id is unknown. */
+const char* povcodec_scheme_name(int scheme);
+
+/* Every scheme name, quoted, for an error message: "legacy", "fs264" or "tuned16". */
+const char* povcodec_scheme_choices(void);
+
+/* Encodes a direction (any finite non-zero vector; unit length not required) with a scheme.
+ * NaN, infinite or zero input gives the scheme's documented invalid-input code (codec.h).
+ * Returns the code (legacy: (uint8 theta) << 8 | (uint8 phi)), 0 for an unknown scheme. */
+uint32_t povcodec_encode(int scheme, double x, double y, double z);
+
+/* Decodes a code to a unit vector (legacy: POV-Ray's own edge decode). Returns 0, or -1 for an
+ * unknown scheme (out is then set to +X). */
+int povcodec_decode(int scheme, uint32_t code, double out[3]);
+
+/* Writes a code into a record's direction bytes (see above) / reads it back. Unknown scheme:
+ * put writes nothing and returns -1; get returns 0. */
+int povcodec_put_direction(int scheme, uint32_t code, unsigned char bytes[3]);
+uint32_t povcodec_get_direction(int scheme, const unsigned char bytes[3]);
+
+/* What a renderer calls per photon: encode and put, get and decode. Return 0, -1 for an
+ * unknown scheme (encode then writes nothing; decode sets out to +X). */
+int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned char bytes[3]);
+int povcodec_decode_direction(int scheme, const unsigned char bytes[3], double out[3]);
+
+/* zlib's CRC-32 of size bytes, continued from crc (start with 0). */
+uint32_t povcodec_crc32(uint32_t crc, const void* data, size_t size);
+
+/* povcodec's 32-byte trailer (trailer.h) for a map in `scheme` whose bytes before the trailer
+ * have CRC-32 body_crc, written in the byte order big_endian (0: little, else big). Append it
+ * after the media section. Returns 0, or -1 for an unknown scheme. (POV-Ray writes legacy maps
+ * without one; `povcodec convert --to legacy` adds one.) */
+#define POVCODEC_TRAILER_BYTES 32
+int povcodec_trailer(int scheme, uint32_t body_crc, int big_endian,
+                     unsigned char out[POVCODEC_TRAILER_BYTES]);
+
+/* What povcodec_check_map found in a map. */
+struct povcodec_map_facts {
+  int scheme;             /* the trailer's scheme, POVCODEC_LEGACY without a trailer */
+  int has_trailer;        /* 1 when the map ends with povcodec's trailer */
+  int big_endian;         /* the map's byte order (from its counts): 0 little, 1 big */
+  uint64_t surface_count; /* surface photons */
+  uint64_t media_count;   /* media photons */
+};
+
+/* Reads the whole map at `path` with povcodec's validating reader (map_reader.h): the counts
+ * against the file size, and with a trailer its magic, version, scheme, table checksum, its
+ * own CRC and the body's CRC. Returns 0 and fills *facts when the map is good; otherwise -1,
+ * and `message` (when not NULL and message_size > 0) holds one line, NUL-terminated and cut to
+ * fit: "PATH: byte OFFSET: what is wrong". */
+int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char* message,
+                       size_t message_size);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* POVCODEC_C_API_H */
