@@ -8,10 +8,18 @@
 // Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.
 #ifndef (MapFile) #declare MapFile = "media.ph"; #end
 #ifndef (LoadMap) #declare LoadMap = 0; #end
+// For the patched POV-Ray (tools/povray/): #declare DirectionCode = "fs264"; before including
+// this scene stores the directions with that direction_code. ScatteringType (default 1,
+// isotropic, where a media photon's direction plays no part) 3 (murky Mie) makes the media
+// gather depend on the stored directions (tests/povray/patched_schemes.sh).
+#ifndef (ScatteringType) #declare ScatteringType = 1; #end
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 2000 media 10 #if (LoadMap) load_file #else save_file #end MapFile }
+  photons {
+    count 2000 media 10 #if (LoadMap) load_file #else save_file #end MapFile
+    #ifdef (DirectionCode) direction_code DirectionCode #end
+  }
 }
 camera { location <0, 3, -4.5> look_at <0, 0.8, 0> }
 light_source { <2, 5, -1> color rgb 1 photons { reflection on refraction on } }
@@ -26,7 +34,7 @@ box {
   <-2, 0.01, -2>, <2, 3, 2>
   pigment { rgbt 1 }
   hollow
-  interior { media { scattering { 1, 0.3 } } }
+  interior { media { scattering { ScatteringType, 0.3 } } }
   photons { pass_through }
 }
 plane { y, 0 pigment { rgb 0.8 } finish { ambient 0 diffuse 1 } }

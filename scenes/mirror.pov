@@ -8,6 +8,11 @@
 // Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.
 #ifndef (MapFile) #declare MapFile = "mirror.ph"; #end
 #ifndef (LoadMap) #declare LoadMap = 0; #end
+// For the patched POV-Ray (tools/povray/): #declare DirectionCode = "fs264"; before including
+// this scene stores the directions with that direction_code; PhotonCount (default 12000) sets
+// how many photons are shot (tools/bench_povray.sh). Without DirectionCode the stock povray
+// renders the scene as before.
+#ifndef (PhotonCount) #declare PhotonCount = 12000; #end
 
 #declare Light = <2.1, 1.4, -1.3>;
 #declare MirrorPoint = <-0.2, 3.0, 0.4>;
@@ -15,7 +20,10 @@
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 12000 #if (LoadMap) load_file #else save_file #end MapFile }
+  photons {
+    count PhotonCount #if (LoadMap) load_file #else save_file #end MapFile
+    #ifdef (DirectionCode) direction_code DirectionCode #end
+  }
 }
 camera { location <3, 7, -4> look_at <-1.5, 0, 4> }
 light_source { Light color rgb 1 photons { reflection on refraction off } }
