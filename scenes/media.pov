@@ -9,7 +9,8 @@
 #ifndef (MapFile) #declare MapFile = "media.ph"; #end
 #ifndef (LoadMap) #declare LoadMap = 0; #end
 // For the patched POV-Ray (tools/povray/): #declare DirectionCode = "fs264"; before including
-// this scene stores the directions with that direction_code. ScatteringType (default 1,
+// this scene stores the directions with that direction_code, ExactFile = "NAME.exact" saves
+// the exact directions too (save_exact). ScatteringType (default 1,
 // isotropic, where a media photon's direction plays no part) 3 (murky Mie) makes the media
 // gather depend on the stored directions (tests/povray/patched_schemes.sh).
 #ifndef (ScatteringType) #declare ScatteringType = 1; #end
@@ -19,6 +20,7 @@ global_settings {
   photons {
     count 2000 media 10 #if (LoadMap) load_file #else save_file #end MapFile
     #ifdef (DirectionCode) direction_code DirectionCode #end
+    #ifdef (ExactFile) save_exact ExactFile #end
   }
 }
 camera { location <0, 3, -4.5> look_at <0, 0.8, 0> }

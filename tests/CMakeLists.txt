@@ -27,7 +27,8 @@ foreach(kind cli povray)
     add_test(NAME ${kind}.${name} COMMAND bash ${script})
     set_tests_properties(${kind}.${name} PROPERTIES
       ENVIRONMENT "POVCODEC=$<TARGET_FILE:povcodec>;SRC=${PROJECT_SOURCE_DIR};SCENE_MAPS=${CMAKE_CURRENT_BINARY_DIR}/scene-maps"
-      LABELS ${kind} TIMEOUT 300 FIXTURES_REQUIRED scene_maps)
+      LABELS ${kind} TIMEOUT 300 FIXTURES_REQUIRED scene_maps
+      SKIP_RETURN_CODE 77)  # tests/povray/patched_*.sh without $PATCHED_POVRAY (tools/dev.sh sets it)
   endforeach()
 endforeach()
 

@@ -7,6 +7,10 @@
 #   tools/dev.sh test    build, then run the whole test suite (CTest)
 #   tools/dev.sh test-all  test, then the suite again under AddressSanitizer + UBSan (clang,
 #                        build-asan/) with a short libFuzzer run of the map reader: what CI runs
+#   tools/dev.sh povray  build, then the patched POV-Ray (tools/povray/build.sh: Debian's source
+#                        package, cached under $POVCODEC_CACHE, default ~/.cache/povcodec); the
+#                        last line printed is the binary's path. test and test-all build it too
+#                        and run tests/povray/patched_*.sh with it ($PATCHED_POVRAY).
 # Each step is idempotent and quick when everything is already in place.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,8 +46,15 @@ demo() {
   "$BUILD/povcodec" info out/glass_caustic.fs264.ph
 }
 
+patched_povray() {
+  build >&2
+  bash tools/povray/build.sh "$BUILD"  # links $BUILD's libpovcodec_core.a
+}
+
 run_tests() {
   build
+  PATCHED_POVRAY=$(patched_povray | tail -n 1)
+  export PATCHED_POVRAY
   ctest --preset release -j"$(nproc)"
 }
 
@@ -60,5 +71,6 @@ case "${1:-}" in
   demo) demo ;;
   test) run_tests ;;
   test-all) run_all_tests ;;
-  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all" >&2; exit 2 ;;
+  povray) patched_povray ;;
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|povray" >&2; exit 2 ;;
 esac

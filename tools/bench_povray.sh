@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Benchmark (not a test): the patched POV-Ray's shoot time (photons traced, encoded, sorted and
+# saved) and render time (the gathers decode every photon they use) with direction_code legacy,
+# fs264 and tuned16, side by side in one run: every round shoots and renders each scheme once,
+# in a rotating order, and the table gives medians and their ratio to legacy.
+#
+#   tools/bench_povray.sh [POVRAY] [ROUNDS] [SCENE] [COUNT] [SIZE] [THREADS]
+#
+#   POVRAY   the patched binary (default: $PATCHED_POVRAY, else what tools/dev.sh povray prints)
+#   ROUNDS   rounds (default 5)
+#   SCENE    a bundled scene with the DirectionCode and PhotonCount hooks (default mirror)
+#   COUNT    photons to shoot (default 2750000: about 1,000,000 stored on the mirror scene)
+#   SIZE     render size (default 320x240)
+#   THREADS  render threads, +WT (default 1: repeatable timings on a shared machine)
+#
+# The times are POV-Ray's own (its "Photon Time" and "Trace Time" lines, wall seconds), so
+# parsing and start-up are left out. Prints the machine, the command and the table.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+povray=${1:-${PATCHED_POVRAY:-}}
+if [[ -z $povray ]]; then povray=$(tools/dev.sh povray | tail -n 1); fi
+rounds=${2:-5}
+scene=${3:-mirror}
+count=${4:-2750000}
+size=${5:-320x240}
+threads=${6:-1}
+width=${size%x*} height=${size#*x}
+codes=(legacy fs264 tuned16)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+mkdir -p "$work/.povray/3.7"
+: >"$work/.povray/3.7/povray.conf"
+printf '%s\n' Display=Off Verbose=Off Pause_When_Done=Off >"$work/render.ini"
+
+# seconds LOG WHAT: "WALL CPU", the seconds POV-Ray reports on its "WHAT Time:" line and the
+# CPU-seconds on the line after it (CPU time is less sensitive to other work on the machine).
+seconds() {
+  awk -v what="$2" '$1 == what && $2 == "Time:" { sub(/.*\(/, ""); wall = $1; getline
+                     for (i = 1; i <= NF; i++) if ($i == "CPU-seconds") cpu = $(i - 1)
+                     print wall, cpu; exit }' "$1"
+}
+
+# run_pov CODE LOAD W H: one render of the scene in $work (LOAD=1: from the saved map).
+run_pov() {
+  local code=$1 load=$2 w=$3 h=$4 pov=$work/$scene.$1.pov
+  printf '#declare DirectionCode = "%s";\n#declare PhotonCount = %d;\n#declare MapFile = "%s.ph";\n#include "%s"\n' \
+    "$code" "$count" "$code" "$PWD/scenes/$scene.pov" >"$pov"
+  if ! (cd "$work" && HOME="$work" POVINI="$work/render.ini" "$povray" "+I$pov" +O"$code.png" \
+          +W"$w" +H"$h" +Q9 -A -D +FN +WT"$threads" Declare=LoadMap="$load" \
+          >"$work/log" 2>&1); then
+    echo "bench_povray: $scene $code failed: $(grep -i error "$work/log" | head -n 3)" >&2
+    exit 1
+  fi
+}
+
+echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores," \
+  "load $(cut -d' ' -f1-3 /proc/loadavg) at the start, $(date -u +%Y-%m-%dT%H:%MZ)"
+echo "command: tools/bench_povray.sh $povray $rounds $scene $count $size $threads"
+for ((r = 0; r < rounds; r++)); do
+  for ((i = 0; i < ${#codes[@]}; i++)); do
+    code=${codes[$(((i + r) % ${#codes[@]}))]}
+    run_pov "$code" 0 64 48  # the shoot: photons do not depend on the image size
+    seconds "$work/log" Photon >>"$work/$code.shoot"
+    read -r s m < <(od -An -t d4 -N 4 "$work/$code.ph"; echo)
+    echo "$s" >"$work/$code.count"
+    run_pov "$code" 1 "$width" "$height"
+    seconds "$work/log" Trace >>"$work/$code.render"
+  done
+  echo "round $((r + 1)) of $rounds done, load $(cut -d' ' -f1 /proc/loadavg)" >&2
+done
+
+# median COLUMN FILE
+median() {
+  cut -d' ' -f"$1" "$2" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
+echo "medians of $rounds rounds, seconds as POV-Ray reports them (wall, CPU); ratio = scheme / legacy"
+printf '%-8s %9s | %9s %6s %9s %6s | %9s %6s %9s %6s\n' scheme photons shoot ratio "shoot cpu" ratio \
+  render ratio "rend. cpu" ratio
+for code in "${codes[@]}"; do
+  sw=$(median 1 "$work/$code.shoot") sc=$(median 2 "$work/$code.shoot")
+  rw=$(median 1 "$work/$code.render") rc=$(median 2 "$work/$code.render")
+  printf '%-8s %9d | %9.3f %6s %9.3f %6s | %9.3f %6s %9.3f %6s\n' "$code" "$(cat "$work/$code.count")" \
+    "$sw" "$(ratio "$sw" "$(median 1 "$work/legacy.shoot")")" \
+    "$sc" "$(ratio "$sc" "$(median 2 "$work/legacy.shoot")")" \
+    "$rw" "$(ratio "$rw" "$(median 1 "$work/legacy.render")")" \
+    "$rc" "$(ratio "$rc" "$(median 2 "$work/legacy.render")")"
+done
+for code in "${codes[@]}"; do
+  echo "$code shoot (wall cpu): $(tr '\n' ';' <"$work/$code.shoot")  render: $(tr '\n' ';' <"$work/$code.render")"
+done
+echo "load $(cut -d' ' -f1-3 /proc/loadavg) at the end"
