@@ -225,7 +225,7 @@ if [[ -x $binary && -f $tree/.built && $(cat "$tree/.built") == "$stamp" ]]; the
   exit 0
 fi
 [[ -n $changed_sources ]] && say "patched files changed: $(echo $changed_sources)"
-say "building (make -j$(nproc); a first build takes about 15 minutes on 2 cores; log: $log)"
+say "building (make -j$(nproc); a first build took 18 minutes on a 2-core machine; log: $log)"
 start=$(date +%s)
 if ! make -C "$tree" -j"$(nproc)" >>"$log" 2>&1; then
   grep -E 'error|Error' "$log" | tail -n 20 >&2
