@@ -11,6 +11,10 @@
 #                        (tools/docs.sh); `docs all` also the timing-dependent bench.csv/png
 #   tools/dev.sh packages  print the Debian packages deps installs, one a line (the README's
 #                        list; tests/cli/docs.sh checks that they agree)
+#   tools/dev.sh povray  build, then the patched POV-Ray (tools/povray/build.sh: Debian's source
+#                        package, cached under $POVCODEC_CACHE, default ~/.cache/povcodec); the
+#                        last line printed is the binary's path. test and test-all build it too
+#                        and run tests/povray/patched_*.sh with it ($PATCHED_POVRAY).
 # Each step is idempotent and quick when everything is already in place.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -46,8 +50,15 @@ demo() {
   "$BUILD/povcodec" info out/glass_caustic.fs264.ph
 }
 
+patched_povray() {
+  build >&2
+  bash tools/povray/build.sh "$BUILD"  # links $BUILD's libpovcodec_core.a
+}
+
 run_tests() {
   build
+  PATCHED_POVRAY=$(patched_povray | tail -n 1)
+  export PATCHED_POVRAY
   ctest --preset release -j"$(nproc)"
 }
 
@@ -74,5 +85,6 @@ case "${1:-}" in
   test-all) run_all_tests ;;
   docs) docs "${2:-deterministic}" ;;
   packages) printf '%s\n' "${PACKAGES[@]}" ;;
-  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages" >&2; exit 2 ;;
+  povray) patched_povray ;;
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|povray" >&2; exit 2 ;;
 esac
