@@ -187,12 +187,17 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
     out << "\n";
   }
   const uint64_t defined = codesDefined(l.scheme);
-  out << "  stored codes: " << r.distinctCodes << " distinct of " << defined << " the "
+  // Codes the scheme never writes are counted apart, so the share of defined codes stays a share.
+  const uint64_t distinctDefined = r.distinctCodes - r.distinctUndefinedCodes;
+  out << "  stored codes: " << distinctDefined << " distinct of " << defined << " the "
       << schemeName(l.scheme) << " scheme defines ("
-      << fmt("%.1f", 100.0 * r.distinctCodes / defined) << "%; "
+      << fmt("%.1f", 100.0 * distinctDefined / defined) << "%; "
       << fmt(schemeCodeBits(l.scheme) > 16 ? "%.2f" : "%.1f",
              100.0 * defined / codeSpaceSize(l.scheme))
-      << "% of the " << schemeCodeBits(l.scheme) << "-bit code space)\n";
+      << "% of the " << schemeCodeBits(l.scheme) << "-bit code space)";
+  if (r.distinctUndefinedCodes)
+    out << ", and " << r.distinctUndefinedCodes << " distinct codes it never writes";
+  out << "\n";
   out << "  entropy of the stored codes: " << fmt("%.3f", r.entropyBits) << " bits per photon";
   if (r.surface && r.media)
     out << " (surface " << fmt("%.3f", r.entropySurfaceBits) << ", media "
@@ -324,6 +329,7 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   summary["entropy_surface_bits"] = r.entropySurfaceBits;
   summary["entropy_media_bits"] = r.entropyMediaBits;
   summary["undefined_legacy_codes"] = r.undefinedCodes;
+  summary["distinct_undefined_codes"] = r.distinctUndefinedCodes;
   j["summary"] = summary;
   out << j.dump(2) << "\n";
 }

@@ -271,6 +271,8 @@ expect 1 "$POVCODEC" info --json nan.ph
 contains '"bounds_min": null' "$TMP/out"
 expect 0 "$POVCODEC" info undef.ph
 contains "distinct direction codes: [0-9]+ of 32131 defined \((100|[1-9]?[0-9](\.[0-9]+)?)%\), and [0-9]+ distinct codes POV-Ray never writes" "$TMP/out"
+expect 0 "$POVCODEC" stats undef.ph
+contains "stored codes: [0-9]+ distinct of 32131 the legacy scheme defines \((100|[1-9]?[0-9])\.[0-9]%; 49\.0% of the 16-bit code space\), and [0-9]+ distinct codes it never writes" "$TMP/out"
 
 # 16. Messages that say what is true.
 (cat m.ph; head -c 1000 /dev/zero) >junk.ph

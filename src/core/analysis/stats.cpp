@@ -406,7 +406,10 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     if (!n) continue;
     combinedBits -= n / total * std::log2(n / total);
     ++report.distinctCodes;
-    if (undefinedCode(c)) report.undefinedCodes += n;
+    if (undefinedCode(c)) {
+      report.undefinedCodes += n;
+      ++report.distinctUndefinedCodes;
+    }
     if (withTruth) continue;
     const Vec3 ref = reference[c];
     const size_t band = o.bands.bandOf(latitudeDeg(ref));

@@ -146,6 +146,7 @@ struct StatsReport {
   // Codes the scheme never writes (legacy's outside POV-Ray's range, oct24's from 4095^2 up),
   // decoded as legacy.h and octahedral.h say.
   uint64_t undefinedCodes = 0;
+  uint64_t distinctUndefinedCodes = 0;  // of distinctCodes, how many are such codes
   // Shannon entropy of the stored codes, bits per photon: -sum p log2 p over the code histogram.
   double entropyBits = 0;
   double entropySurfaceBits = 0;
