@@ -1,5 +1,5 @@
 # direction_code in the patched POV-Ray, per scheme: the map it shoots and saves (20 bytes a
-# photon, povcodec's trailer for fs264 and tuned16), what povcodec reads in it (info names the
+# photon, povcodec's trailer for fs264, tuned16 and oct24), what povcodec reads in it (info names the
 # scheme; on the mirror scene, stats --truth gives the stored directions' error near the
 # scheme's intrinsic mean), and load_file: the render from the saved map is pixel-identical to
 # the render that shot it, for surface photons (mirror) and media photons (media); the gathers
@@ -9,21 +9,22 @@ source "$SRC/tests/lib.sh"
 source "$SRC/tests/povray/lib/patched_povray.sh"
 
 # The intrinsic means over the sphere (povcodec scheme NAME; README): fs264 0.3019,
-# tuned16 0.3002, legacy with POV-Ray's edge decode 0.9786. The mirror scene's 4390 photons
-# sample a small part of the sphere: allow 0.02 degrees (legacy: 0.05) either way.
-declare -A MEAN=([fs264]=0.302 [tuned16]=0.300 [legacy]=0.98)
-declare -A TOLERANCE=([fs264]=0.02 [tuned16]=0.02 [legacy]=0.05)
-declare -A STORED=([fs264]=fs264-nearest [tuned16]=tuned16 [legacy]=legacy-edge)
+# tuned16 0.3002, oct24 0.0209, legacy with POV-Ray's edge decode 0.9786. The mirror scene's
+# 4390 photons sample a small part of the sphere: allow 0.02 degrees (legacy: 0.05, oct24:
+# 0.005) either way.
+declare -A MEAN=([fs264]=0.302 [tuned16]=0.300 [oct24]=0.0209 [legacy]=0.98)
+declare -A TOLERANCE=([fs264]=0.02 [tuned16]=0.02 [oct24]=0.005 [legacy]=0.05)
+declare -A STORED=([fs264]=fs264-nearest [tuned16]=tuned16 [oct24]=oct12-rtn [legacy]=legacy-edge)
 # media.pov with anisotropic scattering (murky Mie, type 3), so media photons' directions count.
 MEDIA_DECLARE='#declare ScatteringType = 3;'
 
-for code in legacy fs264 tuned16; do
+for code in legacy fs264 tuned16 oct24; do
   povray_run "$PATCHED_POVRAY" "$TMP/mirror.$code.shoot" "$(scene mirror "$code")" &
   povray_run "$PATCHED_POVRAY" "$TMP/media.$code.shoot" "$(scene media "$code" "$MEDIA_DECLARE")" &
   wait
 done
 
-for code in legacy fs264 tuned16; do
+for code in legacy fs264 tuned16 oct24; do
   for name in mirror media; do
     d=$TMP/$name.$code.shoot
     check_rendered "$name $code shoot" "$d" || continue
@@ -101,7 +102,7 @@ for pair in mirror:surface media:media; do
   name=${pair%%:*} section=${pair#*:}
   extra=
   [[ $name == media ]] && extra=$MEDIA_DECLARE
-  for code in fs264 tuned16; do
+  for code in fs264 tuned16 oct24; do
     [[ -s $TMP/$name.$code.shoot/image.ppm && -s $TMP/$name.legacy.shoot/image.ppm ]] || continue
     read -r n maxdiff <<<"$(pixel_diff "$TMP/$name.legacy.shoot" "$TMP/$name.$code.shoot")"
     echo "$name: $code vs legacy: $n of $PIXEL_BYTES channel bytes differ, max $maxdiff levels"
@@ -134,7 +135,7 @@ if povray_run "$PATCHED_POVRAY" "$TMP/bogus" "$(scene mirror fs265)"; then
   fail "direction_code \"fs265\" was accepted"
 fi
 flat_log "$TMP/bogus"
-contains 'Parse Error: Unknown direction_code "fs265": the choices are "legacy", "fs264" or "tuned16"\.' "$TMP/bogus/log.flat"
+contains 'Parse Error: Unknown direction_code "fs265": the choices are "legacy", "fs264", "tuned16" or "oct24"\.' "$TMP/bogus/log.flat"
 checks=$((checks + 1))
 [[ ! -e $TMP/bogus/mirror.ph ]] || fail "direction_code \"fs265\": a map was saved"
 
