@@ -1,6 +1,7 @@
 #include "preview.h"
 
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <array>
@@ -113,7 +114,9 @@ std::string percent(double fraction) {
 
 }  // namespace
 
-PreviewImage makePreview(const IrradianceImage& image) {
+namespace {
+
+PreviewImage drawPreview(const IrradianceImage& image) {
   const int w = image.width, h = image.height;
   const int columns = static_cast<int>(image.sets.size());
   if (w <= 0 || h <= 0 || columns == 0) return {};
@@ -205,6 +208,17 @@ PreviewImage makePreview(const IrradianceImage& image) {
                 image.baseRadius);
   canvas.text(x0, y, line);
   return canvas.finish();
+}
+
+}  // namespace
+
+PreviewImage makePreview(const IrradianceImage& image) {
+  PreviewImage out = drawPreview(image);
+  // Cairo and fontconfig keep their font caches for the process's lifetime; release them once
+  // the canvas is gone, so a leak checker (the AddressSanitizer build) sees no memory left.
+  cairo_debug_reset_static_data();
+  FcFini();
+  return out;
 }
 
 }  // namespace povcodec

@@ -129,22 +129,28 @@ sparse_map "$TMP/huge.ph" 2147483647
 expect_error 3 "^povcodec: $TMP/huge.ph: 2147483647 surface photons need about 240.5[0-9] GB to render \(112 bytes a photon with 2 codecs; render --help\), more than the [0-9.]+ GB the process may use \(the physical memory\)$" \
   "$POVCODEC" render "$TMP/huge.ph" --truth "$TMP/light.truth.json" --receiver "$RECEIVER" \
   --exr "$TMP/x.exr"
-# Under an address-space limit of 1 GB (ulimit -v): 20,000,001 photons (2.24 GB) are refused,
-# the fixture's small map still renders.
-sparse_map "$TMP/large.ph" 20000001
-limited() { (ulimit -v 1000000 && "$@"); }
-expect_error 3 "^povcodec: $TMP/large.ph: 20000001 surface photons need about 2.2[0-9] GB to render .*, more than the [0-9.]+ GB the process may use \(its address-space limit, ulimit -v\)$" \
-  limited "$POVCODEC" render "$TMP/large.ph" --truth "$TMP/light.truth.json" \
-  --receiver "$RECEIVER" --exr "$TMP/x.exr" --threads 2
-expect 0 limited "$POVCODEC" render "$MAP" --truth "$TRUTH" --receiver "$RECEIVER" --size 30x50 \
-  --exr "$TMP/small.exr" --threads 2
-# An exact-direction file is held whole: one larger than the limit is refused before reading
-# (sparse, and not even a valid file: the size decides first).
-truncate -s 2G "$TMP/big.exact"
-expect_error 3 "^povcodec: $TMP/big.exact: render holds the exact-direction file in memory \(2.15 GB\), more than the [0-9.]+ GB the process may use \(its address-space limit, ulimit -v\)$" \
-  limited "$POVCODEC" render "$MAP" --exact "$TMP/big.exact" --receiver "$RECEIVER" \
-  --exr "$TMP/x.exr"
-[[ -e $TMP/x.exr ]] && fail "an EXR was written for a refused map"
-checks=$((checks + 1))
+# AddressSanitizer reserves terabytes of address space for its shadow memory at start-up, more
+# than any ulimit -v leaves: the address-space checks run in the release build only.
+if [[ -n ${ASAN_OPTIONS:-} ]]; then
+  echo "address-space limit checks skipped under AddressSanitizer"
+else
+  # Under an address-space limit of 1 GB (ulimit -v): 20,000,001 photons (2.24 GB) are refused,
+  # the fixture's small map still renders.
+  sparse_map "$TMP/large.ph" 20000001
+  limited() { (ulimit -v 1000000 && "$@"); }
+  expect_error 3 "^povcodec: $TMP/large.ph: 20000001 surface photons need about 2.2[0-9] GB to render .*, more than the [0-9.]+ GB the process may use \(its address-space limit, ulimit -v\)$" \
+    limited "$POVCODEC" render "$TMP/large.ph" --truth "$TMP/light.truth.json" \
+    --receiver "$RECEIVER" --exr "$TMP/x.exr" --threads 2
+  expect 0 limited "$POVCODEC" render "$MAP" --truth "$TRUTH" --receiver "$RECEIVER" --size 30x50 \
+    --exr "$TMP/small.exr" --threads 2
+  # An exact-direction file is held whole: one larger than the limit is refused before reading
+  # (sparse, and not even a valid file: the size decides first).
+  truncate -s 2G "$TMP/big.exact"
+  expect_error 3 "^povcodec: $TMP/big.exact: render holds the exact-direction file in memory \(2.15 GB\), more than the [0-9.]+ GB the process may use \(its address-space limit, ulimit -v\)$" \
+    limited "$POVCODEC" render "$MAP" --exact "$TMP/big.exact" --receiver "$RECEIVER" \
+    --exr "$TMP/x.exr"
+  [[ -e $TMP/x.exr ]] && fail "an EXR was written for a refused map"
+  checks=$((checks + 1))
+fi
 
 finish

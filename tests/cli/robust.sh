@@ -199,9 +199,11 @@ if id nobody >/dev/null 2>&1 && command -v su >/dev/null &&
   mkdir -m 777 nothreads
   cp m.ph nothreads/a.ph
   cp m.ph nothreads/b.ph
-  expect 0 su nobody -s /bin/bash -c "ulimit -u 1; exec \"$POVCODEC\" convert $TMP/nothreads/a.ph $TMP/nothreads/o.ph --to fs264"
+  # ASAN_OPTIONS: under AddressSanitizer, LeakSanitizer's exit check needs a thread of its own.
+  nothreads="ulimit -u 1; export ASAN_OPTIONS=detect_leaks=0; exec \"$POVCODEC\" convert"
+  expect 0 su nobody -s /bin/bash -c "$nothreads $TMP/nothreads/a.ph $TMP/nothreads/o.ph --to fs264"
   mkdir -m 777 nothreads/dir
-  expect 0 su nobody -s /bin/bash -c "ulimit -u 1; exec \"$POVCODEC\" convert $TMP/nothreads/a.ph $TMP/nothreads/b.ph -o $TMP/nothreads/dir --to fs264 -j 4"
+  expect 0 su nobody -s /bin/bash -c "$nothreads $TMP/nothreads/a.ph $TMP/nothreads/b.ph -o $TMP/nothreads/dir --to fs264 -j 4"
   cmp -s nothreads/o.ph fs.ph || fail "a conversion without threads differs"
   no_temp nothreads "no threads"
 else
