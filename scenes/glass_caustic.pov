@@ -8,10 +8,16 @@
 // Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.
 #ifndef (MapFile) #declare MapFile = "glass_caustic.ph"; #end
 #ifndef (LoadMap) #declare LoadMap = 0; #end
+// For the patched POV-Ray (tools/povray/): DirectionCode = "fs264" stores the directions with
+// that direction_code, ExactFile = "NAME.exact" saves the exact directions too (save_exact).
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 30000 #if (LoadMap) load_file #else save_file #end MapFile }
+  photons {
+    count 30000 #if (LoadMap) load_file #else save_file #end MapFile
+    #ifdef (DirectionCode) direction_code DirectionCode #end
+    #ifdef (ExactFile) save_exact ExactFile #end
+  }
 }
 camera { location <0, 3, -4> look_at <0, 0.6, 0> }
 light_source { <2.5, 5, -1.5> color rgb 1 photons { reflection on refraction on } }
