@@ -3,6 +3,7 @@
 #include "povcodec/c_api.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -12,6 +13,7 @@
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/codecs/octahedral.h"
 #include "povcodec/codecs/tuned16.h"
+#include "povcodec/format/exact_file.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/format/photon_map.h"
 #include "povcodec/format/trailer.h"
@@ -224,6 +226,81 @@ int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char*
                 message_size);
   }
   return -1;
+}
+
+int povcodec_read_exact(const char* exact_path, const char* map_path, double** xyz,
+                        uint64_t* surface_count, uint64_t* media_count, char* message,
+                        size_t message_size) {
+  if (xyz != nullptr) *xyz = nullptr;
+  try {
+    if (exact_path == nullptr || map_path == nullptr || xyz == nullptr ||
+        surface_count == nullptr || media_count == nullptr) {
+      copyMessage("povcodec_read_exact: a NULL argument", message, message_size);
+      return -1;
+    }
+    auto exact = povcodec::readExactFile(exact_path);
+    if (!exact) {
+      copyMessage(exact.error().describe(), message, message_size);
+      return -1;
+    }
+    // The same check as stats/convert/render --exact: every chunk of the map through ExactMatch.
+    auto reader = povcodec::MapReader::open(map_path);
+    if (!reader) {
+      copyMessage(reader.error().describe(), message, message_size);
+      return -1;
+    }
+    povcodec::ExactMatch match(*exact, map_path);
+    auto started = match.start(reader->layout());
+    if (!started) {
+      copyMessage(started.error().describe(), message, message_size);
+      return -1;
+    }
+    std::vector<povcodec::PhotonRecord> buffer(4096);
+    for (;;) {
+      auto chunk = reader->next(buffer);
+      if (!chunk) {
+        copyMessage(chunk.error().describe(), message, message_size);
+        return -1;
+      }
+      if (chunk->count == 0) break;
+      auto directions = match.next(*chunk, buffer);
+      if (!directions) {
+        copyMessage(directions.error().describe(), message, message_size);
+        return -1;
+      }
+    }
+    auto finished = match.finish();
+    if (!finished) {
+      copyMessage(finished.error().describe(), message, message_size);
+      return -1;
+    }
+    const size_t n = exact->directions.size();
+    auto* out = static_cast<double*>(std::malloc(3 * std::max<size_t>(n, 1) * sizeof(double)));
+    if (out == nullptr) {
+      copyMessage(std::string(exact_path) + ": out of memory", message, message_size);
+      return -1;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      out[3 * i] = exact->directions[i].x;
+      out[3 * i + 1] = exact->directions[i].y;
+      out[3 * i + 2] = exact->directions[i].z;
+    }
+    *xyz = out;
+    *surface_count = exact->surfaceCount;
+    *media_count = exact->mediaCount;
+    return 0;
+  } catch (const std::exception& e) {
+    copyMessage(std::string(exact_path ? exact_path : "(no path)") + ": " + e.what(), message,
+                message_size);
+  } catch (...) {
+    copyMessage(std::string(exact_path ? exact_path : "(no path)") + ": unexpected failure",
+                message, message_size);
+  }
+  return -1;
+}
+
+void povcodec_free(void* p) {
+  std::free(p);
 }
 
 }  // extern "C"
