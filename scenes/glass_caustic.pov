@@ -11,7 +11,13 @@
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 30000 #if (LoadMap) load_file #else save_file #end MapFile }
+  photons {
+    count 30000 #if (LoadMap) load_file #else save_file #end MapFile
+    // For the patched POV-Ray (tools/povray/, tools/render_impact.sh): ExactFile saves the exact
+    // directions (save_exact), LoadExact renders a loaded map with them (load_exact).
+    #ifdef (ExactFile) save_exact ExactFile #end
+    #ifdef (LoadExact) load_exact LoadExact #end
+  }
 }
 camera { location <0, 3, -4> look_at <0, 0.6, 0> }
 light_source { <2.5, 5, -1.5> color rgb 1 photons { reflection on refraction on } }

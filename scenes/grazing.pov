@@ -12,7 +12,13 @@
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 45000 #if (LoadMap) load_file #else save_file #end MapFile }
+  photons {
+    count 45000 #if (LoadMap) load_file #else save_file #end MapFile
+    // For the patched POV-Ray (tools/povray/, tools/render_impact.sh): ExactFile saves the exact
+    // directions (save_exact), LoadExact renders a loaded map with them (load_exact).
+    #ifdef (ExactFile) save_exact ExactFile #end
+    #ifdef (LoadExact) load_exact LoadExact #end
+  }
 }
 camera { location <6, 2, -3> look_at <0, 0.5, 0> }
 light_source { <0.5, 0.25, 0.2> color rgb 1 photons { reflection on refraction off } }

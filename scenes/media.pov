@@ -21,6 +21,7 @@ global_settings {
     count 2000 media 10 #if (LoadMap) load_file #else save_file #end MapFile
     #ifdef (DirectionCode) direction_code DirectionCode #end
     #ifdef (ExactFile) save_exact ExactFile #end
+    #ifdef (LoadExact) load_exact LoadExact #end
   }
 }
 camera { location <0, 3, -4.5> look_at <0, 0.8, 0> }

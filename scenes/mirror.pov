@@ -10,7 +10,8 @@
 #ifndef (LoadMap) #declare LoadMap = 0; #end
 // For the patched POV-Ray (tools/povray/): #declare DirectionCode = "fs264"; before including
 // this scene stores the directions with that direction_code, ExactFile = "NAME.exact" saves
-// the exact directions too (save_exact); PhotonCount (default 12000) sets
+// the exact directions too (save_exact), LoadExact = "NAME.exact" with LoadMap renders with
+// them (load_exact; tools/render_impact.sh); PhotonCount (default 12000) sets
 // how many photons are shot (tools/bench_povray.sh). Without DirectionCode the stock povray
 // renders the scene as before.
 #ifndef (PhotonCount) #declare PhotonCount = 12000; #end
@@ -25,6 +26,7 @@ global_settings {
     count PhotonCount #if (LoadMap) load_file #else save_file #end MapFile
     #ifdef (DirectionCode) direction_code DirectionCode #end
     #ifdef (ExactFile) save_exact ExactFile #end
+    #ifdef (LoadExact) load_exact LoadExact #end
   }
 }
 camera { location <3, 7, -4> look_at <-1.5, 0, 4> }
