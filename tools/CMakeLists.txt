@@ -4,4 +4,4 @@ add_executable(tune_ring_table tune_ring_table.cpp)
 target_link_libraries(tune_ring_table PRIVATE povcodec::core)
 # image_diff: compares linear EXR renders for tools/render_impact.sh (RMSE, max, visible pixels).
 add_executable(image_diff image_diff.cpp)
-target_link_libraries(image_diff PRIVATE OpenEXR::OpenEXR)
+target_link_libraries(image_diff PRIVATE povcodec_image OpenEXR::OpenEXR)

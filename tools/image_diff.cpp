@@ -5,6 +5,13 @@
 //                                   mean over the lit pixels, and visible pixels
 //   image_diff --same A B           exit 0 when A and B have identical pixels, else print the
 //                                   largest difference and exit 1
+//   image_diff --png OUT.png EXACT IMAGE...
+//                                   a side-by-side PNG: top row EXACT then each IMAGE (clamped
+//                                   to [0, 1], display gamma 2.2); bottom row black under EXACT,
+//                                   then each IMAGE's error (mean over R, G, B of IMAGE - EXACT):
+//                                   orange brighter, blue darker, one scale for every panel
+//                                   (white = the largest |error| of them all, gamma 2.2 so that
+//                                   small errors show)
 //
 // Lit: a pixel where the photons add light, max over R, G, B of (EXACT - OFF) > kLitThreshold,
 // OFF being the same scene rendered with photons off (the renders are deterministic with +WT1,
@@ -26,6 +33,8 @@
 #include <exception>
 #include <string>
 #include <vector>
+
+#include "png_image.h"
 
 namespace {
 
@@ -68,10 +77,59 @@ bool sameSize(const Image& a, const Image& b) {
   return a.width == b.width && a.height == b.height;
 }
 
+// The --png picture; returns the exit code.
+int writeStrip(const std::string& out, const std::vector<std::string>& paths) {
+  std::vector<Image> images;
+  for (const std::string& path : paths) images.push_back(readExr(path));
+  const Image& exact = images[0];
+  for (size_t i = 1; i < images.size(); ++i)
+    if (!sameSize(images[i], exact)) {
+      std::fprintf(stderr, "image_diff: %s and %s differ in size\n", paths[i].c_str(),
+                   paths[0].c_str());
+      return 3;
+    }
+  const int w = exact.width, h = exact.height, n = static_cast<int>(images.size());
+  const size_t pixels = static_cast<size_t>(w) * h;
+  auto error = [&](const Image& image, size_t p) {
+    double d = 0;
+    for (int c = 0; c < 3; ++c) d += double(image.rgb[3 * p + c]) - exact.rgb[3 * p + c];
+    return d / 3;
+  };
+  double scale = 0;
+  for (int i = 1; i < n; ++i)
+    for (size_t p = 0; p < pixels; ++p) scale = std::max(scale, std::fabs(error(images[i], p)));
+  if (scale == 0) scale = 1;
+  const int width = w * n, height = 2 * h;
+  std::vector<uint8_t> rgb(3 * static_cast<size_t>(width) * height, 0);
+  for (int i = 0; i < n; ++i)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const size_t p = static_cast<size_t>(y) * w + x;
+        uint8_t* top = &rgb[3 * (static_cast<size_t>(y) * width + i * w + x)];
+        for (int c = 0; c < 3; ++c) top[c] = static_cast<uint8_t>(level(images[i].rgb[3 * p + c]));
+        if (i == 0) continue;
+        const double e = error(images[i], p);
+        const double t = std::pow(std::min(1.0, std::fabs(e) / scale), 1.0 / kDisplayGamma);
+        // orange (255, 150, 0) brighter, blue (60, 140, 255) darker, scaled by t
+        const double bright[3] = {255, 150, 0}, dark[3] = {60, 140, 255};
+        uint8_t* bottom = &rgb[3 * (static_cast<size_t>(y + h) * width + i * w + x)];
+        for (int c = 0; c < 3; ++c)
+          bottom[c] = static_cast<uint8_t>(std::lround(t * (e > 0 ? bright[c] : dark[c])));
+      }
+  auto written = povcodec::writePng(out, width, height, rgb);
+  if (!written) {
+    std::fprintf(stderr, "image_diff: %s\n", written.error().describe().c_str());
+    return 3;
+  }
+  std::printf("%s: error scale (white) %.6g\n", out.c_str(), scale);
+  return 0;
+}
+
 int usage() {
   std::fprintf(stderr,
                "usage: image_diff EXACT.exr OFF.exr IMAGE.exr...\n"
-               "       image_diff --same A.exr B.exr\n");
+               "       image_diff --same A.exr B.exr\n"
+               "       image_diff --png OUT.png EXACT.exr IMAGE.exr...\n");
   return 2;
 }
 
@@ -94,6 +152,8 @@ int run(int argc, char** argv) {
     std::printf("%zu pixels differ, largest difference %.6g\n", differing, largest);
     return 1;
   }
+  if (argc >= 5 && std::string(argv[1]) == "--png")
+    return writeStrip(argv[2], std::vector<std::string>(argv + 3, argv + argc));
   if (argc < 4 || std::string(argv[1]).starts_with("-")) return usage();
   const Image exact = readExr(argv[1]), off = readExr(argv[2]);
   if (!sameSize(exact, off)) {

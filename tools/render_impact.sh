@@ -23,7 +23,8 @@
 #     0, 0 } }, which disables them);
 #  5. table.tsv: image_diff exact.exr off.exr SCHEME.exr... (lit pixels: exact - off > 1e-6 in
 #     some channel; RMSE and max relative to the exact render's mean over them; visible pixels:
-#     >= 2 of 255 levels after gamma 2.2).
+#     >= 2 of 255 levels after gamma 2.2); strip.png: exact, legacy, fs264, tuned16, oct24 side
+#     by side over their error images on one scale (image_diff --png).
 # Prints a Markdown table of every scene and scheme on stdout; progress on stderr. Exit 0, 1 when
 # a check failed (the maps are not the same photons), 2 usage, 3 a render or tool failed.
 #
@@ -150,6 +151,8 @@ PYEOF
   (cd "$dir" && "$IMAGE_DIFF" exact.exr off.exr "${SCHEMES[@]/%/.exr}") >"$dir/table.tsv" ||
     fail "$name: image_diff failed"
   [[ -n $floor ]] && echo "# exact vs exact2: $floor" >>"$dir/table.tsv"
+  (cd "$dir" && "$IMAGE_DIFF" --png strip.png exact.exr "${SCHEMES[@]/%/.exr}") >/dev/null ||
+    fail "$name: image_diff --png failed"
   while IFS=$'\t' read -r image pixels lit mean rmse max visible; do
     [[ $image == image || $image == \#* ]] && continue
     table+=$'\n'"| $name | ${image%.exr} | $rmse | $max | $visible of $pixels ($lit lit) |"
