@@ -3,12 +3,14 @@
 #include "povcodec/c_api.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
 
+#include "povcodec/c_api_exact.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/codecs/octahedral.h"
@@ -59,6 +61,11 @@ void setPlusX(double out[3]) {
   out[1] = 0;
   out[2] = 0;
 }
+
+// load_exact's table (povcodec_use_exact_directions): the pointer is published after the count
+// it covers, so a reader that sees the pointer sees its count.
+std::atomic<uint64_t> exactCount{0};
+std::atomic<const double*> exactTable{nullptr};
 
 void copyMessage(const std::string& text, char* message, size_t size) {
   if (message == nullptr || size == 0) return;
@@ -117,6 +124,15 @@ int povcodec_decode(int scheme, uint32_t code, double out[3]) {
     case POVCODEC_OCT24:
       d = povcodec::oct24Decode(code);
       break;
+    case POVCODEC_EXACT_INDEX: {
+      const double* table = exactTable.load(std::memory_order_acquire);
+      if (table == nullptr || code >= exactCount.load(std::memory_order_relaxed)) {
+        setPlusX(out);
+        return -1;
+      }
+      d = {table[3 * size_t{code}], table[3 * size_t{code} + 1], table[3 * size_t{code} + 2]};
+      break;
+    }
     default:
       setPlusX(out);
       return -1;
@@ -140,6 +156,7 @@ int povcodec_put_direction(int scheme, uint32_t code, unsigned char bytes[3]) {
       bytes[2] = static_cast<unsigned char>(code >> 8);
       return 0;
     case POVCODEC_OCT24:  // photon_map.h: bytes 17-19, little-endian whatever the map's order
+    case POVCODEC_EXACT_INDEX:
       bytes[0] = static_cast<unsigned char>(code);
       bytes[1] = static_cast<unsigned char>(code >> 8);
       bytes[2] = static_cast<unsigned char>(code >> 16);
@@ -156,6 +173,7 @@ uint32_t povcodec_get_direction(int scheme, const unsigned char bytes[3]) {
     case POVCODEC_TUNED16:
       return bytes[1] | static_cast<uint32_t>(bytes[2]) << 8;
     case POVCODEC_OCT24:
+    case POVCODEC_EXACT_INDEX:
       return bytes[0] | static_cast<uint32_t>(bytes[1]) << 8 |
              static_cast<uint32_t>(bytes[2]) << 16;
   }

@@ -33,14 +33,13 @@ extern "C" {
 
 /* Direction scheme ids, as stored in the trailer. */
 enum {
-  POVCODEC_LEGACY = 0,  /* POV-Ray 3.7's two truncated angle bytes */
-  POVCODEC_FS264 = 1,   /* FS264 (POV-Ray task 264), nearest encoder */
+  POVCODEC_LEGACY = 0, /* POV-Ray 3.7's two truncated angle bytes */
+  POVCODEC_FS264 = 1,  /* FS264 (POV-Ray task 264), nearest encoder */
   POVCODEC_TUNED16 = 2, /* povcodec's tuned 16-bit ring table, nearest encoder */
   POVCODEC_OCT24 = 3    /* octahedral 12:12 in 24 bits, round to nearest */
 };
 
-/* The id of a scheme name ("legacy", "fs264", "tuned16", "oct24"), or -1 for any other string or
- * NULL. */
+/* The id of a scheme name ("legacy", "fs264", "tuned16", "oct24"), or -1 for any other string or NULL. */
 int povcodec_scheme_id(const char* name);
 
 /* The name of a scheme id, or NULL when the id is unknown. */
@@ -95,19 +94,6 @@ struct povcodec_map_facts {
  * fit: "PATH: byte OFFSET: what is wrong". */
 int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char* message,
                        size_t message_size);
-
-/* load_exact (measurement): reads the exact-direction file at exact_path (format/exact_file.h:
- * each photon's direction before encoding, as save_exact writes it) and checks with povcodec's
- * map reader that it belongs to the map at map_path (the counts and the CRC-32 of the records'
- * locations). Returns 0 and sets *xyz to a malloc'd array of 3 x (surface + media) doubles, x, y,
- * z per photon, surface then media in the map's record order (free it with povcodec_free), and
- * the counts; otherwise -1, *xyz = NULL, and `message` as for povcodec_check_map. */
-int povcodec_read_exact(const char* exact_path, const char* map_path, double** xyz,
-                        uint64_t* surface_count, uint64_t* media_count, char* message,
-                        size_t message_size);
-
-/* Frees what povcodec_read_exact allocated (NULL is allowed). */
-void povcodec_free(void* p);
 
 #ifdef __cplusplus
 }
