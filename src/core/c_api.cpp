@@ -321,4 +321,13 @@ void povcodec_free(void* p) {
   std::free(p);
 }
 
+int povcodec_use_exact_directions(const double* xyz, uint64_t count) {
+  if (count > POVCODEC_EXACT_INDEX_LIMIT) return -1;
+  if (xyz == nullptr) count = 0;
+  exactTable.store(nullptr, std::memory_order_release);
+  exactCount.store(count, std::memory_order_relaxed);
+  exactTable.store(xyz, std::memory_order_release);
+  return 0;
+}
+
 }  // extern "C"
