@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,19 @@ void copyMessage(const std::string& text, char* message, size_t size) {
   const size_t n = std::min(text.size(), size - 1);
   std::memcpy(message, text.data(), n);
   message[n] = '\0';
+}
+
+// Reads the whole map, handing each chunk and the buffer that holds it to visit (returning
+// Result<void>); the first error, the reader's or visit's, stops it.
+template <class Visit>
+povcodec::Result<void> readWholeMap(povcodec::MapReader& reader, Visit visit) {
+  std::vector<povcodec::PhotonRecord> buffer(4096);
+  for (;;) {
+    auto chunk = reader.next(buffer);
+    if (!chunk) return povcodec::unexpected(chunk.error());
+    if (chunk->count == 0) return {};
+    if (auto ok = visit(*chunk, std::span<const povcodec::PhotonRecord>(buffer)); !ok) return ok;
+  }
 }
 
 }  // namespace
@@ -219,16 +233,14 @@ int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char*
       copyMessage(reader.error().describe(), message, message_size);
       return -1;
     }
-    std::vector<povcodec::PhotonRecord> buffer(4096);
     uint64_t records[2] = {0, 0};  // surface, media
-    for (;;) {
-      auto chunk = reader->next(buffer);
-      if (!chunk) {
-        copyMessage(chunk.error().describe(), message, message_size);
-        return -1;
-      }
-      if (chunk->count == 0) break;
-      records[chunk->section == povcodec::Section::surface ? 0 : 1] += chunk->count;
+    auto read = readWholeMap(*reader, [&](const povcodec::Chunk& chunk, auto) {
+      records[chunk.section == povcodec::Section::surface ? 0 : 1] += chunk.count;
+      return povcodec::Result<void>{};
+    });
+    if (!read) {
+      copyMessage(read.error().describe(), message, message_size);
+      return -1;
     }
     const povcodec::MapLayout& layout = reader->layout();
     facts->scheme = static_cast<int>(layout.scheme);
@@ -273,19 +285,14 @@ int povcodec_read_exact(const char* exact_path, const char* map_path, double** x
       copyMessage(started.error().describe(), message, message_size);
       return -1;
     }
-    std::vector<povcodec::PhotonRecord> buffer(4096);
-    for (;;) {
-      auto chunk = reader->next(buffer);
-      if (!chunk) {
-        copyMessage(chunk.error().describe(), message, message_size);
-        return -1;
-      }
-      if (chunk->count == 0) break;
-      auto directions = match.next(*chunk, buffer);
-      if (!directions) {
-        copyMessage(directions.error().describe(), message, message_size);
-        return -1;
-      }
+    auto read = readWholeMap(*reader, [&](const povcodec::Chunk& chunk, auto records) {
+      auto directions = match.next(chunk, records);
+      return directions ? povcodec::Result<void>{}
+                        : povcodec::Result<void>(povcodec::unexpected(directions.error()));
+    });
+    if (!read) {
+      copyMessage(read.error().describe(), message, message_size);
+      return -1;
     }
     auto finished = match.finish();
     if (!finished) {
