@@ -29,13 +29,18 @@ cp "$TMP/impact/mirror/mirror.legacy.ph" "$d/mirror.ph"
 checks=$((checks + 1))
 if povray_run "$PATCHED_POVRAY" "$d" "$(scene mirror "" '#declare LoadMap = 1; #declare LoadExact = "other.exact";')"; then
   fail "load_exact accepted another map's exact file"
-elif [[ $(grep -c 'Cannot use load_exact: other.exact: ' "$d/log") -ne 1 ]]; then
-  fail "no one error naming other.exact: $(grep -i 'error\|exact' "$d/log" | head -n 5)"
+else
+  flat_log "$d"  # POV-Ray wraps its messages at 80 columns
+  if [[ $(grep -o 'Cannot use load_exact: other.exact: ' "$d/log.flat" | wc -l) -ne 1 ]]; then
+    fail "no one error naming other.exact: $(tail -n 8 "$d/log")"
+  else
+    grep -o 'Cannot use load_exact: .*' "$d/log.flat" | sed 's/ Render failed.*//; s/ Fatal error.*//'
+  fi
 fi
 checks=$((checks + 1))
 if povray_run "$PATCHED_POVRAY" "$d" "$(scene mirror "" '#declare LoadExact = "other.exact";')"; then
   fail "load_exact without load_file was accepted"
-elif ! grep -q 'load_exact "other.exact" needs load_file' "$d/log"; then
+elif ! { flat_log "$d" && grep -q 'load_exact "other.exact" needs load_file' "$d/log.flat"; }; then
   fail "no parse error for load_exact without load_file: $(grep -i 'error' "$d/log" | head -n 3)"
 fi
 
