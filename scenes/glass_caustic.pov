@@ -9,7 +9,8 @@
 #ifndef (MapFile) #declare MapFile = "glass_caustic.ph"; #end
 #ifndef (LoadMap) #declare LoadMap = 0; #end
 // For the patched POV-Ray (tools/povray/): DirectionCode = "fs264" stores the directions with
-// that direction_code, ExactFile = "NAME.exact" saves the exact directions too (save_exact).
+// that direction_code, ExactFile = "NAME.exact" saves the exact directions too (save_exact),
+// LoadExact = "NAME.exact" renders a loaded map with them (load_exact, tools/render_impact.sh).
 
 global_settings {
   assumed_gamma 1.0
@@ -17,6 +18,7 @@ global_settings {
     count 30000 #if (LoadMap) load_file #else save_file #end MapFile
     #ifdef (DirectionCode) direction_code DirectionCode #end
     #ifdef (ExactFile) save_exact ExactFile #end
+    #ifdef (LoadExact) load_exact LoadExact #end
   }
 }
 camera { location <0, 3, -4> look_at <0, 0.6, 0> }

@@ -3,15 +3,20 @@
 #include "povcodec/c_api.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "povcodec/c_api_exact.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/codecs/octahedral.h"
 #include "povcodec/codecs/tuned16.h"
+#include "povcodec/format/exact_file.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/format/photon_map.h"
 #include "povcodec/format/trailer.h"
@@ -58,11 +63,29 @@ void setPlusX(double out[3]) {
   out[2] = 0;
 }
 
+// load_exact's table (povcodec_use_exact_directions): the pointer is published after the count
+// it covers, so a reader that sees the pointer sees its count.
+std::atomic<uint64_t> exactCount{0};
+std::atomic<const double*> exactTable{nullptr};
+
 void copyMessage(const std::string& text, char* message, size_t size) {
   if (message == nullptr || size == 0) return;
   const size_t n = std::min(text.size(), size - 1);
   std::memcpy(message, text.data(), n);
   message[n] = '\0';
+}
+
+// Reads the whole map, handing each chunk and the buffer that holds it to visit (returning
+// Result<void>); the first error, the reader's or visit's, stops it.
+template <class Visit>
+povcodec::Result<void> readWholeMap(povcodec::MapReader& reader, Visit visit) {
+  std::vector<povcodec::PhotonRecord> buffer(4096);
+  for (;;) {
+    auto chunk = reader.next(buffer);
+    if (!chunk) return povcodec::unexpected(chunk.error());
+    if (chunk->count == 0) return {};
+    if (auto ok = visit(*chunk, std::span<const povcodec::PhotonRecord>(buffer)); !ok) return ok;
+  }
 }
 
 }  // namespace
@@ -115,6 +138,15 @@ int povcodec_decode(int scheme, uint32_t code, double out[3]) {
     case POVCODEC_OCT24:
       d = povcodec::oct24Decode(code);
       break;
+    case POVCODEC_EXACT_INDEX: {
+      const double* table = exactTable.load(std::memory_order_acquire);
+      if (table == nullptr || code >= exactCount.load(std::memory_order_relaxed)) {
+        setPlusX(out);
+        return -1;
+      }
+      d = {table[3 * size_t{code}], table[3 * size_t{code} + 1], table[3 * size_t{code} + 2]};
+      break;
+    }
     default:
       setPlusX(out);
       return -1;
@@ -138,6 +170,7 @@ int povcodec_put_direction(int scheme, uint32_t code, unsigned char bytes[3]) {
       bytes[2] = static_cast<unsigned char>(code >> 8);
       return 0;
     case POVCODEC_OCT24:  // photon_map.h: bytes 17-19, little-endian whatever the map's order
+    case POVCODEC_EXACT_INDEX:
       bytes[0] = static_cast<unsigned char>(code);
       bytes[1] = static_cast<unsigned char>(code >> 8);
       bytes[2] = static_cast<unsigned char>(code >> 16);
@@ -154,6 +187,7 @@ uint32_t povcodec_get_direction(int scheme, const unsigned char bytes[3]) {
     case POVCODEC_TUNED16:
       return bytes[1] | static_cast<uint32_t>(bytes[2]) << 8;
     case POVCODEC_OCT24:
+    case POVCODEC_EXACT_INDEX:
       return bytes[0] | static_cast<uint32_t>(bytes[1]) << 8 |
              static_cast<uint32_t>(bytes[2]) << 16;
   }
@@ -199,16 +233,14 @@ int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char*
       copyMessage(reader.error().describe(), message, message_size);
       return -1;
     }
-    std::vector<povcodec::PhotonRecord> buffer(4096);
     uint64_t records[2] = {0, 0};  // surface, media
-    for (;;) {
-      auto chunk = reader->next(buffer);
-      if (!chunk) {
-        copyMessage(chunk.error().describe(), message, message_size);
-        return -1;
-      }
-      if (chunk->count == 0) break;
-      records[chunk->section == povcodec::Section::surface ? 0 : 1] += chunk->count;
+    auto read = readWholeMap(*reader, [&](const povcodec::Chunk& chunk, auto) {
+      records[chunk.section == povcodec::Section::surface ? 0 : 1] += chunk.count;
+      return povcodec::Result<void>{};
+    });
+    if (!read) {
+      copyMessage(read.error().describe(), message, message_size);
+      return -1;
     }
     const povcodec::MapLayout& layout = reader->layout();
     facts->scheme = static_cast<int>(layout.scheme);
@@ -224,6 +256,85 @@ int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char*
                 message_size);
   }
   return -1;
+}
+
+int povcodec_read_exact(const char* exact_path, const char* map_path, double** xyz,
+                        uint64_t* surface_count, uint64_t* media_count, char* message,
+                        size_t message_size) {
+  if (xyz != nullptr) *xyz = nullptr;
+  try {
+    if (exact_path == nullptr || map_path == nullptr || xyz == nullptr ||
+        surface_count == nullptr || media_count == nullptr) {
+      copyMessage("povcodec_read_exact: a NULL argument", message, message_size);
+      return -1;
+    }
+    auto exact = povcodec::readExactFile(exact_path);
+    if (!exact) {
+      copyMessage(exact.error().describe(), message, message_size);
+      return -1;
+    }
+    // The same check as stats/convert/render --exact: every chunk of the map through ExactMatch.
+    auto reader = povcodec::MapReader::open(map_path);
+    if (!reader) {
+      copyMessage(reader.error().describe(), message, message_size);
+      return -1;
+    }
+    povcodec::ExactMatch match(*exact, map_path);
+    auto started = match.start(reader->layout());
+    if (!started) {
+      copyMessage(started.error().describe(), message, message_size);
+      return -1;
+    }
+    auto read = readWholeMap(*reader, [&](const povcodec::Chunk& chunk, auto records) {
+      auto directions = match.next(chunk, records);
+      return directions ? povcodec::Result<void>{}
+                        : povcodec::Result<void>(povcodec::unexpected(directions.error()));
+    });
+    if (!read) {
+      copyMessage(read.error().describe(), message, message_size);
+      return -1;
+    }
+    auto finished = match.finish();
+    if (!finished) {
+      copyMessage(finished.error().describe(), message, message_size);
+      return -1;
+    }
+    const size_t n = exact->directions.size();
+    auto* out = static_cast<double*>(std::malloc(3 * std::max<size_t>(n, 1) * sizeof(double)));
+    if (out == nullptr) {
+      copyMessage(std::string(exact_path) + ": out of memory", message, message_size);
+      return -1;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      out[3 * i] = exact->directions[i].x;
+      out[3 * i + 1] = exact->directions[i].y;
+      out[3 * i + 2] = exact->directions[i].z;
+    }
+    *xyz = out;
+    *surface_count = exact->surfaceCount;
+    *media_count = exact->mediaCount;
+    return 0;
+  } catch (const std::exception& e) {
+    copyMessage(std::string(exact_path ? exact_path : "(no path)") + ": " + e.what(), message,
+                message_size);
+  } catch (...) {
+    copyMessage(std::string(exact_path ? exact_path : "(no path)") + ": unexpected failure",
+                message, message_size);
+  }
+  return -1;
+}
+
+void povcodec_free(void* p) {
+  std::free(p);
+}
+
+int povcodec_use_exact_directions(const double* xyz, uint64_t count) {
+  if (count > POVCODEC_EXACT_INDEX_LIMIT) return -1;
+  if (xyz == nullptr) count = 0;
+  exactTable.store(nullptr, std::memory_order_release);
+  exactCount.store(count, std::memory_order_relaxed);
+  exactTable.store(xyz, std::memory_order_release);
+  return 0;
 }
 
 }  // extern "C"

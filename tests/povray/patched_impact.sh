@@ -1,0 +1,47 @@
+# load_exact (patch 0005) and tools/render_impact.sh on the mirror scene at 64 x 48, 3000 photons:
+#  - the script runs: same photons in all four maps, the two exact renders identical, a table
+#    row per scheme;
+#  - the photons light pixels in the exact render (against photons off);
+#  - load_exact refuses another map's exact file with one error naming it, and without
+#    load_file is a parse error.
+source "$SRC/tests/lib.sh"
+source "$SRC/tests/povray/lib/patched_povray.sh"
+IMAGE_DIFF=$(dirname "$POVCODEC")/tools/image_diff
+export PATCHED_POVRAY POVCODEC IMAGE_DIFF
+
+expect 0 bash "$SRC/tools/render_impact.sh" -o "$TMP/impact" -W 64 -H 48 -c 3000 "$SRC/scenes/mirror.pov"
+cp "$TMP/out" "$TMP/table.md"
+[[ $(grep -c '^| mirror | ' "$TMP/table.md") -eq 4 ]] || fail "not four scheme rows: $(cat "$TMP/table.md")"
+grep -q 'noise floor' "$TMP/err" && fail "the two exact renders differ: $(grep 'noise floor' "$TMP/err")"
+t=$TMP/impact/mirror/table.tsv
+# The photons light the floor in the exact render (lit pixels > 0). On this scene's plain
+# diffuse floor every scheme rendered pixel-identical to the exact render (RMSE 0 at 64x48),
+# so no ordering of the schemes is asserted here.
+checks=$((checks + 1))
+lit=$(awk -F'\t' '$1 == "legacy.exr" { print $3 }' "$t")
+[[ ${lit:-0} -gt 0 ]] || fail "no lit pixels: $(cat "$t")"
+
+# Another map's exact file: a second shoot with other photons.
+d=$TMP/other
+povray_run "$PATCHED_POVRAY" "$d" "$(scene mirror "" '#declare PhotonCount = 2000; #declare ExactFile = "other.exact";')" ||
+  fail "the second shoot failed: $(tail -n 3 "$d/log")"
+cp "$TMP/impact/mirror/mirror.legacy.ph" "$d/mirror.ph"
+checks=$((checks + 1))
+if povray_run "$PATCHED_POVRAY" "$d" "$(scene mirror "" '#declare LoadMap = 1; #declare LoadExact = "other.exact";')"; then
+  fail "load_exact accepted another map's exact file"
+else
+  flat_log "$d"  # POV-Ray wraps its messages at 80 columns
+  if [[ $(grep -o 'Cannot use load_exact: other.exact: ' "$d/log.flat" | wc -l) -ne 1 ]]; then
+    fail "no one error naming other.exact: $(tail -n 8 "$d/log")"
+  else
+    grep -o 'Cannot use load_exact: .*' "$d/log.flat" | sed 's/ Render failed.*//; s/ Fatal error.*//'
+  fi
+fi
+checks=$((checks + 1))
+if povray_run "$PATCHED_POVRAY" "$d" "$(scene mirror "" '#declare LoadExact = "other.exact";')"; then
+  fail "load_exact without load_file was accepted"
+elif ! { flat_log "$d" && grep -q 'load_exact "other.exact" needs load_file' "$d/log.flat"; }; then
+  fail "no parse error for load_exact without load_file: $(grep -i 'error' "$d/log" | head -n 3)"
+fi
+
+finish
