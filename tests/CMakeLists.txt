@@ -18,6 +18,11 @@ set_tests_properties(render_scenes PROPERTIES FIXTURES_SETUP scene_maps TIMEOUT 
 gtest_discover_tests(povcodec_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES FIXTURES_REQUIRED scene_maps)
 
+# povcodec render's estimate against the patched POV-Ray's render of it (tests/povray/patched_render.sh
+# finds it beside the binary, as $(dirname $POVCODEC)/tests/render_compare).
+add_executable(render_compare povray/lib/render_compare.cpp)
+target_link_libraries(render_compare PRIVATE OpenEXR::OpenEXR)
+
 # Shell tests: each tests/cli/NAME.sh and tests/povray/NAME.sh is one CTest entry. They get the
 # binary and the source tree through the environment; tests/lib.sh holds their shared helpers.
 foreach(kind cli povray)

@@ -43,6 +43,7 @@ struct RenderFlags {
   int threads = 0;
   double radius = 0;
   std::vector<int> gather = {20, 100};
+  std::string gatherTree = "map";
   OutputFlags output;
   ReadFlags read;
 };
@@ -128,6 +129,14 @@ std::string excludedText(const LoadReport& r) {
   return s;
 }
 
+// Which kd-tree the gather searched, and why (irradiance.h, photon_gather.h).
+std::string treeText(const Context& c) {
+  if (c.image.mapTree) return "the map's own kd-tree, searched as POV-Ray searches it";
+  if (c.flags.gatherTree == "exact") return "an exact kd-tree (--gather-tree exact)";
+  if (!c.load.mapTree) return "an exact kd-tree (the records are not a tree POV-Ray built)";
+  return "an exact kd-tree (photons left out break the map's)";
+}
+
 void printTable(const Context& c, std::ostream& out) {
   const auto& l = c.load;
   const auto& img = c.image;
@@ -139,7 +148,7 @@ void printTable(const Context& c, std::ostream& out) {
   out << "receiver: " << c.flags.receiver << ", " << img.width << " x " << img.height
       << " pixels; gather radius " << general(img.baseRadius)
       << (c.autoRadius ? " (automatic, as POV-Ray's)" : " (--radius)") << ", gather "
-      << c.flags.gather[0] << ".." << c.flags.gather[1] << " photons\n";
+      << c.flags.gather[0] << ".." << c.flags.gather[1] << " photons from " << treeText(c) << "\n";
   out << "directions: truth = exact from "
       << (c.flags.exact.empty() ? c.flags.truth : "the exact-direction file " + c.flags.exact)
       << "; each codec = its encoding of the truth, decoded (what a POV-Ray built with it shows)\n";
@@ -186,6 +195,7 @@ void printJson(const Context& c, std::ostream& out) {
   j["gather_radius_automatic"] = c.autoRadius;
   j["gather_min"] = c.flags.gather[0];
   j["gather_max"] = c.flags.gather[1];
+  j["gather_tree"] = img.mapTree ? "map" : "exact";
   j["lit_pixels"] = img.litPixels;
   j["truth_mean"] = img.truthMean;
   j["codecs"] = nlohmann::ordered_json::array();
@@ -217,6 +227,7 @@ ExrImage toExr(const IrradianceImage& img, const RenderFlags& f) {
       {"povcodec.truth", f.exact.empty() ? f.truth : f.exact},
       {"povcodec.receiver", f.receiver},
       {"povcodec.gather_radius", general(img.baseRadius)},
+      {"povcodec.gather_tree", img.mapTree ? "map" : "exact"},
       {"povcodec.channels",
        "SET.Y: POV-Ray's surface photon estimate (luminance, per unit area) with the directions "
        "of SET (truth = exact; a codec = its encoding of the truth, decoded); CODEC.error.Y: "
@@ -384,6 +395,7 @@ int run(const RenderFlags& f) {
   o.gather.radius = f.radius;
   o.gather.minCount = f.gather[0];
   o.gather.maxCount = f.gather[1];
+  o.exactTree = f.gatherTree == "exact";
   const IrradianceImage image = renderIrradiance(*photons, *receiver, o);
 
   if (auto ok = writeExr(f.exr, toExr(image, f), f.output.rules({f.map, f.truth, f.receiver}));
@@ -480,6 +492,12 @@ Command setupRender(CLI::App& root) {
   app->add_option("--gather", f->gather, "MIN,MAX photons per gather (POV-Ray's gather)")
       ->delimiter(',')
       ->expected(2)
+      ->capture_default_str();
+  app->add_option("--gather-tree", f->gatherTree,
+                  "map: search the map's own kd-tree as POV-Ray does (where the records are one "
+                  "POV-Ray built, none left out; else exact); exact: an exact tree, the nearest "
+                  "photons POV-Ray means to gather")
+      ->check(CLI::IsMember({"map", "exact"}))
       ->capture_default_str();
   f->read.add(app);
   f->output.add(app);

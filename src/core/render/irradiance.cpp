@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "povcodec/codecs/legacy.h"
+#include "povcodec/format/kd_tree_check.h"
 
 namespace povcodec {
 
@@ -103,6 +104,16 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
   if (match)
     if (auto ok = match->finish(); !ok) return povcodec::unexpected(ok.error());
   r.surface = records.size();
+  {
+    // Is the record order the tree POV-Ray built? Then the render searches it as POV-Ray does.
+    KdTreeCheck tree(records.size());
+    for (const PhotonRecord& rec : records) {
+      float loc[3];
+      photonLocation(rec, r.layout.endian, loc);
+      tree.add(loc, rec.info);
+    }
+    r.mapTree = tree.finish().ok();
+  }
 
   // ... then each photon's location, flux and true direction, side by side ...
   const size_t n = records.size();
@@ -159,8 +170,10 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
   for (int k = 0; k < 8; ++k)
     if (excluded[k]) r.excluded.emplace_back(static_cast<Unexplained>(k), excluded[k]);
   if (report) *report = r;
-  return makeRenderPhotons(std::move(locations), std::move(flux), std::move(directions), codecs,
-                           threads);
+  auto photons = makeRenderPhotons(std::move(locations), std::move(flux), std::move(directions),
+                                   codecs, threads);
+  photons.mapOrder = r.mapTree && kept == n;  // a photon left out breaks the tree
+  return photons;
 }
 
 }  // namespace
@@ -205,7 +218,9 @@ IrradianceImage renderIrradiance(const RenderPhotons& photons, const Receiver& r
   int threads = threadCount(options.threads);
   threads = std::min(threads, std::max(1, img.height));
   img.threads = threads;
-  const PhotonTree tree(photons.locations, threads);
+  img.mapTree = photons.mapOrder && !options.exactTree;
+  const PhotonTree tree = img.mapTree ? PhotonTree::mapOrder(photons.locations)
+                                      : PhotonTree(photons.locations, threads);
   img.baseRadius = options.gather.radius > 0
                        ? options.gather.radius
                        : autoGatherRadius(tree, photons.locations, options.gather.maxCount);

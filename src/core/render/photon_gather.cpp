@@ -8,8 +8,17 @@
 namespace povcodec {
 
 // ---- kd-tree -----------------------------------------------------------------------------------
-// Implicit layout, as POV-Ray's: the node of range [lo, hi) sits at mid = lo + (hi - lo) / 2,
-// its left subtree in [lo, mid), its right in [mid + 1, hi).
+// Implicit layout: the node of range [lo, hi) sits at mid, its left subtree in [lo, mid), its
+// right in [mid + 1, hi). The exact tree puts mid at lo + (hi - lo) / 2; a map POV-Ray wrote has
+// it at (lo + hi - 1) >> 1, its (first + last) / 2 (mapMid).
+
+namespace {
+
+size_t mapMid(size_t lo, size_t hi) {
+  return lo + (hi - lo - 1) / 2;
+}
+
+}  // namespace
 
 PhotonTree::PhotonTree(std::span<const std::array<float, 3>> locations, int threads) {
   nodes_.resize(locations.size());
@@ -50,6 +59,37 @@ void PhotonTree::build(size_t lo, size_t hi, int threads) {
   }
 }
 
+PhotonTree PhotonTree::mapOrder(std::span<const std::array<float, 3>> locations) {
+  PhotonTree t;
+  t.mapOrder_ = true;
+  t.nodes_.resize(locations.size());
+  for (size_t i = 0; i < locations.size(); ++i)
+    t.nodes_[i] = {
+        {locations[i][0], locations[i][1], locations[i][2]}, static_cast<uint32_t>(i), 0};
+  t.assignMapAxes(0, t.nodes_.size());
+  return t;
+}
+
+void PhotonTree::assignMapAxes(size_t lo, size_t hi) {
+  while (hi - lo > 1) {
+    // The range's extent in float, as the map stores it; the widest axis, ties to the lower one.
+    float mn[3], mx[3];
+    for (int a = 0; a < 3; ++a) mn[a] = mx[a] = nodes_[lo].p[a];
+    for (size_t i = lo + 1; i < hi; ++i)
+      for (int a = 0; a < 3; ++a) {
+        mn[a] = std::min(mn[a], nodes_[i].p[a]);
+        mx[a] = std::max(mx[a], nodes_[i].p[a]);
+      }
+    uint32_t axis = 0;
+    for (uint32_t a = 1; a < 3; ++a)
+      if (mx[a] - mn[a] > mx[axis] - mn[axis]) axis = a;
+    const size_t mid = mapMid(lo, hi);
+    nodes_[mid].axis = axis;
+    assignMapAxes(lo, mid);
+    lo = mid + 1;
+  }
+}
+
 struct PhotonTree::Search {
   const std::vector<Node>& nodes;
   double pt[3];
@@ -60,10 +100,11 @@ struct PhotonTree::Search {
   double bound;  // squared: sizeSq until more than maxCount photons were in range
   bool overflow = false;
   std::vector<std::pair<double, uint32_t>>& heap;  // max-heap on distance
+  bool mapOrder = false;
 
   void visit(size_t lo, size_t hi) {
     while (lo < hi) {
-      const size_t mid = lo + (hi - lo) / 2;
+      const size_t mid = mapOrder ? mapMid(lo, hi) : lo + (hi - lo) / 2;
       const Node& n = nodes[mid];
       const double delta = pt[n.axis] - n.p[n.axis];
       if (delta * delta < bound) consider(n);
@@ -92,8 +133,10 @@ struct PhotonTree::Search {
     }
     // Full: a (maxCount + 1)-th photon in range. It replaces the farthest kept if nearer, and
     // from now on only photons nearer than the farthest kept can get in.
+    // POV-Ray (FullPQInsert) replaces the farthest kept by any photon within the bound, which
+    // the first time is the search size: that first one goes in even when it is farther.
     overflow = true;
-    if (d2 < heap.front().first) {
+    if (d2 < heap.front().first || mapOrder) {
       std::pop_heap(heap.begin(), heap.end());
       heap.back() = {d2, n.index};
       std::push_heap(heap.begin(), heap.end());
@@ -114,7 +157,8 @@ void PhotonTree::gather(Vec3 point, const Vec3* normal, double size, int maxCoun
            static_cast<size_t>(std::max(maxCount, 0)),
            size * size,
            false,
-           heap};
+           heap,
+           mapOrder_};
   if (maxCount > 0) s.visit(0, nodes_.size());
   out.radius = s.overflow ? std::sqrt(heap.front().first) : size;
   out.photons.clear();

@@ -77,6 +77,10 @@ struct RenderPhotons {
   std::vector<double> flux;  // luminance
   PhotonDirections truth;    // name "truth"
   std::vector<PhotonDirections> codecs;
+  // The locations are a map's surface records in file order, a kd-tree POV-Ray built (its
+  // check passed) with none left out: the render searches that tree as POV-Ray does
+  // (PhotonTree::mapOrder). False: an exact tree is built over them.
+  bool mapOrder = false;
 };
 
 struct LoadReport {
@@ -87,6 +91,9 @@ struct LoadReport {
   // Legacy maps: photons whose stored code equals the legacy encoding of their truth direction
   // (all of them for a map POV-Ray wrote of a scene the model describes).
   uint64_t storedMatchesFresh = 0;
+  // The surface section's kd-tree check (format/kd_tree_check.h): whether the records are the
+  // tree POV-Ray built, which the render then searches (RenderPhotons::mapOrder).
+  bool mapTree = false;
 };
 
 // Reads the map's surface photons and gives each its exact direction under `truth` and each
@@ -118,6 +125,9 @@ struct RenderOptions {
   int height = 200;
   GatherSettings gather;
   int threads = 0;  // 0: every core (std::thread::hardware_concurrency)
+  // Gather from an exact tree even where the photons are the map's own tree (render
+  // --gather-tree exact): the gather POV-Ray means to do, not the one it does.
+  bool exactTree = false;
 };
 
 // A codec's estimate against the truth's, over the lit pixels (at least one photon gathered),
@@ -132,6 +142,7 @@ struct ChannelFigures {
 struct IrradianceImage {
   int width = 0, height = 0;
   double baseRadius = 0;               // minGatherRad used (given or automatic)
+  bool mapTree = false;                // searched the map's own kd-tree (PhotonTree::mapOrder)
   int threads = 1;                     // threads used (the pixels do not depend on it)
   std::vector<PhotonDirections> sets;  // names only (directions empty): truth, then codecs
   // estimates[k][row * width + column], k as in `sets`.

@@ -13,13 +13,22 @@
 // between 1 and minExpandCount - 1 photons. Defaults are POV-Ray's (gather 20, 100;
 // expand_thresholds 0.2, 35; two steps).
 //
+// Which tree: POV-Ray searches the kd-tree stored in the map (the record order; the loader does
+// not rebuild it), whose inexact median selection leaves some records on the wrong side
+// (povcodec info counts them): where the search prunes such a branch it misses a photon and
+// takes a farther one, so r grows and the pixel darkens. Its bounded heap also lets the first
+// photon beyond maxCount replace the farthest kept even when it is farther still
+// (PhotonGatherer::FullPQInsert). PhotonTree::mapOrder searches the map's tree that way, as
+// POV-Ray does; measured against the patched POV-Ray (README, render) it gives the same pixels
+// to the precision of POV-Ray's OpenEXR file (half floats), where the exact tree was off by
+// 0.31% RMSE and up to 7.6% in single pixels on the mirror scene's flat floor (each darker in
+// POV-Ray). The PhotonTree(locations) constructor builds an exact tree and keeps exactly the
+// maxCount nearest, the gather POV-Ray means to do: used where the records are not a tree
+// POV-Ray built (synthetic photons, photons left out) or asked for (render --gather-tree exact).
 // Where povcodec differs, on purpose:
-//  - POV-Ray searches the kd-tree stored in the map, whose inexact median selection leaves some
-//    records on the wrong side (povcodec info counts them), so it can miss a photon; and its
-//    bounded heap can, once, swap the farthest photon for a farther one. PhotonTree builds an
-//    exact tree and keeps exactly the maxCount nearest: the gather POV-Ray means to do.
 //  - The automatic base radius (no `radius` given) follows setGatherOptions but samples evenly
-//    spaced records instead of std::rand(), so it is reproducible.
+//    spaced records instead of std::rand(), so it is reproducible; POV-Ray given the same
+//    `radius` gathers the same photons.
 // Neither depends on directions: every direction set (truth, each codec) is weighed over the
 // very same photons and the same r, so any difference between them is the direction alone.
 #pragma once
@@ -76,6 +85,12 @@ class PhotonTree {
   PhotonTree() = default;
   // `threads` > 1 builds the top subtrees side by side; the tree is the same for any count.
   explicit PhotonTree(std::span<const std::array<float, 3>> locations, int threads = 1);
+  // The tree the records already are, in a map POV-Ray wrote (format/kd_tree_check.h: the node
+  // of the range [lo, hi] at (lo + hi) >> 1, split on the range's widest axis, X unless Y is
+  // strictly wider, then Z unless strictly wider still), searched as POV-Ray searches it: the
+  // order kept, the split axes recomputed from the extents (what the map's info bytes hold when
+  // the tree check passes), and POV-Ray's heap replacement (header comment).
+  static PhotonTree mapOrder(std::span<const std::array<float, 3>> locations);
 
   size_t size() const { return nodes_.size(); }
 
@@ -92,7 +107,9 @@ class PhotonTree {
   };
   struct Search;
   void build(size_t lo, size_t hi, int threads);
+  void assignMapAxes(size_t lo, size_t hi);
   std::vector<Node> nodes_;
+  bool mapOrder_ = false;  // POV-Ray's layout and heap (mapOrder) instead of the exact tree
 
  public:
   // Memory per photon (irradiance.h's renderPeakBytes counts it).
