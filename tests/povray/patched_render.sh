@@ -4,20 +4,23 @@
 # receiver seen straight down (an orthographic camera on the receiver rectangle, the bump field
 # as a function normal, photon light only: pigment 1, diffuse 1, no ambient, no light source;
 # +WT1, linear OpenEXR +FE, the gather radius povcodec chose); povcodec render of the same map at
-# the same size; render_compare per pixel. Two scenes: mirror on scenes/mirror.receiver.json
-# (bumped: the layer normal and the back-side cutoff matter; every photon arrives at n.d >= 0.35,
-# so the 0.1 clamp never acts), and grazing on a flat 4.8 x 8.4 rectangle by the mirror, where
-# most photons arrive below n.d = 0.1: the clamp sets the brightness and legacy's error shows.
+# the same size; render_compare per pixel. Three cases: mirror on scenes/mirror.receiver.json
+# (bumped: the layer normal matters; every photon arrives at n.d >= 0.35, so the 0.1 clamp never
+# acts), the same bumped 2.5 times as steeply (photons from behind the bumps: the back-side
+# cutoff decides pixels), and grazing on a flat 4.8 x 8.4 rectangle by the mirror, where most
+# photons arrive below n.d = 0.1: the clamp sets the brightness and legacy's error shows.
 #
 # Tolerances, from what was measured (README): with the map's own tree povcodec gave POV-Ray's
-# pixels to the precision of POV-Ray's file, OpenEXR half (2^-11 relative a pixel): RMSE 0.027%
-# of the mean at 48x84 and at 64x112, mean ratio 1.00000 to 1e-5, every pixel within 0.17% of
-# the mean but one at 48x84, 0.37%: there a change of 1e-5 in the layer normal, which POV-Ray
-# takes by finite differences, swaps one of the 100 photons (the gather's flattened distance
-# depends on it). Limits: RMSE 0.06% (twice the half-precision floor), mean ratio within 1e-4,
-# max 1.5% (a few such swaps). The exact tree (--gather-tree exact) was off by 0.13% RMSE and
-# 6.6% max at 48x84 on mirror, 0.75% and 16% on grazing, so it must fail them; so must a clamp at
-# 0.2 instead of 0.1 (checked by hand). Grazing measured 0.03% RMSE, 0.39% max. RENDER_SIZE=WxH overrides the size (default 48x84,
+# pixels to the precision of POV-Ray's file, OpenEXR half (2^-11 relative a pixel): on mirror
+# RMSE 0.027% of the mean at 48x84 and at 64x112, mean ratio 1.00000 to 1e-5, max 0.23-0.37%,
+# single pixels (in the exact render at 48x84 one at 0.36%, the next at 0.16%: there a change of
+# 1e-5 in the layer normal, which POV-Ray takes by finite differences, swaps one of the 100
+# photons, as the gather's flattened distance depends on it). Limits: RMSE 0.06% (twice the
+# half-precision floor), mean ratio within 1e-4, max 1.5% (a few such swaps). The exact tree (--gather-tree exact) was off by 0.13% RMSE and
+# 6.6% max at 48x84 on mirror, 0.75% and 16% on grazing, so it must fail them. Checked by hand
+# that the test fails with the clamp at 0.2 instead of 0.1 (grazing: mean ratio 0.59) and with
+# the back-side cutoff removed (the steep floor: 0.55% RMSE). Grazing measured 0.03% RMSE,
+# 0.39% max; the steep floor 0.03%, 0.19%. RENDER_SIZE=WxH overrides the size (default 48x84,
 # the receiver's 4.8 x 8.4 in square pixels).
 source "$SRC/tests/lib.sh"
 source "$SRC/tests/povray/lib/patched_povray.sh"
@@ -62,24 +65,24 @@ PYEOF
 # compare ARGS... : render_compare's key=value line in $TMP/out, also logged.
 compare() {
   expect 0 "$COMPARE" "$@"
-  echo "$name: render_compare ${*##*/}: $(cat "$TMP/out")"
+  echo "$label: render_compare ${*##*/}: $(cat "$TMP/out")"
 }
 # holds WHAT EXPRESSION: a check on the last line's values (awk, keys as variables).
 holds() {
   checks=$((checks + 1))
   local vars=() kv
   for kv in $(cat "$TMP/out"); do vars+=(-v "$kv"); done
-  awk "${vars[@]}" "BEGIN { exit !($2) }" || fail "$name: $1: not ($2): $(cat "$TMP/out")"
+  awk "${vars[@]}" "BEGIN { exit !($2) }" || fail "$label: $1: not ($2): $(cat "$TMP/out")"
 }
 agrees() { holds "$1" 'mean_ratio > 0.9999 && mean_ratio < 1.0001 && rmse_rel <= 0.0006 && max_rel <= 0.015'; }
 
-# check_scene NAME RECEIVER: everything above for scenes/NAME.pov, in $TMP/NAME.
+# check_scene LABEL NAME RECEIVER: everything above for scenes/NAME.pov, in $TMP/LABEL.
 check_scene() {
-  name=$1
-  local receiver=$2 d=$TMP/$1 radius pair
+  label=$1
+  local name=$2 receiver=$3 d=$TMP/$1 radius pair
   mkdir -p "$d"
   povray_run "$PATCHED_POVRAY" "$d" "$(scene "$name" "" "#declare ExactFile = \"$name.exact\";")" +WT1 ||
-    fail "$name: the shoot failed: $(tail -n 3 "$d/log")"
+    fail "$label: the shoot failed: $(tail -n 3 "$d/log")"
   expect 0 "$POVCODEC" convert "$d/$name.ph" "$d/$name.fs264.ph" --exact "$d/$name.exact" --to fs264
 
   # povcodec's render; its automatic radius is given to POV-Ray (whose own samples std::rand()).
@@ -90,7 +93,7 @@ check_scene() {
   render "$d/povcodec.exr"
   radius=$("$PY" -c 'import json, sys; print("%.17g" % json.load(sys.stdin)["gather_radius"])' <"$TMP/out")
   checks=$((checks + 1))
-  grep -q '"gather_tree": "map"' "$TMP/out" || fail "$name: render did not search the map's tree: $(cat "$TMP/out")"
+  grep -q '"gather_tree": "map"' "$TMP/out" || fail "$label: render did not search the map's tree: $(cat "$TMP/out")"
   render "$d/povcodec.exact-tree.exr" --gather-tree exact
 
   "$PY" "$TMP/view.py" "$receiver" "$name.ph" >"$d/view.pov"
@@ -98,9 +101,9 @@ check_scene() {
     local file=$d/$1.pov out=$1
     shift
     { printf '#declare Radius = %s;\n' "$radius"; printf '%s\n' "$@"; printf '#include "view.pov"\n'; } >"$file"
-    povray_run "$PATCHED_POVRAY" "$d" "$file" +WT1 +FE "+O$out.exr" || fail "$name: $out: POV-Ray failed: $(tail -n 3 "$d/log")"
+    povray_run "$PATCHED_POVRAY" "$d" "$file" +WT1 +FE "+O$out.exr" || fail "$label: $out: POV-Ray failed: $(tail -n 3 "$d/log")"
     checks=$((checks + 1))
-    [[ -s $d/$out.exr ]] || fail "$name: $out: no image"
+    [[ -s $d/$out.exr ]] || fail "$label: $out: no image"
   }
   view legacy
   view exact "#declare LoadExact = \"$name.exact\";"
@@ -124,9 +127,14 @@ check_scene() {
   holds "fs264's change" 'residual_rms_rel <= 0.0006 && povcodec_rmse_rel / povray_rmse_rel > 0.8 && povcodec_rmse_rel / povray_rmse_rel < 1.25'
 }
 
-check_scene mirror "$SRC/scenes/mirror.receiver.json"
+check_scene mirror mirror "$SRC/scenes/mirror.receiver.json"
+# The same floor bumped 2.5 times as steeply (slopes up to 50 degrees): photons from behind the
+# bumps, so the back-side cutoff decides pixels.
+"$PY" -c 'import json, sys; r = json.load(open(sys.argv[1])); r["bump"]["amplitude"] *= 2.5; print(json.dumps(r))' \
+  "$SRC/scenes/mirror.receiver.json" >"$TMP/steep.receiver.json"
+check_scene mirror-steep mirror "$TMP/steep.receiver.json"
 # grazing's floor by the mirror, where 4077 of its 5065 photons land (x 0 .. 4.8, z -4.2 .. 4.2).
 echo '{"corner": [0, 0, 4.2], "u": [4.8, 0, 0], "v": [0, 0, -8.4], "normal": [0, 1, 0]}' >"$TMP/grazing.receiver.json"
-check_scene grazing "$TMP/grazing.receiver.json"
+check_scene grazing grazing "$TMP/grazing.receiver.json"
 
 finish

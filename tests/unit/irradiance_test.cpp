@@ -206,6 +206,28 @@ TEST_F(MirrorMap, FreshLegacyEncodeIsWhatPovRayStored) {
   EXPECT_EQ(r.storedMatchesFresh, r.used);
 }
 
+// POV-Ray's map is a tree POV-Ray built: render searches it as POV-Ray does, unless told not to;
+// synthetic photons get the exact tree.
+TEST_F(MirrorMap, RenderSearchesTheMapsOwnTree) {
+  LoadReport r;
+  const RenderPhotons p = load({"legacy-edge"}, &r);
+  EXPECT_TRUE(r.mapTree);
+  EXPECT_TRUE(p.mapOrder);
+  RenderOptions o = options(2);
+  const IrradianceImage map = renderIrradiance(p, mirrorFloor(), o);
+  EXPECT_TRUE(map.mapTree);
+  o.exactTree = true;
+  const IrradianceImage exact = renderIrradiance(p, mirrorFloor(), o);
+  EXPECT_FALSE(exact.mapTree);
+  // The trees gather differently in some pixels (the map's misses photons), never in most.
+  size_t differ = 0;
+  for (size_t i = 0; i < map.estimates[0].size(); ++i)
+    differ += map.estimates[0][i] != exact.estimates[0][i];
+  EXPECT_GT(differ, 0u);
+  EXPECT_LT(differ, map.estimates[0].size() / 4);
+  EXPECT_FALSE(syntheticGrid(0.1, 1, {0, 1, 0}).mapOrder);
+}
+
 TEST_F(MirrorMap, TruthDoesNotDependOnTheCodecList) {
   const IrradianceImage none = renderIrradiance(load({}), mirrorFloor(), options(2));
   const IrradianceImage two =

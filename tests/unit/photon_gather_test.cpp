@@ -93,6 +93,73 @@ TEST(PhotonTree, DuplicateLocationsAndEmptyMaps) {
   EXPECT_EQ(g.radius, 1.0);
 }
 
+// POV-Ray's search of the map's own tree (PhotonTree::mapOrder): records 0, 1, 2 are the tree
+// whose node is record 1 (x = 0, split on x, the widest extent), record 0 its left half although
+// it lies at x = 0.5, on the wrong side, as POV-Ray's inexact median selection leaves some.
+// From x = 1 with size 0.8 the search sees the node 1 away and prunes the left half: record 0,
+// 0.5 away, is missed, as POV-Ray misses it; the exact tree finds it.
+TEST(PhotonTree, MapOrderMissesARecordOnTheWrongSideAsPovRayDoes) {
+  const Locations l = {{0.5f, 0, 0}, {0, 0, 0}, {2, 0, 0}};
+  Gathered g;
+  PhotonTree::mapOrder(l).gather({1, 0, 0}, nullptr, 0.8, 10, g);
+  EXPECT_TRUE(g.photons.empty());
+  PhotonTree(l).gather({1, 0, 0}, nullptr, 0.8, 10, g);
+  EXPECT_EQ(g.photons, std::vector<uint32_t>{0});
+  // Searched from the left the node's plane is within the size: both find it.
+  PhotonTree::mapOrder(l).gather({0.2, 0, 0}, nullptr, 0.8, 10, g);
+  EXPECT_EQ(g.photons, (std::vector<uint32_t>{0, 1}));
+  // A two-record range, which POV-Ray leaves unsorted: its node is the first record
+  // ((0 + 1) >> 1 = 0), the second its right half although it lies left of it. From x = -0.1
+  // the node is 1.1 away and the right half is pruned: record 1, 0.1 away, is missed.
+  const Locations two = {{1, 0, 0}, {0, 0, 0}};
+  PhotonTree::mapOrder(two).gather({-0.1, 0, 0}, nullptr, 0.5, 10, g);
+  EXPECT_TRUE(g.photons.empty());
+  PhotonTree(two).gather({-0.1, 0, 0}, nullptr, 0.5, 10, g);
+  EXPECT_EQ(g.photons, std::vector<uint32_t>{1});
+}
+
+// POV-Ray's bounded heap (FullPQInsert): the first photon past maxCount replaces the farthest
+// kept even when it is farther. maxCount 1 from x = 0.45 over x = 0.1, 0.5, 0.9 (the node 0.5
+// seen first, 0.05 away): the next one in range, 0.1 (0.35 away), takes its place, and r = 0.35.
+TEST(PhotonTree, MapOrderKeepsPovRaysFirstHeapReplacement) {
+  const Locations l = {{0.1f, 0, 0}, {0.5f, 0, 0}, {0.9f, 0, 0}};
+  Gathered g;
+  PhotonTree::mapOrder(l).gather({0.45, 0, 0}, nullptr, 1.0, 1, g);
+  EXPECT_EQ(g.photons, std::vector<uint32_t>{0});
+  EXPECT_NEAR(g.radius, 0.35, 1e-6);
+  PhotonTree(l).gather({0.45, 0, 0}, nullptr, 1.0, 1, g);
+  EXPECT_EQ(g.photons, std::vector<uint32_t>{1});
+  EXPECT_NEAR(g.radius, 0.05, 1e-6);
+}
+
+// On records that are an exact tree in POV-Ray's layout (sorted along x: every node between its
+// halves), mapOrder gathers what a linear scan finds whenever fewer than maxCount are in range
+// (no heap replacement), and keeps maxCount photons with r from the farthest of them otherwise.
+TEST(PhotonTree, MapOrderOnAnExactTreeGathersWhatTheScanFinds) {
+  Locations l = randomLocations(3000, 7, 0.0f);
+  for (auto& p : l) p[1] = 0, p[2] *= 1e-3f;  // x the widest axis of every range
+  std::sort(l.begin(), l.end());
+  const PhotonTree tree = PhotonTree::mapOrder(l);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 pt{u(rng), 0, 0};
+    Gathered g;
+    tree.gather(pt, nullptr, 0.01, 100, g);
+    const Gathered want = scan(l, pt, nullptr, 0.01, 100);
+    if (want.photons.size() < 100) {
+      EXPECT_EQ(g.photons, want.photons);
+      EXPECT_EQ(g.radius, want.radius);
+    }
+    tree.gather(pt, nullptr, 1.0, 100, g);
+    ASSERT_EQ(g.photons.size(), 100u);
+    double farthest = 0;
+    for (uint32_t i : g.photons)
+      farthest = std::max(farthest, std::hypot(l[i][0] - pt.x, static_cast<double>(l[i][2])));
+    EXPECT_NEAR(g.radius, farthest, 1e-6);
+  }
+}
+
 TEST(SurfacePhotonWeight, PovRaysLambertTermCompensationAndCutoff) {
   const Vec3 up{0, 1, 0};
   // Flat receiver: N = n, so N.d / clamp(n.d, 0.1, 1) = 1 for every n.d >= 0.1.
