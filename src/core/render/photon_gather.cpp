@@ -27,18 +27,25 @@ PhotonTree::PhotonTree(std::span<const std::array<float, 3>> locations, int thre
   build(0, nodes_.size(), threads);
 }
 
+// The widest axis of [lo, hi)'s extent in float (as the map stores the locations), ties to the
+// lower axis: POV-Ray's split (PhotonMap::sortAndSubdivide) and the exact tree's.
+uint32_t PhotonTree::widestAxis(size_t lo, size_t hi) const {
+  float mn[3], mx[3];
+  for (int a = 0; a < 3; ++a) mn[a] = mx[a] = nodes_[lo].p[a];
+  for (size_t i = lo + 1; i < hi; ++i)
+    for (int a = 0; a < 3; ++a) {
+      mn[a] = std::min(mn[a], nodes_[i].p[a]);
+      mx[a] = std::max(mx[a], nodes_[i].p[a]);
+    }
+  uint32_t axis = 0;
+  for (uint32_t a = 1; a < 3; ++a)
+    if (mx[a] - mn[a] > mx[axis] - mn[axis]) axis = a;
+  return axis;
+}
+
 void PhotonTree::build(size_t lo, size_t hi, int threads) {
   while (hi - lo > 1) {
-    float mn[3], mx[3];
-    for (int a = 0; a < 3; ++a) mn[a] = mx[a] = nodes_[lo].p[a];
-    for (size_t i = lo + 1; i < hi; ++i)
-      for (int a = 0; a < 3; ++a) {
-        mn[a] = std::min(mn[a], nodes_[i].p[a]);
-        mx[a] = std::max(mx[a], nodes_[i].p[a]);
-      }
-    uint32_t axis = 0;
-    for (uint32_t a = 1; a < 3; ++a)
-      if (mx[a] - mn[a] > mx[axis] - mn[axis]) axis = a;
+    const uint32_t axis = widestAxis(lo, hi);
     const size_t mid = lo + (hi - lo) / 2;
     // Ties broken by index: the tree, and so every result, is a function of the input alone.
     std::nth_element(nodes_.begin() + lo, nodes_.begin() + mid, nodes_.begin() + hi,
@@ -72,19 +79,8 @@ PhotonTree PhotonTree::mapOrder(std::span<const std::array<float, 3>> locations)
 
 void PhotonTree::assignMapAxes(size_t lo, size_t hi) {
   while (hi - lo > 1) {
-    // The range's extent in float, as the map stores it; the widest axis, ties to the lower one.
-    float mn[3], mx[3];
-    for (int a = 0; a < 3; ++a) mn[a] = mx[a] = nodes_[lo].p[a];
-    for (size_t i = lo + 1; i < hi; ++i)
-      for (int a = 0; a < 3; ++a) {
-        mn[a] = std::min(mn[a], nodes_[i].p[a]);
-        mx[a] = std::max(mx[a], nodes_[i].p[a]);
-      }
-    uint32_t axis = 0;
-    for (uint32_t a = 1; a < 3; ++a)
-      if (mx[a] - mn[a] > mx[axis] - mn[axis]) axis = a;
     const size_t mid = mapMid(lo, hi);
-    nodes_[mid].axis = axis;
+    nodes_[mid].axis = widestAxis(lo, hi);
     assignMapAxes(lo, mid);
     lo = mid + 1;
   }

@@ -70,24 +70,39 @@ void toHalf(Channel& c) {
   for (float& x : c.v) x = static_cast<float>(half(x));
 }
 
-int estimate(const std::string& povray, const std::string& povcodec, const std::string& set) {
-  const Channel a = readLuminance(povray), b = readChannel(povcodec, set + ".Y");
+struct Lit {
+  long count = 0;
+  double sumA = 0, sumB = 0;  // of the two images over the lit pixels
+};
+
+// fn(i) for each pixel lit in a (POV-Ray's) or b (povcodec's), the count and sums; an error
+// when there is none or a is black there.
+template <class Fn>
+Lit forLit(const Channel& a, const Channel& b, Fn fn) {
   sameSize(a, b);
-  double sumA = 0, sumB = 0, sq = 0, worst = 0;
-  long lit = 0;
+  Lit lit;
   for (size_t i = 0; i < a.v.size(); ++i) {
     if (!(a.v[i] > kLit || b.v[i] > kLit)) continue;
-    ++lit;
-    sumA += a.v[i];
-    sumB += b.v[i];
+    ++lit.count;
+    lit.sumA += a.v[i];
+    lit.sumB += b.v[i];
+    fn(i);
+  }
+  if (lit.count == 0 || !(lit.sumA > 0)) throw std::runtime_error("no lit pixels");
+  return lit;
+}
+
+int estimate(const std::string& povray, const std::string& povcodec, const std::string& set) {
+  const Channel a = readLuminance(povray), b = readChannel(povcodec, set + ".Y");
+  double sq = 0, worst = 0;
+  const Lit lit = forLit(a, b, [&](size_t i) {
     const double e = static_cast<double>(b.v[i]) - a.v[i];
     sq += e * e;
     worst = std::fmax(worst, std::fabs(e));
-  }
-  if (lit == 0 || !(sumA > 0)) throw std::runtime_error(povray + ": no lit pixels");
-  const double mean = sumA / lit;
-  std::printf("lit=%ld mean_ratio=%.6f rmse_rel=%.6f max_rel=%.6f\n", lit, sumB / sumA,
-              std::sqrt(sq / lit) / mean, worst / mean);
+  });
+  const double mean = lit.sumA / lit.count;
+  std::printf("lit=%ld mean_ratio=%.6f rmse_rel=%.6f max_rel=%.6f\n", lit.count,
+              lit.sumB / lit.sumA, std::sqrt(sq / lit.count) / mean, worst / mean);
   return 0;
 }
 
@@ -96,23 +111,19 @@ int difference(char** argv, bool halfRound) {
   Channel rb = readChannel(argv[2], std::string(argv[3]) + ".Y");
   Channel xb = readChannel(argv[2], std::string(argv[4]) + ".Y");
   sameSize(ra, xa);
-  sameSize(ra, rb);
+  sameSize(rb, xb);
   if (halfRound) toHalf(rb), toHalf(xb);
-  double refA = 0, refB = 0, sqA = 0, sqB = 0, maxA = 0, maxB = 0, biasA = 0, biasB = 0, cross = 0,
-         sqD = 0;
-  long lit = 0;
-  for (size_t i = 0; i < ra.v.size(); ++i) {
-    if (!(ra.v[i] > kLit || rb.v[i] > kLit)) continue;
-    ++lit;
-    refA += ra.v[i];
-    refB += rb.v[i];
+  double sqA = 0, sqB = 0, maxA = 0, maxB = 0, biasA = 0, biasB = 0, cross = 0, sqD = 0;
+  const Lit l = forLit(ra, rb, [&](size_t i) {
     const double a = static_cast<double>(xa.v[i]) - ra.v[i];
     const double b = static_cast<double>(xb.v[i]) - rb.v[i];
     sqA += a * a, sqB += b * b, cross += a * b, sqD += (a - b) * (a - b);
     biasA += a, biasB += b;
     maxA = std::fmax(maxA, std::fabs(a)), maxB = std::fmax(maxB, std::fabs(b));
-  }
-  if (lit == 0 || !(refA > 0) || !(refB > 0)) throw std::runtime_error("no lit pixels");
+  });
+  if (!(l.sumB > 0)) throw std::runtime_error("povcodec's reference is black");
+  const long lit = l.count;
+  const double refA = l.sumA, refB = l.sumB;
   const double mA = refA / lit, mB = refB / lit;
   std::printf(
       "lit=%ld povray_rmse_rel=%.6f povcodec_rmse_rel=%.6f povray_max_rel=%.6f "

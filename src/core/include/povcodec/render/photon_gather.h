@@ -108,6 +108,7 @@ class PhotonTree {
   struct Search;
   void build(size_t lo, size_t hi, int threads);
   void assignMapAxes(size_t lo, size_t hi);
+  uint32_t widestAxis(size_t lo, size_t hi) const;
   std::vector<Node> nodes_;
   bool mapOrder_ = false;  // POV-Ray's layout and heap (mapOrder) instead of the exact tree
 
