@@ -127,6 +127,31 @@ Extent referenceRange(const std::vector<Point>& v, uint64_t lo, uint64_t hi, KdT
   return e;
 }
 
+void expectSameCounts(const KdTreeReport& got, const KdTreeReport& want, size_t n, int variant,
+                      size_t chunk) {
+  EXPECT_EQ(got.records, want.records) << n << " " << variant << " chunk " << chunk;
+  EXPECT_EQ(got.infoAbove2, want.infoAbove2) << n << " " << variant << " chunk " << chunk;
+  EXPECT_EQ(got.leafNonZero, want.leafNonZero) << n << " " << variant << " chunk " << chunk;
+  EXPECT_EQ(got.inexactNodes, want.inexactNodes) << n << " " << variant << " chunk " << chunk;
+  EXPECT_EQ(got.axisMismatches, want.axisMismatches) << n << " " << variant << " chunk " << chunk;
+}
+
+// The points as stored records in byte order e (what addMany reads).
+std::vector<PhotonRecord> asRecords(const std::vector<Point>& v, Endian e) {
+  std::vector<PhotonRecord> out(v.size());
+  const bool swap =
+      e != (std::endian::native == std::endian::little ? Endian::little : Endian::big);
+  for (size_t i = 0; i < v.size(); ++i) {
+    for (int a = 0; a < 3; ++a) {
+      uint32_t bits = std::bit_cast<uint32_t>(v[i].p[a]);
+      if (swap) bits = std::byteswap(bits);
+      out[i].loc[a] = std::bit_cast<float>(bits);
+    }
+    out[i].info = v[i].info;
+  }
+  return out;
+}
+
 TEST(KdTreeCheck, HostileInputCountsMatchTheRecursiveRules) {
   std::mt19937 rng(20260101);
   const float inf = std::numeric_limits<float>::infinity();
@@ -152,12 +177,20 @@ TEST(KdTreeCheck, HostileInputCountsMatchTheRecursiveRules) {
       KdTreeCheck c(n);
       for (const auto& x : v) c.add(x.p, x.info);
       for (int extra = 0; extra < 3; ++extra) c.add(v.empty() ? special : v[0].p, 7);  // ignored
-      const KdTreeReport got = c.finish();
-      EXPECT_EQ(got.records, want.records) << n << " " << variant;
-      EXPECT_EQ(got.infoAbove2, want.infoAbove2) << n << " " << variant;
-      EXPECT_EQ(got.leafNonZero, want.leafNonZero) << n << " " << variant;
-      EXPECT_EQ(got.inexactNodes, want.inexactNodes) << n << " " << variant;
-      EXPECT_EQ(got.axisMismatches, want.axisMismatches) << n << " " << variant;
+      expectSameCounts(c.finish(), want, n, variant, 1);
+      // addMany, in chunks of every size class (one record, a few, across the ranges' edges,
+      // the whole section at once, more than the section), from records in either byte order.
+      for (size_t chunk : {size_t{1}, size_t{3}, size_t{64}, size_t{1000}, n + 5}) {
+        for (Endian e : {Endian::little, Endian::big}) {
+          const auto records = asRecords(v, e);
+          KdTreeCheck m(n);
+          for (size_t first = 0; first < records.size(); first += chunk)
+            m.addMany(std::span(records).subspan(first, std::min(chunk, records.size() - first)),
+                      e);
+          m.addMany(asRecords(v.empty() ? std::vector<Point>(2) : v, e), e);  // ignored
+          expectSameCounts(m.finish(), want, n, variant, chunk);
+        }
+      }
     }
 }
 
@@ -179,10 +212,15 @@ TEST(KdTreeCheck, RealPovRayMapsAreTreesAsPovRayBuildsThem) {
         kd.emplace(c->section == Section::surface ? r->layout().surfaceCount
                                                   : *r->layout().mediaCount);
       }
-      for (size_t i = 0; i < c->count; ++i) {
-        float loc[3];
-        photonLocation(buf[i], r->layout().endian, loc);
-        kd->add(loc, buf[i].info);
+      // The first map one record at a time, the others by chunks: both ways in.
+      if (maps == 0) {
+        for (size_t i = 0; i < c->count; ++i) {
+          float loc[3];
+          photonLocation(buf[i], r->layout().endian, loc);
+          kd->add(loc, buf[i].info);
+        }
+      } else {
+        kd->addMany(std::span(buf).first(c->count), r->layout().endian);
       }
     }
     if (kd) reports.push_back(kd->finish());

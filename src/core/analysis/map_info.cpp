@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -15,7 +16,7 @@ namespace povcodec {
 
 namespace {
 
-constexpr size_t kChunkRecords = 1 << 16;
+constexpr size_t kChunkRecords = 1 << 14;
 
 struct SectionScan {
   SectionInfo info;
@@ -25,39 +26,70 @@ struct SectionScan {
   bool anyFinite = false;
   bool anyFlux = false;
 
-  void add(const PhotonRecord& r, Endian e, DirectionScheme scheme) {
-    float loc[3];
-    photonLocation(r, e, loc);
-    if (std::isfinite(loc[0]) && std::isfinite(loc[1]) && std::isfinite(loc[2])) {
-      for (int a = 0; a < 3; ++a) {
-        if (!anyFinite || loc[a] < info.min[a]) info.min[a] = loc[a];
-        if (!anyFinite || loc[a] > info.max[a]) info.max[a] = loc[a];
+  // The chunk's records (as stored, byte order e) into the section's figures. One loop per
+  // scheme and byte order, so that neither is tested per record (10^8 times on a large map).
+  void addMany(std::span<const PhotonRecord> records, Endian e, DirectionScheme scheme) {
+    const bool native =
+        e == (std::endian::native == std::endian::little ? Endian::little : Endian::big);
+    switch (scheme) {
+      case DirectionScheme::legacy:
+        return native ? scan<DirectionScheme::legacy, true>(records, e)
+                      : scan<DirectionScheme::legacy, false>(records, e);
+      case DirectionScheme::oct24:
+        return native ? scan<DirectionScheme::oct24, true>(records, e)
+                      : scan<DirectionScheme::oct24, false>(records, e);
+      default:  // fs264 and tuned16 store their codes alike
+        return native ? scan<DirectionScheme::fs264, true>(records, e)
+                      : scan<DirectionScheme::fs264, false>(records, e);
+    }
+  }
+
+  template <DirectionScheme kScheme, bool kNative>
+  void scan(std::span<const PhotonRecord> records, Endian e) {
+    // Locals, so the running figures stay in registers across the loop.
+    SectionInfo s = info;
+    bool finite = anyFinite, flux = anyFlux;
+    uint64_t* bits = codes.data();
+    for (const PhotonRecord& r : records) {
+      float loc[3];
+      if constexpr (kNative)
+        std::memcpy(loc, r.loc, sizeof loc);
+      else
+        photonLocation(r, e, loc);
+      if (std::isfinite(loc[0]) && std::isfinite(loc[1]) && std::isfinite(loc[2])) {
+        for (int a = 0; a < 3; ++a) {
+          if (!finite || loc[a] < s.min[a]) s.min[a] = loc[a];
+          if (!finite || loc[a] > s.max[a]) s.max[a] = loc[a];
+        }
+        finite = true;
+      } else {
+        ++s.nonFiniteLocations;
       }
-      anyFinite = true;
-    } else {
-      ++info.nonFiniteLocations;
+      if (r.rgbe[3] == 0) {
+        ++s.zeroFlux;
+        if (r.rgbe[0] | r.rgbe[1] | r.rgbe[2]) ++s.zeroExponentWithMantissa;
+      } else {
+        // The three channels share the exponent, and m * 2^(e - 258) is exact and strictly
+        // increasing in m (photon_map.h), so the smallest and largest mantissa give the
+        // smallest and largest channel: two scalings per photon instead of three, same doubles.
+        const uint8_t lo = std::min({r.rgbe[0], r.rgbe[1], r.rgbe[2]});
+        const uint8_t hi = std::max({r.rgbe[0], r.rgbe[1], r.rgbe[2]});
+        const double vmin = rgbeChannel(lo, r.rgbe[3]);
+        const double vmax = rgbeChannel(hi, r.rgbe[3]);
+        if (!flux || vmin < s.fluxMin) s.fluxMin = vmin;
+        if (!flux || vmax > s.fluxMax) s.fluxMax = vmax;
+        flux = true;
+      }
+      const uint32_t code = readDirectionCode(kScheme, r);
+      bits[code >> 6] |= uint64_t{1} << (code & 63);
+      if constexpr (kScheme == DirectionScheme::legacy)
+        s.undefinedLegacyCodes += isUndefinedLegacyCode(static_cast<uint16_t>(code));
+      if constexpr (kScheme == DirectionScheme::oct24)
+        s.undefinedOct24Codes += code >= kOct24CodeCount;
     }
-    if (r.rgbe[3] == 0) {
-      ++info.zeroFlux;
-      if (r.rgbe[0] | r.rgbe[1] | r.rgbe[2]) ++info.zeroExponentWithMantissa;
-    } else {
-      // The three channels share the exponent, and m * 2^(e - 258) is exact and strictly
-      // increasing in m (photon_map.h), so the smallest and largest mantissa give the smallest
-      // and largest channel: two scalings per photon instead of three, same doubles.
-      const uint8_t lo = std::min({r.rgbe[0], r.rgbe[1], r.rgbe[2]});
-      const uint8_t hi = std::max({r.rgbe[0], r.rgbe[1], r.rgbe[2]});
-      const double vmin = rgbeChannel(lo, r.rgbe[3]);
-      const double vmax = rgbeChannel(hi, r.rgbe[3]);
-      if (!anyFlux || vmin < info.fluxMin) info.fluxMin = vmin;
-      if (!anyFlux || vmax > info.fluxMax) info.fluxMax = vmax;
-      anyFlux = true;
-    }
-    const uint32_t code = readDirectionCode(scheme, r);
-    codes[code >> 6] |= uint64_t{1} << (code & 63);
-    if (scheme == DirectionScheme::legacy && isUndefinedLegacyCode(static_cast<uint16_t>(code)))
-      ++info.undefinedLegacyCodes;
-    if (scheme == DirectionScheme::oct24 && code >= kOct24CodeCount) ++info.undefinedOct24Codes;
-    kd->add(loc, r.info);
+    info = s;
+    anyFinite = finite;
+    anyFlux = flux;
   }
 };
 
@@ -93,7 +125,9 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
     if (chunk->count == 0) break;
     SectionScan& scan = scans[chunk->section == Section::surface ? 0 : 1];
     if (!scan.kd) scan.kd.emplace(*layout.mediaCount);
-    for (size_t i = 0; i < chunk->count; ++i) scan.add(buffer[i], layout.endian, layout.scheme);
+    const std::span<const PhotonRecord> records(buffer.data(), chunk->count);
+    scan.addMany(records, layout.endian, layout.scheme);
+    scan.kd->addMany(records, layout.endian);
   }
   if (!scans[1].kd) scans[1].kd.emplace(0);
   info.layout = layout;

@@ -11,9 +11,17 @@
 //   structure: every split axis matches the widest extent of its range.
 // The loader does not rebuild the tree, so a converter must keep this order; this check is how
 // `info` shows that a map is still one POV-Ray built.
+//
+// Two ways in, same counts: add() takes one record at a time through a stack of the ranges
+// still open; addMany() takes a chunk of records and checks every range that lies wholly inside
+// it by direct recursion over the chunk (no stack frames, no per-record bookkeeping; only the
+// few ranges that straddle a chunk's edge go through the stack). Either way memory is O(log n).
 #pragma once
 
 #include <cstdint>
+#include <span>
+
+#include "povcodec/format/photon_map.h"
 
 namespace povcodec {
 
@@ -31,13 +39,15 @@ class KdTreeCheck {
   explicit KdTreeCheck(uint64_t count);
   // Records in file order: location (native floats) and the info byte.
   void add(const float loc[3], uint8_t info);
+  // The next records in file order (as stored: locations in byte order `e`).
+  void addMany(std::span<const PhotonRecord> records, Endian e);
   // Call after the last record.
   const KdTreeReport& finish();
 
  private:
   // A range [lo, hi] of two or more records whose node (at mid) or right half is still to come.
-  // One-record ranges, the leaves (about half of all records), get no frame: leafNext_ says the
-  // next record is one, and add() closes it on the spot.
+  // A range the records at hand cover whole (a leaf always does: about half of all records)
+  // gets no frame: it is checked by recursion over those records on the spot.
   struct Frame {
     uint64_t hi, mid;
     float mn[3], mx[3];  // extent of the records of this range seen so far
@@ -49,14 +59,24 @@ class KdTreeCheck {
   // A range's halves have at most half its records, and a frame's range has two or more, so a
   // root-to-node path holds at most 63 frames for any 64-bit count: a fixed array, no vector.
   static constexpr int kMaxDepth = 64;
-  void pushLeftSpine(uint64_t lo, uint64_t hi);
+  // Runs n records through the check; at(i) gives record i's location and info byte.
+  template <class At>
+  void run(const At& at, size_t n);
+  // Opens the range [pendingLo_, pendingHi_] one level: a frame, and its left half pending.
+  void descend();
+  // A complete range [lo, hi] whose extent is (mn, mx): merged into its parent, and every frame
+  // it completes closed.
+  void closeRange(uint64_t hi, const float mn[3], const float mx[3]);
   // Inlined into add(): each runs about once per record.
   [[gnu::always_inline]] inline void mergeInto(Frame& parent, const float mn[3], const float mx[3]);
   [[gnu::always_inline]] inline void closeEndingAt(uint64_t index);
 
   Frame stack_[kMaxDepth];
   int depth_ = 0;
-  bool leafNext_ = false;
+  // The range whose first record comes next, not opened yet (pending_), or none: then the next
+  // record is the top frame's node.
+  bool pending_ = false;
+  uint64_t pendingLo_ = 0, pendingHi_ = 0;
   uint64_t next_ = 0;
   uint64_t count_;
   KdTreeReport report_;
