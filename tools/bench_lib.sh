@@ -1,6 +1,7 @@
 # Shared by tools/bench_convert.sh and tools/bench_stats.sh (sourced, not run): timing one
-# command into $WORK/NAME.times and reading those files back. The sourcing script sets WORK
-# (a scratch folder) and BENCH (its name, for messages).
+# command into $WORK/NAME.times and reading those files back, the synthetic maps, and the
+# met/missed lines of the goals. The sourcing script sets WORK (a scratch folder) and BENCH
+# (its name, for messages).
 
 # measure NAME CMD...: runs CMD (stdout discarded) and appends "wall_ms user_s peak_kB" to
 # $WORK/NAME.times; a failing CMD ends the benchmark with its first bytes of stderr.
@@ -31,3 +32,42 @@ median() {
   cut -d' ' -f"$1" "$2" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
 peak() { cut -d' ' -f3 "$1" | sort -n | tail -n 1; }
+
+# synthetic_map PHOTONS: the path of a SYNTHETIC legacy map of PHOTONS photons
+# (tools/synthetic_map.py, seed 20260101), made once. With BENCH_MAP_DIR set, maps are kept
+# there and reused across scripts and runs (tools/bench_scale.sh shares one folder); else in
+# $WORK. A 100M-photon map is 2 GB and takes a minute or two to write.
+synthetic_map() {
+  local dir=${BENCH_MAP_DIR:-$WORK}
+  local map=$dir/synthetic-$1.ph
+  if [[ ! -s $map ]]; then
+    /usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/synthetic_map.py" "$1" "$map" 20260101
+  fi
+  echo "$map"
+}
+
+# The goals' verdicts, one line each, collected in $BENCH_GOALS (the caller's file, or one in
+# $WORK) and printed by print_goals at the end.
+GOALS=${BENCH_GOALS:-$WORK/goals.txt}
+touch "$GOALS"
+GOALS_FROM=$(($(wc -l <"$GOALS") + 1))  # this script's lines start here
+# goal LABEL RATIO TARGET: RATIO at least TARGET ("x" ratios: higher is faster).
+goal() {
+  local verdict=met
+  (($(echo "$2 < $3" | bc -l))) && verdict=missed
+  printf '%s: %s %.2fx (goal: at least %.2fx)\n' "$verdict" "$1" "$2" "$3" >>"$GOALS"
+}
+# rss_goal LABEL KB: peak RSS at most 64 MiB.
+rss_goal() {
+  local verdict=met
+  (($2 > 65536)) && verdict=missed
+  printf '%s: %s peak RSS %s kB (goal: at most 65536 kB = 64 MiB)\n' "$verdict" "$1" "$2" >>"$GOALS"
+}
+print_goals() {
+  echo
+  echo "Goals (issue 14; ratios of medians, this run):"
+  tail -n +"$GOALS_FROM" "$GOALS"
+}
+
+# ratio A_MS B_MS: A / B with two decimals (how many times faster B is than A).
+ratio() { printf '%.2f' "$(echo "$1 / $2" | bc -l)"; }

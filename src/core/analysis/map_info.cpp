@@ -1,6 +1,7 @@
 #include "povcodec/analysis/map_info.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include "povcodec/analysis/code_space.h"
 #include "povcodec/codecs/octahedral.h"
 #include "povcodec/format/convert.h"
+#include "povcodec/io/work_behind.h"
 
 namespace povcodec {
 
@@ -118,17 +120,35 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
   SectionScan scans[2];
   for (SectionScan& scan : scans) scan.codes.assign(codeSpaceSize(layout.scheme) / 64, 0);
   scans[0].kd.emplace(layout.surfaceCount);
-  std::vector<PhotonRecord> buffer(kChunkRecords);
-  for (;;) {
+  // The kd-tree check of each chunk runs on a second thread while this one reads the next
+  // chunk and takes its other figures: the two cost about the same per record, so on two
+  // cores info takes about half the time (tools/bench_convert.sh). Chunk k is read into buffer
+  // k % kBuffers once the check of chunk k - kBuffers is done; the checks run in file order.
+  constexpr size_t kBuffers = 3;
+  std::array<std::vector<PhotonRecord>, kBuffers> buffers;
+  std::array<uint64_t, kBuffers> lastCheck{};
+  const Endian endian = layout.endian;
+  // Declared after what its tasks use: destroyed (joined) first on every way out.
+  WorkBehind behind;
+  for (size_t k = 0;; ++k) {
+    const size_t b = k % kBuffers;
+    if (k >= kBuffers) behind.waitFor(lastCheck[b]);
+    std::vector<PhotonRecord>& buffer = buffers[b];
+    if (buffer.empty()) buffer.resize(kChunkRecords);
     auto chunk = reader->next(buffer);
     if (!chunk) return povcodec::unexpected(chunk.error());
     if (chunk->count == 0) break;
     SectionScan& scan = scans[chunk->section == Section::surface ? 0 : 1];
     if (!scan.kd) scan.kd.emplace(*layout.mediaCount);
     const std::span<const PhotonRecord> records(buffer.data(), chunk->count);
+    KdTreeCheck* kd = &*scan.kd;
+    lastCheck[b] = behind.post([kd, records, endian]() -> Result<void> {
+      kd->addMany(records, endian);
+      return {};
+    });
     scan.addMany(records, layout.endian, layout.scheme);
-    scan.kd->addMany(records, layout.endian);
   }
+  if (auto done = behind.drain(); !done) return povcodec::unexpected(done.error());
   if (!scans[1].kd) scans[1].kd.emplace(0);
   info.layout = layout;
   for (int s = 0; s < 2; ++s) {
