@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <array>
 #include <cstring>
 #include <random>
 
@@ -546,6 +547,65 @@ TEST(Convert, ManyChunksInBothSections) {
           expectTranslated(*in, *got, DirectionScheme::legacy, DirectionScheme::fs264, table));
   }
   EXPECT_EQ(test::readBytes(dir.file("sync.ph")), test::readBytes(dir.file("none.ph")));
+}
+
+}  // namespace
+}  // namespace povcodec
+
+namespace povcodec {
+namespace {
+
+// readAll on two workers (a regular file of 2^20 records or more is split between them) hands
+// out every record once, in file order within each worker, with the right sections and
+// indices, and checks the trailer's CRC over the parts as next() does over the whole.
+TEST(MapReader, ReadAllOnTwoWorkersMatchesNext) {
+  TempDir dir;
+  struct Case {
+    size_t surface, media;
+  };
+  // The split falls inside the surface section, on the media count, inside the media section;
+  // no media photon (the count after the last part), no surface photon.
+  for (Case c : {Case{900000, 300000}, Case{600000, 600000}, Case{200000, 1000000},
+                 Case{1100000, 0}, Case{0, 1100000}}) {
+    const auto s = test::syntheticRecords(c.surface, 3), m = test::syntheticRecords(c.media, 4);
+    test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, m));
+    ConvertOptions o;
+    o.to = DirectionScheme::legacy;  // the same records, with a trailer and its body CRC
+    ASSERT_TRUE(convertMap(dir.file("in.ph"), dir.file("t.ph"), o));
+    for (const char* name : {"in.ph", "t.ph"}) {
+      const auto want = readAll(dir.file(name));
+      ASSERT_TRUE(want) << want.error().describe();
+      auto r = MapReader::open(dir.file(name));
+      ASSERT_TRUE(r) << r.error().describe();
+      std::vector<PhotonRecord> got[2][2];  // worker, section
+      std::array<std::vector<uint64_t>, 2> firsts;
+      auto done = r->readAll(2, 1000, [&](int w, const Chunk& k, std::span<const PhotonRecord> x) {
+        const int sec = k.section == Section::surface ? 0 : 1;
+        firsts[w].push_back(k.first);
+        got[w][sec].insert(got[w][sec].end(), x.begin(), x.end());
+      });
+      ASSERT_TRUE(done) << done.error().describe();
+      for (int sec = 0; sec < 2; ++sec) {
+        std::vector<PhotonRecord> all = got[0][sec];
+        all.insert(all.end(), got[1][sec].begin(), got[1][sec].end());
+        EXPECT_TRUE(sameRecords(all, sec == 0 ? want->surface : want->media))
+            << name << " " << c.surface << " " << c.media << " section " << sec;
+      }
+      EXPECT_FALSE(firsts[1].empty()) << "the second worker read nothing";
+    }
+    // A damaged body fails the CRC check, wherever the damage is.
+    for (uint64_t at : {uint64_t{10}, uint64_t{20} * (c.surface + c.media) - 5}) {
+      auto b = test::readBytes(dir.file("t.ph"));
+      b[at] ^= 0x40;
+      test::writeBytes(dir.file("bad.ph"), b);
+      auto r = MapReader::open(dir.file("bad.ph"));
+      ASSERT_TRUE(r);
+      auto done = r->readAll(2, 1000, [](int, const Chunk&, std::span<const PhotonRecord>) {});
+      ASSERT_FALSE(done);
+      EXPECT_NE(done.error().message.find("body CRC mismatch"), std::string::npos)
+          << done.error().describe();
+    }
+  }
 }
 
 }  // namespace

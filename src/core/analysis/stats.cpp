@@ -1,6 +1,7 @@
 #include "povcodec/analysis/stats.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdlib>
@@ -12,13 +13,15 @@
 
 #include "povcodec/codec.h"
 #include "povcodec/codecs/octahedral.h"
+#include "povcodec/io/work_behind.h"
 
 namespace povcodec {
 
 namespace {
 
-// Records per read: 1.25 MiB of buffer, whatever the map's size.
-constexpr size_t kChunkRecords = 1 << 16;
+// Records per read: 320 KiB of buffer, whatever the map's size, so that the loop finds in L2
+// the records read(2) has just copied there.
+constexpr size_t kChunkRecords = 1 << 14;
 
 // Zeroed memory from calloc: a 24-bit code space's arrays (64 MiB of counts, 2 MiB a code set)
 // cost only the pages a map's codes touch, where a std::vector would write them all.
@@ -313,7 +316,6 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   const size_t nBands = o.bands.size();
   const size_t pixels = o.imageHeight > 0 ? size_t{2} * o.imageHeight * o.imageHeight : 0;
   for (Plan& p : plans) {
-    p.decoded = cache.of(*p.measured);
     p.bands.resize(nBands);
     for (size_t b = 0; b < nBands; ++b) p.usedInBand.emplace_back(p.measuredScheme);
     p.used.emplace(p.measuredScheme);
@@ -334,13 +336,64 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     return stored == DirectionScheme::oct24 && c >= kOct24CodeCount;
   };
   const bool withTruth = o.truth || o.exact;
+
+  // What the figures need besides the map: every compared coder's decoded codes, the codes it
+  // has in each band, its intrinsic error. Without a truth nothing of it is needed before the
+  // map is read, so it is worked out on a second thread while this one reads the map (on a
+  // 10M-photon map about as long as the read; tools/bench_stats.sh); with a truth the
+  // per-photon loop needs the decoded codes, so it comes first.
+  std::map<std::string, std::vector<uint64_t>> available;  // codes per band, per coder
+  auto prepare = [&]() -> Result<void> {
+    for (Plan& p : plans) p.decoded = cache.of(*p.measured);
+    cache.of(**referenceCodec);
+    for (Plan& p : plans) {
+      auto [it, added] = available.try_emplace(p.comparison.scheme);
+      if (!added) continue;
+      (void)coderGeometry(p.comparison.scheme);  // built once, kept (scheme_geometry.h)
+      it->second.assign(nBands, 0);
+      const uint64_t space = codeSpaceSize(p.measuredScheme);
+      for (uint64_t c = 0; c < space; ++c)
+        if (isDefinedCode(p.measuredScheme, static_cast<uint32_t>(c)))
+          ++it->second[o.bands.bandOf(latitudeDeg((*p.decoded)[static_cast<uint32_t>(c)]))];
+    }
+    return {};
+  };
+  // Declared after all that its task uses: destroyed (joined) first on every way out.
+  WorkBehind behind;
+  if (withTruth)
+    (void)prepare();
+  else
+    behind.post(prepare);
+
   std::optional<ExactMatch> match;
   if (o.exact) {
     match.emplace(*o.exact, reader->path());
     if (auto ok = match->start(reader->layout()); !ok) return povcodec::unexpected(ok.error());
   }
 
-  for (;;) {
+  if (!withTruth) {
+    // Without a truth every figure follows from the codes: just count them, from a regular
+    // file on two threads (MapReader::readAll), each into its own histograms, added up after.
+    // One for oct24, whose 2^24-entry histograms are 64 MiB each.
+    const int workers = schemeCodeBits(stored) > 16 ? 1 : 2;
+    std::vector<CallocArray<uint32_t>> more;  // worker 1's, by section
+    if (workers > 1) more.emplace_back(kCodes), more.emplace_back(kCodes);
+    uint64_t counted[2][2] = {};  // photons per worker and section
+    auto read = reader->readAll(
+        workers, kChunkRecords, [&](int w, const Chunk& c, std::span<const PhotonRecord> records) {
+          const int section = c.section == Section::surface ? 0 : 1;
+          if (!(section == 0 ? o.surface : o.media)) return;
+          CallocArray<uint32_t>& h = w == 0 ? histogram[section] : more[section];
+          counted[w][section] += records.size();
+          for (const PhotonRecord& r : records) ++h[readDirectionCode(stored, r)];
+        });
+    if (!read) return povcodec::unexpected(read.error());
+    for (size_t section = 0; section < more.size(); ++section)
+      for (size_t c = 0; c < kCodes; ++c) histogram[section][c] += more[section][c];
+    report.surface = counted[0][0] + counted[1][0];
+    report.media = counted[0][1] + counted[1][1];
+  }
+  while (withTruth) {
     auto chunk = reader->next(buffer);
     if (!chunk) return povcodec::unexpected(chunk.error());
     if (chunk->count == 0) break;
@@ -354,11 +407,6 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     if (!(surface ? o.surface : o.media)) continue;
     (surface ? report.surface : report.media) += chunk->count;
     CallocArray<uint32_t>& h = histogram[surface ? 0 : 1];
-    if (!withTruth) {
-      // Without a truth everything follows from the codes: just count them.
-      for (size_t i = 0; i < chunk->count; ++i) ++h[readDirectionCode(stored, buffer[i])];
-      continue;
-    }
     for (size_t i = 0; i < chunk->count; ++i) {
       const PhotonRecord& r = buffer[i];
       const uint32_t code = readDirectionCode(stored, r);
@@ -393,6 +441,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     }
   }
   report.layout = reader->layout();
+  if (auto ok = behind.drain(); !ok) return povcodec::unexpected(ok.error());
 
   // The code histogram: entropy, distinct codes, undefined codes and, without a truth, every
   // figure (each code's photons share one reference direction and one converted code).
@@ -437,18 +486,6 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   report.entropySurfaceBits = entropy(histogram[0]);
   report.entropyMediaBits = entropy(histogram[1]);
   for (const auto& [why, n] : excluded) report.excluded.emplace_back(why, n);
-
-  // Codes each compared coder has in each band, by their decoded latitude.
-  std::map<std::string, std::vector<uint64_t>> available;
-  for (Plan& p : plans) {
-    auto [it, added] = available.try_emplace(p.comparison.scheme);
-    if (!added) continue;
-    it->second.assign(nBands, 0);
-    const uint64_t space = codeSpaceSize(p.measuredScheme);
-    for (uint64_t c = 0; c < space; ++c)
-      if (isDefinedCode(p.measuredScheme, static_cast<uint32_t>(c)))
-        ++it->second[o.bands.bandOf(latitudeDeg((*p.decoded)[static_cast<uint32_t>(c)]))];
-  }
 
   for (Plan& p : plans) {
     ComparisonStats s;

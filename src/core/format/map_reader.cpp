@@ -3,13 +3,18 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <system_error>
+#include <thread>
 #include <utility>
+#include <vector>
 
 #include "povcodec/format/map_writer.h"
 
@@ -284,6 +289,102 @@ Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
   Chunk c{section_, doneInSection_, n};
   doneInSection_ += n;
   return c;
+}
+
+Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& visit) {
+  // Below this many records, starting threads costs more than it saves.
+  constexpr uint64_t kParallelFrom = 1 << 20;
+  const uint64_t s = layout_.surfaceCount;
+  const uint64_t total = s + layout_.mediaCount.value_or(0);
+  if (!seekable_ || workers < 2 || total < kParallelFrom || offset_ != kCountBytes ||
+      doneInSection_ != 0 || finished_) {
+    std::vector<PhotonRecord> buffer(chunkRecords);
+    for (;;) {
+      auto c = next(buffer);
+      if (!c) return povcodec::unexpected(c.error());
+      if (c->count == 0) return {};
+      visit(0, *c, std::span<const PhotonRecord>(buffer.data(), c->count));
+    }
+  }
+  const uint64_t m = *layout_.mediaCount;
+  const int fd = ::fileno(file_);
+  // Part k: records [from, to) of both sections in file order, and the bytes it covers: its
+  // records, and the media count when the media section starts inside it (or, with no media
+  // photon, right after the last part). Their CRCs chain in file order (crc32_combine).
+  struct Part {
+    uint64_t from = 0, to = 0;
+    uint32_t crc = 0;
+    uint64_t bytes = 0;
+    std::optional<Error> error;
+  };
+  std::vector<Part> parts(static_cast<size_t>(workers));
+  for (size_t k = 0; k < parts.size(); ++k) {
+    parts[k].from = total * k / parts.size();
+    parts[k].to = total * (k + 1) / parts.size();
+  }
+  auto work = [&](int k) {
+    Part& p = parts[static_cast<size_t>(k)];
+    // Reads n bytes at `at` whole (pread may return less), into the part's CRC.
+    auto readAt = [&](uint64_t at, void* dst, size_t n, const std::string& what) -> bool {
+      size_t got = 0;
+      while (got < n) {
+        const ssize_t r =
+            ::pread(fd, static_cast<char*>(dst) + got, n - got, static_cast<off_t>(at + got));
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) {
+          std::string why = r < 0 ? "cannot read: " + systemError() : "file ends inside ";
+          if (r == 0) why.append(what).append(" (the file shrank while it was read)");
+          p.error = Error{path_, at + got, std::move(why)};
+          return false;
+        }
+        got += static_cast<size_t>(r);
+      }
+      if (checkCrc_) p.crc = crc32Fast(p.crc, dst, n);
+      p.bytes += n;
+      return true;
+    };
+    const uint64_t mediaCountAt = kCountBytes + kRecordBytes * s;
+    uint8_t count[4];
+    std::vector<PhotonRecord> buffer(chunkRecords);
+    for (uint64_t i = p.from; i < p.to;) {
+      if (i == s && !readAt(mediaCountAt, count, 4, "the media photon count")) return;
+      const bool surface = i < s;
+      const size_t n =
+          static_cast<size_t>(std::min<uint64_t>(chunkRecords, (surface ? s : p.to) - i));
+      const size_t take = static_cast<size_t>(std::min<uint64_t>(n, p.to - i));
+      // Surface record i is at 4 + 20 i; media record j = i - s at 4 + 20 s + 4 + 20 j.
+      const uint64_t at = (surface ? kCountBytes : 2 * kCountBytes) + kRecordBytes * i;
+      const Section section = surface ? Section::surface : Section::media;
+      const uint64_t first = surface ? i : i - s;
+      if (!readAt(at, buffer.data(), take * kRecordBytes,
+                  std::string(sectionName(section)) + " photon " + std::to_string(first) + " of " +
+                      std::to_string(surface ? s : m)))
+        return;
+      visit(k, Chunk{section, first, take}, std::span<const PhotonRecord>(buffer.data(), take));
+      i += take;
+    }
+    if (m == 0 && p.to == total && k + 1 == workers)
+      (void)readAt(mediaCountAt, count, 4, "the media photon count");
+  };
+  std::vector<std::thread> threads;
+  for (int k = 1; k < workers; ++k) {
+    try {
+      threads.emplace_back(work, k);
+    } catch (const std::system_error&) {
+      work(k);  // no thread to be had (`ulimit -u`): the same work here, in turn
+    }
+  }
+  work(0);
+  for (std::thread& t : threads) t.join();
+  for (const Part& p : parts) {
+    if (p.error) return povcodec::unexpected(*p.error);
+    bodyCrc_ =
+        static_cast<uint32_t>(::crc32_combine(bodyCrc_, p.crc, static_cast<z_off_t>(p.bytes)));
+    offset_ += p.bytes;
+  }
+  section_ = Section::media;
+  doneInSection_ = m;
+  return finish();
 }
 
 Result<void> MapReader::finish() {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -64,6 +65,20 @@ class MapReader {
   // The next records of the map in file order, at most out.size(). Surface records come first,
   // then media; a chunk never spans both. count == 0 means the end.
   Result<Chunk> next(std::span<PhotonRecord> out);
+
+  // Reads every record of the map (both sections) and calls visit(worker, chunk, records) for
+  // each chunk of at most chunkRecords, then checks the end and the trailer's CRC as next()
+  // does. From a regular file of at least 2^20 records, on `workers` threads at once: the
+  // records are split into that many runs of the file, each thread reading its own run with
+  // pread(2) into its own buffer and calling visit for it (each worker's chunks in file order;
+  // visit runs on the workers' threads concurrently, so it must keep each worker's figures
+  // apart). A page-cached map is read about twice as fast on two cores as read(2) alone on one:
+  // the copy from the page cache is most of a single pass over a map (a mapping of the file
+  // instead measured 3x slower than read(2) on this VM). Anything else: on this thread, in
+  // order, as worker 0. Call on a fresh reader, instead of next().
+  using Visit =
+      std::function<void(int worker, const Chunk& chunk, std::span<const PhotonRecord> records)>;
+  Result<void> readAll(int workers, size_t chunkRecords, const Visit& visit);
 
  private:
   MapReader() = default;
