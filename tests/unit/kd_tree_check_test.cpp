@@ -12,8 +12,10 @@
 #include <numeric>
 #include <random>
 
+#include "povcodec/analysis/map_info.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/format/photon_map.h"
+#include "test_util.h"
 
 namespace povcodec {
 namespace {
@@ -178,6 +180,16 @@ TEST(KdTreeCheck, HostileInputCountsMatchTheRecursiveRules) {
       for (const auto& x : v) c.add(x.p, x.info);
       for (int extra = 0; extra < 3; ++extra) c.add(v.empty() ? special : v[0].p, 7);  // ignored
       expectSameCounts(c.finish(), want, n, variant, 1);
+      // The two halves checked apart and joined at the root, as info does on two threads.
+      if (n > 0) {
+        const size_t mid = (n - 1) >> 1;
+        const auto records = asRecords(v, Endian::little);
+        KdTreeCheck left(mid), right(n - 1 - mid);
+        left.addMany(std::span(records).first(mid), Endian::little);
+        right.addMany(std::span(records).subspan(mid + 1), Endian::little);
+        expectSameCounts(KdTreeCheck::joinAtRoot(left, v[mid].p, v[mid].info, right), want, n,
+                         variant, 0);
+      }
       // addMany, in chunks of every size class (one record, a few, across the ranges' edges,
       // the whole section at once, more than the section), from records in either byte order.
       for (size_t chunk : {size_t{1}, size_t{3}, size_t{64}, size_t{1000}, n + 5}) {
@@ -192,6 +204,34 @@ TEST(KdTreeCheck, HostileInputCountsMatchTheRecursiveRules) {
         }
       }
     }
+}
+
+// info on a map large enough to be read on two threads (split at the surface root, the
+// halves' checks joined there) gives the counts of the reference recursion: on a tree built
+// here and on the same records with hostile info bytes and locations.
+TEST(KdTreeCheck, InfoOnTwoThreadsGivesTheReferenceCounts) {
+  test::TempDir dir;
+  const size_t n = (size_t{1} << 20) + 12345;
+  auto v = randomPoints(n, 11);
+  buildExact(v, 0, static_cast<int>(n) - 1);
+  for (int variant = 0; variant < 2; ++variant) {
+    if (variant == 1) {
+      std::mt19937 rng(5);
+      for (size_t i = 0; i < n; i += 1 + rng() % 1000) {
+        v[i].info = static_cast<uint8_t>(rng() % 5);
+        v[i].p[rng() % 3] = (rng() & 1) ? std::numeric_limits<float>::quiet_NaN() : -0.0f;
+      }
+    }
+    KdTreeReport want;
+    referenceRange(v, 0, n - 1, want);
+    test::writeBytes(dir.file("t.ph"), test::syntheticMapBytes(asRecords(v, Endian::little),
+                                                               asRecords(v, Endian::little)));
+    const auto info = mapInfo(dir.file("t.ph"));
+    ASSERT_TRUE(info) << info.error().describe();
+    expectSameCounts(info->surface.kdTree, want, n, variant, 0);
+    expectSameCounts(info->media.kdTree, want, n, variant, 0);
+    if (variant == 0) EXPECT_TRUE(info->surface.kdTree.ok());
+  }
 }
 
 TEST(KdTreeCheck, RealPovRayMapsAreTreesAsPovRayBuildsThem) {

@@ -1,7 +1,6 @@
 #include "povcodec/analysis/map_info.h"
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -12,7 +11,6 @@
 #include "povcodec/analysis/code_space.h"
 #include "povcodec/codecs/octahedral.h"
 #include "povcodec/format/convert.h"
-#include "povcodec/io/work_behind.h"
 
 namespace povcodec {
 
@@ -24,9 +22,32 @@ struct SectionScan {
   SectionInfo info;
   // Which codes occur: one bit per code of the scheme (8 KiB; 2 MiB for oct24's 24 bits).
   std::vector<uint64_t> codes;
-  std::optional<KdTreeCheck> kd;
   bool anyFinite = false;
   bool anyFlux = false;
+
+  // Takes in the figures of records that come after this scan's in the file. The strict
+  // comparisons keep the earlier of equal values (a -0 and a +0), as one pass would.
+  void merge(const SectionScan& later) {
+    const SectionInfo& l = later.info;
+    if (later.anyFinite) {
+      for (int a = 0; a < 3; ++a) {
+        if (!anyFinite || l.min[a] < info.min[a]) info.min[a] = l.min[a];
+        if (!anyFinite || l.max[a] > info.max[a]) info.max[a] = l.max[a];
+      }
+      anyFinite = true;
+    }
+    if (later.anyFlux) {
+      if (!anyFlux || l.fluxMin < info.fluxMin) info.fluxMin = l.fluxMin;
+      if (!anyFlux || l.fluxMax > info.fluxMax) info.fluxMax = l.fluxMax;
+      anyFlux = true;
+    }
+    info.nonFiniteLocations += l.nonFiniteLocations;
+    info.zeroFlux += l.zeroFlux;
+    info.zeroExponentWithMantissa += l.zeroExponentWithMantissa;
+    info.undefinedLegacyCodes += l.undefinedLegacyCodes;
+    info.undefinedOct24Codes += l.undefinedOct24Codes;
+    for (size_t i = 0; i < codes.size(); ++i) codes[i] |= later.codes[i];
+  }
 
   // The chunk's records (as stored, byte order e) into the section's figures. One loop per
   // scheme and byte order, so that neither is tested per record (10^8 times on a large map).
@@ -117,46 +138,72 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
   MapInfo info;
   info.path = path;
   const MapLayout& layout = reader->layout();
-  SectionScan scans[2];
-  for (SectionScan& scan : scans) scan.codes.assign(codeSpaceSize(layout.scheme) / 64, 0);
-  scans[0].kd.emplace(layout.surfaceCount);
-  // The kd-tree check of each chunk runs on a second thread while this one reads the next
-  // chunk and takes its other figures: the two cost about the same per record, so on two
-  // cores info takes about half the time (tools/bench_convert.sh). Chunk k is read into buffer
-  // k % kBuffers once the check of chunk k - kBuffers is done; the checks run in file order.
-  constexpr size_t kBuffers = 3;
-  std::array<std::vector<PhotonRecord>, kBuffers> buffers;
-  std::array<uint64_t, kBuffers> lastCheck{};
+  // From a regular file of 2^20 records or more, two threads (MapReader::readAll), split at
+  // the surface section's root: worker 0 checks the root's left subtree, worker 1 the root,
+  // its right subtree and the media section, each also taking the other figures of its
+  // records; the two checks are joined at the root (KdTreeCheck::joinAtRoot: a subtree is
+  // checked as a tree of its own length) and the figures merged in file order. Otherwise one
+  // pass on this thread. Each thread's check and figures cost about the same per record, so
+  // on two cores info takes about half the time (tools/bench_convert.sh).
+  const uint64_t surfaceCount = layout.surfaceCount;
+  const bool split = reader->readsInParallel(2) && surfaceCount >= 3;
+  const uint64_t root = surfaceCount > 0 ? (surfaceCount - 1) >> 1 : 0;
+  struct Worker {
+    SectionScan scans[2];
+    std::optional<KdTreeCheck> kd[2];  // per section, from the worker's first record of it
+    float rootLoc[3] = {0, 0, 0};      // worker 1 of a split: the surface root
+    uint8_t rootInfo = 0;
+  };
+  Worker workers[2];
+  for (Worker& w : workers)
+    for (SectionScan& scan : w.scans) scan.codes.assign(codeSpaceSize(layout.scheme) / 64, 0);
   const Endian endian = layout.endian;
-  // Declared after what its tasks use: destroyed (joined) first on every way out.
-  WorkBehind behind;
-  for (size_t k = 0;; ++k) {
-    const size_t b = k % kBuffers;
-    if (k >= kBuffers) behind.waitFor(lastCheck[b]);
-    std::vector<PhotonRecord>& buffer = buffers[b];
-    if (buffer.empty()) buffer.resize(kChunkRecords);
-    auto chunk = reader->next(buffer);
-    if (!chunk) return povcodec::unexpected(chunk.error());
-    if (chunk->count == 0) break;
-    SectionScan& scan = scans[chunk->section == Section::surface ? 0 : 1];
-    if (!scan.kd) scan.kd.emplace(*layout.mediaCount);
-    const std::span<const PhotonRecord> records(buffer.data(), chunk->count);
-    KdTreeCheck* kd = &*scan.kd;
-    lastCheck[b] = behind.post([kd, records, endian]() -> Result<void> {
-      kd->addMany(records, endian);
-      return {};
-    });
-    scan.addMany(records, layout.endian, layout.scheme);
+  const DirectionScheme scheme = layout.scheme;
+  auto read = reader->readAll(
+      split ? 2 : 1, kChunkRecords,
+      [&](int w, const Chunk& chunk, std::span<const PhotonRecord> records) {
+        Worker& me = workers[w];
+        const int section = chunk.section == Section::surface ? 0 : 1;
+        me.scans[section].addMany(records, endian, scheme);
+        std::span<const PhotonRecord> tree = records;
+        if (split && section == 0 && w == 1 && chunk.first == root) {
+          photonLocation(records[0], endian, me.rootLoc);
+          me.rootInfo = records[0].info;
+          tree = records.subspan(1);
+        }
+        if (!me.kd[section])
+          me.kd[section].emplace(section == 1 ? *layout.mediaCount
+                                 : !split     ? surfaceCount
+                                 : w == 0     ? root
+                                              : surfaceCount - 1 - root);
+        me.kd[section]->addMany(tree, endian);
+      },
+      split ? root : 0);
+  if (!read) return povcodec::unexpected(read.error());
+  SectionScan scans[2] = {std::move(workers[0].scans[0]), std::move(workers[0].scans[1])};
+  KdTreeReport trees[2];
+  auto report = [](std::optional<KdTreeCheck>& kd) {
+    if (!kd) kd.emplace(0);
+    return kd->finish();
+  };
+  if (split) {
+    for (int section = 0; section < 2; ++section) scans[section].merge(workers[1].scans[section]);
+    if (!workers[0].kd[0]) workers[0].kd[0].emplace(0);
+    if (!workers[1].kd[0]) workers[1].kd[0].emplace(0);
+    trees[0] = KdTreeCheck::joinAtRoot(*workers[0].kd[0], workers[1].rootLoc, workers[1].rootInfo,
+                                       *workers[1].kd[0]);
+    trees[1] = report(workers[1].kd[1]);
+  } else {
+    trees[0] = report(workers[0].kd[0]);
+    trees[1] = report(workers[0].kd[1]);
   }
-  if (auto done = behind.drain(); !done) return povcodec::unexpected(done.error());
-  if (!scans[1].kd) scans[1].kd.emplace(0);
   info.layout = layout;
   for (int s = 0; s < 2; ++s) {
     SectionInfo& si = s == 0 ? info.surface : info.media;
     si = scans[s].info;
     si.count = s == 0 ? layout.surfaceCount : layout.mediaCount.value_or(0);
     for (uint64_t w : scans[s].codes) si.distinctCodes += std::popcount(w);
-    si.kdTree = scans[s].kd->finish();
+    si.kdTree = trees[s];
     warnSection(si, s == 0 ? Section::surface : Section::media, info.warnings);
   }
   for (size_t i = 0; i < scans[0].codes.size(); ++i) {

@@ -64,6 +64,27 @@ struct Node {
   uint8_t info;
 };
 
+// A node's own rules: given its left half's extent (+-inf with none), its record and its right
+// half's extent, adds its counts to r and returns its range's extent.
+inline Box joinNode(const Box& left, bool hasLeft, const Node& n, const Box& right, bool hasRight,
+                    KdTreeReport& r) {
+  r.infoAbove2 += n.info > 2;
+  // An info byte above 2 is no axis and has no sides to check: it reads axis 0 here only to
+  // keep the code free of branches, and `axis` masks its counts.
+  const bool axis = n.info <= 2;
+  const int a = axis ? n.info : 0;
+  const float pivot = n.loc[a];
+  // Everything in the left half must lie at or below the node, everything in the right half
+  // at or above it.
+  r.inexactNodes += axis & hasLeft & (left.mx[a] > pivot);
+  r.inexactNodes += axis & hasRight & (right.mn[a] < pivot);
+  const Box b{vmin(vmin(left.mn, n.loc), right.mn), vmax(vmax(left.mx, n.loc), right.mx)};
+  r.axisMismatches += axis & (n.info != widestAxis(b));
+  return b;
+}
+
+constexpr Box kEmpty{kInfs, -kInfs};
+
 // The rules over a range [lo, hi] that the records at hand cover whole, by recursion: returns
 // its extent and adds its counts to r. at(i) gives record i. Depth: log2 of the range.
 template <class At>
@@ -79,28 +100,10 @@ Box checkRange(const At& at, uint64_t lo, uint64_t hi, KdTreeReport& r) {
     return b;
   }
   const uint64_t mid = lo + ((hi - lo) >> 1);  // (lo + hi) >> 1 as POV-Ray, without overflow
-  Box b{kInfs, -kInfs};                        // no left half: the extent starts from +-inf
-  if (lo < mid) b = checkRange(at, lo, mid - 1, r);
+  const Box left = lo < mid ? checkRange(at, lo, mid - 1, r) : kEmpty;
   const Node n = at(mid);
-  r.infoAbove2 += n.info > 2;
-  // An info byte above 2 is no axis and has no sides to check: it reads axis 0 here only to
-  // keep the code free of branches, and `axis` masks its counts.
-  const bool axis = n.info <= 2;
-  const int a = axis ? n.info : 0;
-  const float pivot = n.loc[a];
-  // Everything in the left half must lie at or below the node ...
-  r.inexactNodes += axis & (lo < mid) & (b.mx[a] > pivot);
-  b.mn = vmin(b.mn, n.loc);
-  b.mx = vmax(b.mx, n.loc);
-  if (mid < hi) {
-    const Box right = checkRange(at, mid + 1, hi, r);
-    // ... and everything in the right half at or above it.
-    r.inexactNodes += axis & (right.mn[a] < pivot);
-    b.mn = vmin(b.mn, right.mn);
-    b.mx = vmax(b.mx, right.mx);
-  }
-  r.axisMismatches += axis & (n.info != widestAxis(b));
-  return b;
+  const Box right = mid < hi ? checkRange(at, mid + 1, hi, r) : kEmpty;
+  return joinNode(left, lo < mid, n, right, mid < hi, r);
 }
 
 }  // namespace
@@ -126,6 +129,8 @@ void KdTreeCheck::closeRange(uint64_t hi, const float mn[3], const float mx[3]) 
   // parent. A frame whose node is not seen yet ends after its node, so the loop stops there.
   const float* cmn = mn;
   const float* cmx = mx;
+  if (depth_ == 0)
+    std::memcpy(extentMn_, mn, sizeof extentMn_), std::memcpy(extentMx_, mx, sizeof extentMx_);
   while (depth_ > 0) {
     Frame& parent = stack_[depth_ - 1];
     // If the parent's node is already seen, this is its right half, which must lie at or
@@ -138,6 +143,8 @@ void KdTreeCheck::closeRange(uint64_t hi, const float mn[3], const float mx[3]) 
     --depth_;
     cmn = parent.mn;
     cmx = parent.mx;
+    if (depth_ == 0)
+      std::memcpy(extentMn_, cmn, sizeof extentMn_), std::memcpy(extentMx_, cmx, sizeof extentMx_);
   }
 }
 
@@ -221,6 +228,30 @@ void KdTreeCheck::addMany(std::span<const PhotonRecord> records, Endian e) {
 
 const KdTreeReport& KdTreeCheck::finish() {
   return report_;
+}
+
+KdTreeReport KdTreeCheck::joinAtRoot(const KdTreeCheck& left, const float loc[3], uint8_t info,
+                                     const KdTreeCheck& right) {
+  KdTreeReport r = left.report_;
+  r.records += 1 + right.report_.records;
+  r.infoAbove2 += right.report_.infoAbove2;
+  r.leafNonZero += right.report_.leafNonZero;
+  r.inexactNodes += right.report_.inexactNodes;
+  r.axisMismatches += right.report_.axisMismatches;
+  auto box = [](const KdTreeCheck& c) {
+    return Box{V4{c.extentMn_[0], c.extentMn_[1], c.extentMn_[2], 0},
+               V4{c.extentMx_[0], c.extentMx_[1], c.extentMx_[2], 0}};
+  };
+  const Node n{V4{loc[0], loc[1], loc[2], 0}, info};
+  if (left.count_ + right.count_ == 0) {  // a one-record range: a leaf
+    r.infoAbove2 += info > 2;
+    r.leafNonZero += info != 0;
+    const Box b{vmin(kInfs, n.loc), vmax(-kInfs, n.loc)};
+    r.axisMismatches += (info <= 2) & (info != widestAxis(b));
+    return r;
+  }
+  (void)joinNode(box(left), left.count_ > 0, n, box(right), right.count_ > 0, r);
+  return r;
 }
 
 }  // namespace povcodec

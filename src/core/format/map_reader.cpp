@@ -291,13 +291,19 @@ Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
   return c;
 }
 
-Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& visit) {
+bool MapReader::readsInParallel(int workers) const {
   // Below this many records, starting threads costs more than it saves.
   constexpr uint64_t kParallelFrom = 1 << 20;
+  const uint64_t total = layout_.surfaceCount + layout_.mediaCount.value_or(0);
+  return seekable_ && workers >= 2 && total >= kParallelFrom && offset_ == kCountBytes &&
+         doneInSection_ == 0 && !finished_;
+}
+
+Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& visit,
+                                uint64_t splitAt) {
   const uint64_t s = layout_.surfaceCount;
   const uint64_t total = s + layout_.mediaCount.value_or(0);
-  if (!seekable_ || workers < 2 || total < kParallelFrom || offset_ != kCountBytes ||
-      doneInSection_ != 0 || finished_) {
+  if (!readsInParallel(workers)) {
     std::vector<PhotonRecord> buffer(chunkRecords);
     for (;;) {
       auto c = next(buffer);
@@ -322,6 +328,7 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
     parts[k].from = total * k / parts.size();
     parts[k].to = total * (k + 1) / parts.size();
   }
+  if (parts.size() == 2 && splitAt > 0 && splitAt < total) parts[0].to = parts[1].from = splitAt;
   auto work = [&](int k) {
     Part& p = parts[static_cast<size_t>(k)];
     // Reads n bytes at `at` whole (pread may return less), into the part's CRC.

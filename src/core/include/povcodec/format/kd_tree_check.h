@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "povcodec/format/photon_map.h"
@@ -43,6 +44,14 @@ class KdTreeCheck {
   void addMany(std::span<const PhotonRecord> records, Endian e);
   // Call after the last record.
   const KdTreeReport& finish();
+
+  // The check of a range from its parts, when they were checked apart (info checks a large
+  // map's two halves on two threads): `left` the check of the records before the root
+  // (mid = (n - 1) >> 1 of them), the root record itself, `right` the check of the records
+  // after it. A range's shape depends only on its length, so each half is checked as a range
+  // of its own length. Both checks must have had all their records.
+  static KdTreeReport joinAtRoot(const KdTreeCheck& left, const float loc[3], uint8_t info,
+                                 const KdTreeCheck& right);
 
  private:
   // A range [lo, hi] of two or more records whose node (at mid) or right half is still to come.
@@ -80,6 +89,10 @@ class KdTreeCheck {
   uint64_t next_ = 0;
   uint64_t count_;
   KdTreeReport report_;
+  // The whole range's extent, once its last record is in (+-inf before, and with no record).
+  float extentMn_[3] = {kInf, kInf, kInf};
+  float extentMx_[3] = {-kInf, -kInf, -kInf};
+  static constexpr float kInf = std::numeric_limits<float>::infinity();
 };
 
 }  // namespace povcodec

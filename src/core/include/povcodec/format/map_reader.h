@@ -78,7 +78,10 @@ class MapReader {
   // order, as worker 0. Call on a fresh reader, instead of next().
   using Visit =
       std::function<void(int worker, const Chunk& chunk, std::span<const PhotonRecord> records)>;
-  Result<void> readAll(int workers, size_t chunkRecords, const Visit& visit);
+  // With two workers, worker 1 starts at record `splitAt` in file order (0: half way).
+  Result<void> readAll(int workers, size_t chunkRecords, const Visit& visit, uint64_t splitAt = 0);
+  // Whether readAll(workers, ...) would read on that many threads.
+  bool readsInParallel(int workers) const;
 
  private:
   MapReader() = default;
