@@ -52,15 +52,10 @@ tools=(cp cpsync dd ddread convert nosync info)
 chunk=327680  # convert's read and write size (format/convert.cpp: 2^14 records)
 IFS=, read -ra sizes <<<"$PHOTONS"
 for photons in "${sizes[@]}"; do
-  map=$(synthetic_map "$photons")
+  map=$(bench_map "$photons")
   bytes=$(stat -c %s "$map")
-  cat "$map" >/dev/null  # into the page cache
-  rm -f "$WORK"/*.times
   for ((run = 0; run < RUNS; ++run)); do
-    # Rotate the order so that a load coming and going does not favour one tool.
-    order=()
-    for ((i = 0; i < ${#tools[@]}; ++i)); do order+=("${tools[(i + run) % ${#tools[@]}]}"); done
-    for tool in "${order[@]}"; do
+    for tool in $(rotation "$run" "${tools[@]}"); do
       case $tool in
         cp) measure cp cp "$map" "$WORK/out.cp" ;;
         cpsync) measure cpsync bash -c 'cp "$1" "$2" && sync "$2"' _ "$map" "$WORK/out.cp" ;;

@@ -46,6 +46,25 @@ synthetic_map() {
   echo "$map"
 }
 
+# bench_map PHOTONS: synthetic_map, read once into the page cache (every timed run then reads
+# it from there), with the previous size's timings cleared.
+bench_map() {
+  local map
+  map=$(synthetic_map "$1")
+  cat "$map" >/dev/null
+  rm -f "$WORK"/*.times
+  echo "$map"
+}
+
+# rotation RUN TOOL...: the tools in round RUN's order, rotated by one from round to round so
+# that a load coming and going does not favour one tool.
+rotation() {
+  local run=$1
+  shift
+  local tools=("$@") i
+  for ((i = 0; i < ${#tools[@]}; ++i)); do echo "${tools[(i + run) % ${#tools[@]}]}"; done
+}
+
 # The goals' verdicts, one line each, collected in $BENCH_GOALS (the caller's file, or one in
 # $WORK) and printed by print_goals at the end.
 GOALS=${BENCH_GOALS:-$WORK/goals.txt}

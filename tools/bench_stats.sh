@@ -41,14 +41,9 @@ TOOLS=(cp ddread stats stats_rows stats_exr)
 echo "bench_stats: $(nproc) cores; load: $(cut -d' ' -f1-3 /proc/loadavg); $RUNS rounds"
 IFS=, read -ra sizes <<<"$PHOTONS"
 for photons in "${sizes[@]}"; do
-  MAP=$(synthetic_map "$photons")
-  cat "$MAP" >/dev/null  # into the page cache
-  rm -f "$WORK"/*.times
+  MAP=$(bench_map "$photons")
   for ((run = 0; run < RUNS; ++run)); do
-    # Rotate the order so that a load coming and going does not favour one tool.
-    order=()
-    for ((i = 0; i < ${#TOOLS[@]}; ++i)); do order+=("${TOOLS[(i + run) % ${#TOOLS[@]}]}"); done
-    for tool in "${order[@]}"; do
+    for tool in $(rotation "$run" "${TOOLS[@]}"); do
       case $tool in
         cp) measure cp cp "$MAP" "$WORK/out.cp" ;;
         ddread) measure ddread dd if="$MAP" of=/dev/null bs=327680 status=none ;;
