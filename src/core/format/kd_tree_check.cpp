@@ -87,17 +87,32 @@ constexpr Box kEmpty{kInfs, -kInfs};
 
 // The rules over a range [lo, hi] that the records at hand cover whole, by recursion: returns
 // its extent and adds its counts to r. at(i) gives record i. Depth: log2 of the range.
+// A leaf (half of all records): POV-Ray writes info 0. Its extent is its own location as
+// min/max from +-inf make it.
+inline Box leaf(const Node& n, KdTreeReport& r) {
+  const Box b{vmin(kInfs, n.loc), vmax(-kInfs, n.loc)};
+  r.infoAbove2 += n.info > 2;
+  r.leafNonZero += n.info != 0;
+  r.axisMismatches += (n.info <= 2) & (n.info != widestAxis(b));
+  return b;
+}
+
 template <class At>
 Box checkRange(const At& at, uint64_t lo, uint64_t hi, KdTreeReport& r) {
-  if (lo == hi) {
-    // A leaf (half of all records): POV-Ray writes info 0. Its extent is its own location as
-    // min/max from +-inf make it.
-    const Node n = at(lo);
-    const Box b{vmin(kInfs, n.loc), vmax(-kInfs, n.loc)};
-    r.infoAbove2 += n.info > 2;
-    r.leafNonZero += n.info != 0;
-    r.axisMismatches += (n.info <= 2) & (n.info != widestAxis(b));
-    return b;
+  // The ranges of one to three records (three quarters of all records) without a call each:
+  // [lo] a leaf; [lo, lo + 1] the node at lo and a right leaf; [lo, lo + 2] a leaf, the node,
+  // a leaf.
+  switch (hi - lo) {
+    case 0:
+      return leaf(at(lo), r);
+    case 1:
+      return joinNode(kEmpty, false, at(lo), leaf(at(hi), r), true, r);
+    case 2: {
+      const Box left = leaf(at(lo), r);
+      return joinNode(left, true, at(lo + 1), leaf(at(hi), r), true, r);
+    }
+    default:
+      break;
   }
   const uint64_t mid = lo + ((hi - lo) >> 1);  // (lo + hi) >> 1 as POV-Ray, without overflow
   const Box left = lo < mid ? checkRange(at, lo, mid - 1, r) : kEmpty;
@@ -244,10 +259,7 @@ KdTreeReport KdTreeCheck::joinAtRoot(const KdTreeCheck& left, const float loc[3]
   };
   const Node n{V4{loc[0], loc[1], loc[2], 0}, info};
   if (left.count_ + right.count_ == 0) {  // a one-record range: a leaf
-    r.infoAbove2 += info > 2;
-    r.leafNonZero += info != 0;
-    const Box b{vmin(kInfs, n.loc), vmax(-kInfs, n.loc)};
-    r.axisMismatches += (info <= 2) & (info != widestAxis(b));
+    (void)leaf(n, r);
     return r;
   }
   (void)joinNode(box(left), left.count_ > 0, n, box(right), right.count_ > 0, r);
