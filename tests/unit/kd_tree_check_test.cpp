@@ -12,8 +12,10 @@
 #include <numeric>
 #include <random>
 
+#include "povcodec/analysis/map_info.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/format/photon_map.h"
+#include "test_util.h"
 
 namespace povcodec {
 namespace {
@@ -127,6 +129,31 @@ Extent referenceRange(const std::vector<Point>& v, uint64_t lo, uint64_t hi, KdT
   return e;
 }
 
+void expectSameCounts(const KdTreeReport& got, const KdTreeReport& want, size_t n, int variant,
+                      size_t chunk) {
+  EXPECT_EQ(got.records, want.records) << n << " " << variant << " chunk " << chunk;
+  EXPECT_EQ(got.infoAbove2, want.infoAbove2) << n << " " << variant << " chunk " << chunk;
+  EXPECT_EQ(got.leafNonZero, want.leafNonZero) << n << " " << variant << " chunk " << chunk;
+  EXPECT_EQ(got.inexactNodes, want.inexactNodes) << n << " " << variant << " chunk " << chunk;
+  EXPECT_EQ(got.axisMismatches, want.axisMismatches) << n << " " << variant << " chunk " << chunk;
+}
+
+// The points as stored records in byte order e (what addMany reads).
+std::vector<PhotonRecord> asRecords(const std::vector<Point>& v, Endian e) {
+  std::vector<PhotonRecord> out(v.size());
+  const bool swap =
+      e != (std::endian::native == std::endian::little ? Endian::little : Endian::big);
+  for (size_t i = 0; i < v.size(); ++i) {
+    for (int a = 0; a < 3; ++a) {
+      uint32_t bits = std::bit_cast<uint32_t>(v[i].p[a]);
+      if (swap) bits = std::byteswap(bits);
+      out[i].loc[a] = std::bit_cast<float>(bits);
+    }
+    out[i].info = v[i].info;
+  }
+  return out;
+}
+
 TEST(KdTreeCheck, HostileInputCountsMatchTheRecursiveRules) {
   std::mt19937 rng(20260101);
   const float inf = std::numeric_limits<float>::infinity();
@@ -152,13 +179,59 @@ TEST(KdTreeCheck, HostileInputCountsMatchTheRecursiveRules) {
       KdTreeCheck c(n);
       for (const auto& x : v) c.add(x.p, x.info);
       for (int extra = 0; extra < 3; ++extra) c.add(v.empty() ? special : v[0].p, 7);  // ignored
-      const KdTreeReport got = c.finish();
-      EXPECT_EQ(got.records, want.records) << n << " " << variant;
-      EXPECT_EQ(got.infoAbove2, want.infoAbove2) << n << " " << variant;
-      EXPECT_EQ(got.leafNonZero, want.leafNonZero) << n << " " << variant;
-      EXPECT_EQ(got.inexactNodes, want.inexactNodes) << n << " " << variant;
-      EXPECT_EQ(got.axisMismatches, want.axisMismatches) << n << " " << variant;
+      expectSameCounts(c.finish(), want, n, variant, 1);
+      // The two halves checked apart and joined at the root, as info does on two threads.
+      if (n > 0) {
+        const size_t mid = (n - 1) >> 1;
+        const auto records = asRecords(v, Endian::little);
+        KdTreeCheck left(mid), right(n - 1 - mid);
+        left.addMany(std::span(records).first(mid), Endian::little);
+        right.addMany(std::span(records).subspan(mid + 1), Endian::little);
+        expectSameCounts(KdTreeCheck::joinAtRoot(left, v[mid].p, v[mid].info, right), want, n,
+                         variant, 0);
+      }
+      // addMany, in chunks of every size class (one record, a few, across the ranges' edges,
+      // the whole section at once, more than the section), from records in either byte order.
+      for (size_t chunk : {size_t{1}, size_t{3}, size_t{64}, size_t{1000}, n + 5}) {
+        for (Endian e : {Endian::little, Endian::big}) {
+          const auto records = asRecords(v, e);
+          KdTreeCheck m(n);
+          for (size_t first = 0; first < records.size(); first += chunk)
+            m.addMany(std::span(records).subspan(first, std::min(chunk, records.size() - first)),
+                      e);
+          m.addMany(asRecords(v.empty() ? std::vector<Point>(2) : v, e), e);  // ignored
+          expectSameCounts(m.finish(), want, n, variant, chunk);
+        }
+      }
     }
+}
+
+// info on a map large enough to be read on two threads (split at the surface root, the
+// halves' checks joined there) gives the counts of the reference recursion: on a tree built
+// here and on the same records with hostile info bytes and locations.
+TEST(KdTreeCheck, InfoOnTwoThreadsGivesTheReferenceCounts) {
+  test::TempDir dir;
+  const size_t n = (size_t{1} << 20) + 12345;
+  auto v = randomPoints(n, 11);
+  buildExact(v, 0, static_cast<int>(n) - 1);
+  for (int variant = 0; variant < 2; ++variant) {
+    if (variant == 1) {
+      std::mt19937 rng(5);
+      for (size_t i = 0; i < n; i += 1 + rng() % 1000) {
+        v[i].info = static_cast<uint8_t>(rng() % 5);
+        v[i].p[rng() % 3] = (rng() & 1) ? std::numeric_limits<float>::quiet_NaN() : -0.0f;
+      }
+    }
+    KdTreeReport want;
+    referenceRange(v, 0, n - 1, want);
+    test::writeBytes(dir.file("t.ph"), test::syntheticMapBytes(asRecords(v, Endian::little),
+                                                               asRecords(v, Endian::little)));
+    const auto info = mapInfo(dir.file("t.ph"));
+    ASSERT_TRUE(info) << info.error().describe();
+    expectSameCounts(info->surface.kdTree, want, n, variant, 0);
+    expectSameCounts(info->media.kdTree, want, n, variant, 0);
+    if (variant == 0) EXPECT_TRUE(info->surface.kdTree.ok());
+  }
 }
 
 TEST(KdTreeCheck, RealPovRayMapsAreTreesAsPovRayBuildsThem) {
@@ -179,10 +252,15 @@ TEST(KdTreeCheck, RealPovRayMapsAreTreesAsPovRayBuildsThem) {
         kd.emplace(c->section == Section::surface ? r->layout().surfaceCount
                                                   : *r->layout().mediaCount);
       }
-      for (size_t i = 0; i < c->count; ++i) {
-        float loc[3];
-        photonLocation(buf[i], r->layout().endian, loc);
-        kd->add(loc, buf[i].info);
+      // The first map one record at a time, the others by chunks: both ways in.
+      if (maps == 0) {
+        for (size_t i = 0; i < c->count; ++i) {
+          float loc[3];
+          photonLocation(buf[i], r->layout().endian, loc);
+          kd->add(loc, buf[i].info);
+        }
+      } else {
+        kd->addMany(std::span(buf).first(c->count), r->layout().endian);
       }
     }
     if (kd) reports.push_back(kd->finish());
