@@ -13,7 +13,13 @@
 
 global_settings {
   assumed_gamma 1.0
-  photons { count 12000 #if (LoadMap) load_file #else save_file #end MapFile }
+  photons {
+    count 12000 #if (LoadMap) load_file #else save_file #end MapFile
+    // For the patched POV-Ray (tools/povray/, tools/render_impact.sh): ExactFile saves the exact
+    // directions (save_exact), LoadExact renders a loaded map with them (load_exact).
+    #ifdef (ExactFile) save_exact ExactFile #end
+    #ifdef (LoadExact) load_exact LoadExact #end
+  }
 }
 camera { location <4, 9, -6> look_at <0, 0, 0> }
 light_source { <-0.11, 4, 0.09> color rgb 1 photons { reflection on refraction off } }

@@ -11,7 +11,8 @@
 //                                   then each IMAGE's error (mean over R, G, B of IMAGE - EXACT):
 //                                   orange brighter, blue darker, one scale for every panel
 //                                   (white = the largest |error| of them all, gamma 2.2 so that
-//                                   small errors show)
+//                                   small errors show); prints that scale (0: no pixel differs),
+//                                   which tools/impact_picture.py labels
 //
 // Lit: a pixel where the photons add light, max over R, G, B of (EXACT - OFF) > kLitThreshold,
 // OFF being the same scene rendered with photons off (the renders are deterministic with +WT1,
@@ -98,6 +99,7 @@ int writeStrip(const std::string& out, const std::vector<std::string>& paths) {
   double scale = 0;
   for (int i = 1; i < n; ++i)
     for (size_t p = 0; p < pixels; ++p) scale = std::max(scale, std::fabs(error(images[i], p)));
+  const double largest = scale;  // 0: every error panel is black (no pixel differs)
   if (scale == 0) scale = 1;
   const int width = w * n, height = 2 * h;
   std::vector<uint8_t> rgb(3 * static_cast<size_t>(width) * height, 0);
@@ -121,7 +123,7 @@ int writeStrip(const std::string& out, const std::vector<std::string>& paths) {
     std::fprintf(stderr, "image_diff: %s\n", written.error().describe().c_str());
     return 3;
   }
-  std::printf("%s: error scale (white) %.6g\n", out.c_str(), scale);
+  std::printf("%s: error scale (white) %.6g\n", out.c_str(), largest);
   return 0;
 }
 

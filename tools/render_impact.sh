@@ -6,7 +6,8 @@
 #   tools/render_impact.sh [-o DIR] [-W WIDTH] [-H HEIGHT] [-c PHOTONS] SCENE.pov...
 #
 # Needs $PATCHED_POVRAY (the binary `tools/dev.sh povray` prints last) and povcodec's build:
-# $POVCODEC (default build/povcodec) and $IMAGE_DIFF (default build/tools/image_diff).
+# $POVCODEC (default build/povcodec) and $IMAGE_DIFF (default build/tools/image_diff), and for
+# the labelled pictures a Python with matplotlib, $PICTURE_PY (default /usr/bin/python3, Debian's).
 # Defaults: DIR out/impact, 320 x 240; -c sets the PhotonCount hook (scenes that have one).
 #
 # Per scene NAME, in DIR/NAME (POV-Ray runs there with no user or system configuration, +WT1 so
@@ -23,8 +24,11 @@
 #     0, 0 } }, which disables them);
 #  5. table.tsv: image_diff exact.exr off.exr SCHEME.exr... (lit pixels: exact - off > 1e-6 in
 #     some channel; RMSE and max relative to the exact render's mean over them; visible pixels:
-#     >= 2 of 255 levels after gamma 2.2); strip.png: exact, legacy, fs264, tuned16, oct24 side
-#     by side over their error images on one scale (image_diff --png).
+#     >= 2 of 255 levels after gamma 2.2); panels.png: exact, legacy, fs264, tuned16, oct24 side
+#     by side over their error images on one scale (image_diff --png); strip.png: the same
+#     panels labelled, each error panel with its RMSE and visible pixels, and the error scale
+#     stated as a colour bar in percent of the exact render's lit mean (tools/impact_picture.py,
+#     matplotlib; "all zero" in its place when no scheme changed a pixel).
 # Prints a Markdown table of every scene and scheme on stdout; progress on stderr. Exit 0, 1 when
 # a check failed (the maps are not the same photons), 2 usage, 3 a render or tool failed.
 #
@@ -58,6 +62,7 @@ shift $((OPTIND - 1))
 [[ $W =~ ^[0-9]+$ && $H =~ ^[0-9]+$ && ( -z $count || $count =~ ^[0-9]+$ ) ]] || usage
 POVCODEC=${POVCODEC:-$root/build/povcodec}
 IMAGE_DIFF=${IMAGE_DIFF:-$root/build/tools/image_diff}
+PICTURE_PY=${PICTURE_PY:-/usr/bin/python3}  # Debian's, with matplotlib (tools/impact_picture.py)
 [[ -n ${PATCHED_POVRAY:-} && -x $PATCHED_POVRAY ]] ||
   { echo "render_impact: set PATCHED_POVRAY to the patched POV-Ray (tools/dev.sh povray | tail -n 1)" >&2; exit 2; }
 for tool in "$POVCODEC" "$IMAGE_DIFF"; do
@@ -151,8 +156,12 @@ PYEOF
   (cd "$dir" && "$IMAGE_DIFF" exact.exr off.exr "${SCHEMES[@]/%/.exr}") >"$dir/table.tsv" ||
     fail "$name: image_diff failed"
   [[ -n $floor ]] && echo "# exact vs exact2: $floor" >>"$dir/table.tsv"
-  (cd "$dir" && "$IMAGE_DIFF" --png strip.png exact.exr "${SCHEMES[@]/%/.exr}") >/dev/null ||
+  scale=$(cd "$dir" && "$IMAGE_DIFF" --png panels.png exact.exr "${SCHEMES[@]/%/.exr}") ||
     fail "$name: image_diff --png failed"
+  scale=${scale##*error scale (white) }
+  "$PICTURE_PY" "$here/impact_picture.py" "$dir/panels.png" "$dir/table.tsv" "$dir/strip.png" \
+    --scale "$scale" --title "$name.pov at ${W}x$H: POV-Ray renders of the same photons, by direction encoding" ||
+    fail "$name: tools/impact_picture.py failed"
   while IFS=$'\t' read -r image pixels lit mean rmse max visible; do
     [[ $image == image || $image == \#* ]] && continue
     table+=$'\n'"| $name | ${image%.exr} | $rmse | $max | $visible of $pixels ($lit lit) |"

@@ -18,7 +18,7 @@ for pov in "$SRC"/scenes/*.pov; do
   povray_run "$PATCHED_POVRAY" "$TMP/$name.patched" "$pov" >/dev/null 2>&1 &
   wait  # two renders at a time: each mostly waits
 done
-[[ ${#names[@]} -ge 6 ]] || fail "expected the six bundled scenes, found ${#names[@]}"
+[[ ${#names[@]} -ge 7 ]] || fail "expected the seven bundled scenes, found ${#names[@]}"
 
 for name in "${names[@]}"; do
   check_rendered "$name (stock)" "$TMP/$name.stock" || continue

@@ -3,9 +3,11 @@
 # a photon, final CRC-32). Checked here from the file's bytes alone:
 #  - the layout, counts equal to the map's, the location CRC of the map saved with it, the CRC;
 #  - save_exact leaves the map as it is (byte-identical to the same shoot without it);
-#  - mirror: every exact direction agrees with the scene's truth (normalize(L' - p)) to 1e-6 rad,
-#    and POV-Ray's legacy encoding of it gives the stored theta and phi bytes (>= 99.99%);
-#  - fs264 on the mirror scene and legacy on the media scene (both sections) the same way.
+#  - mirror, pole, pole_up and grazing (the scenes with a truth model, scenes/NAME.truth.json):
+#    every exact direction agrees with the scene's truth (normalize(L' - p)) to 1e-6 rad, and
+#    POV-Ray's legacy encoding of it gives the stored theta and phi bytes (>= 99.99%);
+#  - fs264 on the mirror scene, and legacy on the media and beam scenes (both sections, no truth
+#    model) the same way.
 source "$SRC/tests/lib.sh"
 source "$SRC/tests/povray/lib/patched_povray.sh"
 
@@ -68,8 +70,10 @@ PYEOF
 }
 
 # name code truth legacy(0/1) [declarations]
+# pole, pole_up and grazing have truth models too; beam (no truth file) fills both sections.
 for case in "mirror legacy $SRC/scenes/mirror.truth.json 1" "mirror fs264 $SRC/scenes/mirror.truth.json 0" \
-            "media legacy - 1"; do
+            "pole legacy $SRC/scenes/pole.truth.json 1" "pole_up legacy $SRC/scenes/pole_up.truth.json 1" \
+            "grazing legacy $SRC/scenes/grazing.truth.json 1" "media legacy - 1" "beam legacy - 1"; do
   read -r name code truth legacy <<<"$case"
   d=$TMP/$name.$code
   povray_run "$PATCHED_POVRAY" "$d" "$(scene "$name" "$code" "#declare ExactFile = \"$name.exact\";")" || true
