@@ -1,16 +1,15 @@
 // beam.pov: a light beam through scattering media that grazes a floor. A spotlight above shines
 // on ONE small mirror (a disc); the mirror throws its beam forward and 7 degrees down through a
 // hollow box of scattering media onto a diffuse floor, which the beam reaches near grazing
-// incidence (about 7 degrees above the floor) from 5 to 19 units out. Photons are stored both along
-// the beam in the media (media photons, at most `media 8` per path) and where it lands (surface
-// photons). POV-Ray deposits media photons only along paths that start inside the media, hence
-// the mirror inside the box; the box reaches below the floor and past the beam's far end, so
-// every surface photon is stored on the floor (none on the box's faces). The light does not light the media directly (media_interaction
-// off): the beam in the media is all photons. ScatteringType (default 2, Mie hazy: forward
-// scattering, so the media gather depends on the stored directions) sets the phase function.
-// Truth (beam.truth.json): direction at p = normalize(L' - p), L' = light mirrored in the
-// mirror's plane (only the mirror is a photon target; direct photons are not stored). Keep the
-// numbers here and there in step.
+// incidence (about 7 degrees above the floor) from 5 to 19 units out. Photons are stored both
+// along the beam in the media (media photons, at most `media 8` per path) and where it lands
+// (surface photons). POV-Ray deposits media photons only along paths that start inside the
+// media, hence the mirror inside the box; the box reaches below the floor and past the beam's
+// far end, so every surface photon lies on the floor (none on the box's faces). The light does
+// not light the media directly (media_interaction off): the beam in the media is all photons.
+// ScatteringType (default 2, Mie hazy: forward scattering, so the media gather depends on the
+// stored directions) sets the phase function. Only the mirror is a photon target (direct
+// photons are not stored): a photon at p came from L' = the light mirrored in the mirror's plane.
 // Render: povray +Ibeam.pov +W64 +H48 -D (writes beam.ph in the current directory).
 #version 3.7;
 // Declare=LoadMap=1 on the command line renders from an existing MapFile (load_file) instead.

@@ -94,7 +94,7 @@ def main():
             panel = strip[row * height:(row + 1) * height, col * width:(col + 1) * width]
             ax.imshow(panel, interpolation="nearest")
         if col == 0:
-            axes[0][0].set_title("exact directions", fontsize=8)
+            axes[0][0].set_title("exact (reference)", fontsize=8)
             continue
         r = rows[col - 1]
         axes[0][col].set_title(names[col - 1], fontsize=8)
@@ -107,15 +107,15 @@ def main():
         side.set_visible(False)
     if args.scale > 0:
         rel = args.scale / mean if mean > 0 else args.scale
-        unit = "% of the lit mean" if mean > 0 else " (linear)"
+        unit = "%" if mean > 0 else ""
         k = 100 if mean > 0 else 1
         key.imshow(np.linspace(-1, 1, 511)[None, :], cmap=error_colormap(), aspect="auto",
                    extent=(-rel * k, rel * k, 0, 1))
         key.set_xticks([-rel * k, 0, rel * k])
-        key.set_xticklabels([f"-{rel * k:.2g}", "0", f"+{rel * k:.2g}"], fontsize=6)
+        key.set_xticklabels([f"-{rel * k:.2g}{unit}", "0", f"+{rel * k:.2g}{unit}"], fontsize=6)
         key.set_box_aspect(0.18)
-        key.set_title(f"error scale, one for\nall panels: white = {rel * k:.2g}{unit}",
-                      fontsize=6.5)
+        of = "of the exact render's\nlit mean" if mean > 0 else "(linear units)"
+        key.set_title(f"error scale, all panels:\nwhite = {rel * k:.2g}{unit} {of}", fontsize=6.5)
         key.set_xlabel("blue darker, orange brighter\nbrightness (|error|/scale)^(1/2.2)",
                        fontsize=5.5)
     else:

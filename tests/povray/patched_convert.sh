@@ -41,11 +41,9 @@ for name in mirror glass_caustic; do
       fail "$name: the converted $code map renders up to $maxdiff levels off (limit $MAX_TRANSCODE_LEVELS)"
   done
   if check_rendered "$name fs264 map in the stock povray" "$TMP/$name.fs264-stock"; then
-    read -r n maxdiff <<<"$(pixel_diff "$TMP/$name.legacy" "$TMP/$name.fs264-stock")"
-    echo "$name: the stock povray on the fs264 map: $n channel bytes differ, max $maxdiff levels (the equator hazard)"
-    checks=$((checks + 1))
-    [[ $maxdiff -ge $MIN_WRONG_LEVELS ]] ||
-      fail "$name: the stock povray renders the fs264 map within $maxdiff levels: the control is blind"
+    # the equator hazard: the stock povray reads fs264 codes as legacy ones
+    control_render "$name: the stock povray on the fs264 map" "$TMP/$name.legacy" "$TMP/$name.fs264-stock" \
+      "$MIN_WRONG_LEVELS"
   fi
 done
 

@@ -115,11 +115,8 @@ for pair in mirror:surface media:media; do
   zero_directions "$TMP/$name.fs264.shoot/$name.ph" "$z/$name.ph" "$section"
   povray_run "$PATCHED_POVRAY" "$z" "$(scene "$name" fs264 "$extra")" Declare=LoadMap=1 || true
   if check_rendered "$name: $section directions zeroed" "$z"; then
-    read -r n maxdiff <<<"$(pixel_diff "$TMP/$name.fs264.shoot" "$z")"
-    echo "$name: control with the $section codes zeroed: $n channel bytes differ, max $maxdiff levels"
-    checks=$((checks + 1))
-    [[ $maxdiff -gt $MAX_SCHEME_LEVELS ]] ||
-      fail "$name: zeroing the $section directions changed the render by only $maxdiff levels: the check is blind"
+    control_render "$name: control with the $section codes zeroed" "$TMP/$name.fs264.shoot" "$z" \
+      $((MAX_SCHEME_LEVELS + 1))
   fi
 done
 

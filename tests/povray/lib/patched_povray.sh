@@ -52,6 +52,18 @@ print(sum(1 for v in d if v), max(d))
 PYEOF
 }
 
+# control_render WHAT A B MIN: a control render (DIR B, made to be wrong) differs from A by MIN
+# levels or more in some channel byte, else the check it guards is blind (a check). Prints
+# "WHAT: N channel bytes differ, max M levels".
+control_render() {
+  local what=$1 min=$4 n maxdiff
+  read -r n maxdiff <<<"$(pixel_diff "$2" "$3")"
+  echo "$what: $n channel bytes differ, max $maxdiff levels"
+  checks=$((checks + 1))
+  [[ $maxdiff -ge $min ]] ||
+    fail "$what: only $maxdiff levels off (at least $min expected): the control is blind"
+}
+
 # check_rendered WHAT DIR: POV-Ray succeeded in DIR (a check).
 check_rendered() {
   checks=$((checks + 1))
