@@ -112,9 +112,12 @@ def main():
         key.imshow(np.linspace(-1, 1, 511)[None, :], cmap=error_colormap(), aspect="auto",
                    extent=(-rel * k, rel * k, 0, 1))
         key.set_xticks([-rel * k, 0, rel * k])
-        key.set_xticklabels([f"-{rel * k:.2g}{unit}", "0", f"+{rel * k:.2g}{unit}"], fontsize=6)
+        ticks = key.set_xticklabels([f"-{rel * k:.2g}{unit}", "0", f"+{rel * k:.2g}{unit}"],
+                                    fontsize=6)
+        ticks[0].set_horizontalalignment("left")  # inside the cell, clear of the next panel
+        ticks[2].set_horizontalalignment("right")
         key.set_box_aspect(0.18)
-        of = "of the exact render's\nlit mean" if mean > 0 else "(linear units)"
+        of = "of the\nexact render's lit mean" if mean > 0 else "(linear units)"
         key.set_title(f"error scale, all panels:\nwhite = {rel * k:.2g}{unit} {of}", fontsize=6.5)
         key.set_xlabel("blue darker, orange brighter\nbrightness (|error|/scale)^(1/2.2)",
                        fontsize=5.5)
