@@ -92,7 +92,11 @@ for case in "mirror legacy $SRC/scenes/mirror.truth.json 1" "mirror fs264 $SRC/s
   # The map is the one the same shoot saves without save_exact.
   povray_run "$PATCHED_POVRAY" "$d.plain" "$(scene "$name" "$code")" || true
   checks=$((checks + 1))
-  cmp -s "$d/$name.ph" "$d.plain/$name.ph" || fail "$name $code: save_exact changed the saved map"
+  if [[ ! -s $d.plain/$name.ph ]]; then
+    fail "$name $code: the shoot without save_exact saved no map: $(tail -n 3 "$d.plain/log")"
+  elif ! cmp -s "$d/$name.ph" "$d.plain/$name.ph"; then
+    fail "$name $code: save_exact changed the saved map: $(cmp "$d/$name.ph" "$d.plain/$name.ph" 2>&1 | head -n 1)"
+  fi
 done
 
 # A damaged exact file is caught by the checks above (they can fail): one flipped direction byte.
