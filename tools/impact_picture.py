@@ -14,6 +14,7 @@ every scheme rendered every pixel identical to the exact render.
 The picture labels every panel, and states the error images' colour scale beside them (a colour
 bar in the cell under the exact render, in percent of the exact render's lit mean: orange where a
 scheme is brighter, blue darker, brightness (|error| / S)^(1/2.2), the mapping image_diff uses).
+Exit 0, 2 usage, 3 an unreadable or inconsistent input (one line; OUT is then not written).
 Debian's matplotlib: run with /usr/bin/python3.
 """
 import argparse
@@ -60,8 +61,9 @@ def main():
     ap.add_argument("--title", default="", help="a line above the panels (e.g. the scene)")
     args = ap.parse_args()
 
-    def bad(msg):
-        sys.exit(f"impact_picture: {msg}")
+    def bad(msg):  # bad input: one line, exit 3 (the project's convention), nothing written
+        print(f"impact_picture: {msg}", file=sys.stderr)
+        sys.exit(3)
 
     try:
         with open(args.table, newline="") as f:

@@ -21,6 +21,21 @@ checks=$((checks + 1))
 lit=$(awk -F'\t' '$1 == "legacy.exr" { print $3 }' "$t")
 [[ ${lit:-0} -gt 0 ]] || fail "no lit pixels: $(cat "$t")"
 
+# The labelled picture (tools/impact_picture.py): a PNG; with every error zero it says so in
+# place of a scale, with a scale it draws one; a table without scheme rows is refused.
+png_magic() { [[ $(od -An -tx1 -N8 "$1" | tr -d ' ') == 89504e470d0a1a0a ]]; }
+checks=$((checks + 1))
+png_magic "$TMP/impact/mirror/strip.png" || fail "render_impact wrote no labelled strip.png"
+expect 0 /usr/bin/python3 "$SRC/tools/impact_picture.py" "$TMP/impact/mirror/panels.png" "$t" \
+  "$TMP/scaled.png" --scale 0.01 --title "a scale"
+checks=$((checks + 1))
+png_magic "$TMP/scaled.png" || fail "impact_picture.py --scale 0.01 wrote no PNG"
+head -n 1 "$t" >"$TMP/empty.tsv"
+expect_error 3 "^impact_picture: .*empty.tsv: no scheme rows$" /usr/bin/python3 "$SRC/tools/impact_picture.py" \
+  "$TMP/impact/mirror/panels.png" "$TMP/empty.tsv" "$TMP/none.png" --scale 0
+checks=$((checks + 1))
+[[ ! -e $TMP/none.png ]] || fail "impact_picture.py wrote a picture from an empty table"
+
 # Another map's exact file: a second shoot with other photons.
 d=$TMP/other
 povray_run "$PATCHED_POVRAY" "$d" "$(scene mirror "" '#declare PhotonCount = 2000; #declare ExactFile = "other.exact";')" ||
