@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Benchmark (not a test): the patched POV-Ray's shoot time (photons traced, encoded, sorted and
 # saved) and render time (the gathers decode every photon they use) with direction_code legacy,
-# fs264 and tuned16, side by side in one run: every round shoots and renders each scheme once,
-# in a rotating order, and the table gives medians and their ratio to legacy.
+# fs264, tuned16 and oct24, side by side in one run: every round shoots and renders each scheme
+# once, in a rotating order, and the table gives medians and their ratio to legacy, then one
+# line per scheme and phase: "met" or "missed" against the goal of issue 13, within 2% of
+# legacy or faster (ratio of the CPU medians <= 1.02).
 #
 #   tools/bench_povray.sh [POVRAY] [ROUNDS] [SCENE] [COUNT] [SIZE] [THREADS]
 #
@@ -25,7 +27,7 @@ count=${4:-2750000}
 size=${5:-320x240}
 threads=${6:-1}
 width=${size%x*} height=${size#*x}
-codes=(legacy fs264 tuned16)
+codes=(legacy fs264 tuned16 oct24)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -86,6 +88,15 @@ for code in "${codes[@]}"; do
     "$sc" "$(ratio "$sc" "$(median 2 "$work/legacy.shoot")")" \
     "$rw" "$(ratio "$rw" "$(median 1 "$work/legacy.render")")" \
     "$rc" "$(ratio "$rc" "$(median 2 "$work/legacy.render")")"
+done
+goal=1.02  # within 2% of legacy or faster, on the CPU medians
+for code in "${codes[@]}"; do
+  [[ $code == legacy ]] && continue
+  for phase in shoot render; do
+    a=$(median 2 "$work/$code.$phase") b=$(median 2 "$work/legacy.$phase")
+    verdict=$(awk -v a="$a" -v b="$b" -v g="$goal" 'BEGIN { print (a / b <= g) ? "met" : "missed" }')
+    echo "$code $phase: $verdict (CPU ratio $(ratio "$a" "$b"), goal <= $goal)"
+  done
 done
 for code in "${codes[@]}"; do
   echo "$code shoot (wall cpu): $(tr '\n' ';' <"$work/$code.shoot")  render: $(tr '\n' ';' <"$work/$code.render")"

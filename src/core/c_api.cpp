@@ -195,8 +195,16 @@ uint32_t povcodec_get_direction(int scheme, const unsigned char bytes[3]) {
 }
 
 int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned char bytes[3]) {
-  if (!knownScheme(scheme)) return -1;
-  return povcodec_put_direction(scheme, povcodec_encode(scheme, x, y, z), bytes);
+  // A renderer calls this for every photon it stores: one switch on the scheme (the schemes
+  // povcodec_encode knows, which are knownScheme's), no look-up of its name.
+  switch (scheme) {
+    case POVCODEC_LEGACY:
+    case POVCODEC_FS264:
+    case POVCODEC_TUNED16:
+    case POVCODEC_OCT24:
+      return povcodec_put_direction(scheme, povcodec_encode(scheme, x, y, z), bytes);
+  }
+  return -1;
 }
 
 int povcodec_decode_direction(int scheme, const unsigned char bytes[3], double out[3]) {

@@ -124,6 +124,24 @@ TEST(CApi, RecordBytesHoldTheCodeWherePhotonMapHSaysSo) {
   EXPECT_EQ(povcodec_get_direction(7, u), 0u);
 }
 
+// povcodec_encode_direction switches on the scheme id itself (no name look-up per photon): it
+// must accept exactly the ids that have a name, and write nothing for the others.
+TEST(CApi, EncodeDirectionAcceptsExactlyTheNamedSchemes) {
+  for (int id = -2; id < 300; ++id) {
+    unsigned char b[3] = {7, 7, 7};
+    const int rc = povcodec_encode_direction(id, 0.6, 0.0, 0.8, b);
+    if (povcodec_scheme_name(id) != nullptr) {
+      EXPECT_EQ(rc, 0) << id;
+      unsigned char p[3] = {7, 7, 7};
+      ASSERT_EQ(povcodec_put_direction(id, povcodec_encode(id, 0.6, 0.0, 0.8), p), 0) << id;
+      EXPECT_EQ(std::memcmp(b, p, 3), 0) << id;
+    } else {
+      EXPECT_EQ(rc, -1) << id;
+      EXPECT_EQ(b[0] == 7 && b[1] == 7 && b[2] == 7, true) << id;
+    }
+  }
+}
+
 TEST(CApi, PerPhotonRoundTripWithinTheSchemesBound) {
   struct Case {
     int scheme;

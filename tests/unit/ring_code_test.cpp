@@ -330,6 +330,45 @@ TEST(RingCode, RowBoundariesOneByOneAndInBatches) {
   }
 }
 
+TEST(RingCode, NearUnitLengthTakesTheShortInverse) {
+  // Directions whose d.d is within 2^-26 of 1 skip the square root and the division (the
+  // kernel's nearUnit); the others do not. Cell boundaries between rows (where the kernel's
+  // lead is smallest) and random directions, scaled so that d.d - 1 falls on either side of
+  // 2^-26 and mixed in one batch so that a block of four holds both kinds: the same codes as
+  // the reference, and the batch kernel the scalar one's decisions.
+  const double scales[] = {1.0,
+                           std::sqrt(1 + 0x1p-28),
+                           std::sqrt(1 - 0x1p-27),
+                           std::sqrt(1 + 0x1p-26 * (1 - 0x1p-20)),
+                           std::sqrt(1 - 0x1p-26 * (1 - 0x1p-20)),
+                           std::sqrt(1 + 0x1p-26 * (1 + 0x1p-20)),
+                           std::sqrt(1 - 0x1p-26 * (1 + 0x1p-20)),
+                           1 + 1e-6,
+                           1 - 1e-6};
+  for (const RingCode* c : {&fs264RingCode(), &smith16RingCode()}) {
+    std::vector<Vec3> points;
+    const auto lat = c->latitude();
+    size_t k = 0;
+    for (int r = 0; r + 1 < c->rowCount(); ++r)
+      for (int i = 0; i < 4; ++i) {
+        const double lng = (i + 0.37) / 4 * 2 * kPi - kPi;
+        double lo = lat[r], hi = lat[r + 1];
+        const uint32_t lower = c->encodeNearestReference(latLng(lo, lng));
+        for (int step = 0; step < 80; ++step) {
+          const double mid = 0.5 * (lo + hi);
+          (c->encodeNearestReference(latLng(mid, lng)) == lower ? lo : hi) = mid;
+        }
+        points.push_back(scales[k++ % std::size(scales)] * latLng(lo, lng));
+        points.push_back(scales[k++ % std::size(scales)] * latLng(hi, lng));
+      }
+    Rng rng(5);
+    for (int i = 0; i < 50000; ++i)
+      points.push_back(scales[k++ % std::size(scales)] * rng.direction());
+    checkFastEqualsReference(*c, points);
+    checkKernelLanes(*c, points);
+  }
+}
+
 TEST(RingCode, BatchEqualsOneByOne) {
   // encodeNearestMany over every length 0 .. 70 (the AVX2 blocks of four and their tails),
   // starting at every offset mod 32 bytes (directions are 24 bytes apart), with special inputs

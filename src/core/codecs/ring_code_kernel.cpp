@@ -104,6 +104,19 @@ inline RingCode::KernelView RingCode::kernelView() const {
 
 namespace {
 
+// 1/sqrt(dd) for |dd - 1| < 2^-26 as 1 - (dd - 1)/2 = 1.5 - 0.5 dd, the series of
+// (1 + e)^(-1/2) to first order: the first term left out is 3 e^2 / 8 < 8.4e-17 and the one
+// rounding of the subtraction adds at most 1.2e-16, so u = d * inv is within 3e-16 of d / |d|,
+// inside step 1's 1e-15. It saves a square root and a division (about 35 cycles of latency)
+// on the input a renderer gives, already normalised (dd within a few ulps of 1).
+constexpr double kNearUnit = 0x1p-26;
+inline bool nearUnit(double dd) {
+  return std::fabs(dd - 1) < kNearUnit;
+}
+inline double nearUnitInverseLength(double dd) {
+  return 1.5 - 0.5 * dd;
+}
+
 // cos(x) for |x| <= pi/6 (half a cell of a row of >= 6 codes): Taylor to x^8, an alternating
 // series whose terms decrease there, so the error is below x^10/10! (< 4.3e-10 at pi/6,
 // < 3e-23 at pi/64) and the value is at most 1.
@@ -247,11 +260,17 @@ uint32_t RingCode::encodeNearestGeneral(Vec3 d) const {
 
 // Step 1 of ring_code.h for one direction: y and h of u = d / |d| (within 1e-15 of
 // normalized(d)) when d.d neither overflows nor loses precision (NaN, infinite and zero input
-// fail that test too), then the kernel.
+// fail that test too), then the kernel. Input already of unit length (a renderer's, the bench
+// sets) skips the square root and the division (nearUnit).
 bool RingCode::kernelDecides(Vec3 d, uint32_t* code) const {
   const double dd = d.x * d.x + d.y * d.y + d.z * d.z;
-  if (!(dd > 1e-200 && dd < 1e200)) return false;
-  const double inv = 1 / std::sqrt(dd);
+  double inv;
+  if (nearUnit(dd)) {
+    inv = nearUnitInverseLength(dd);
+  } else {
+    if (!(dd > 1e-200 && dd < 1e200)) return false;
+    inv = 1 / std::sqrt(dd);
+  }
   const double y = d.y * inv;
   const KernelView k = kernelView();
   const double h = std::sqrt(d.x * d.x + d.z * d.z) * inv;
@@ -307,7 +326,13 @@ POVCODEC_AVX2 void blockInputs4(const Vec3* d, size_t m, double keyScale, double
                   z = _mm256_shuffle_pd(b, c, 0b1010);
     const __m256d xx = _mm256_mul_pd(x, x), zz = _mm256_mul_pd(z, z);
     const __m256d dd = _mm256_add_pd(_mm256_add_pd(xx, _mm256_mul_pd(y, y)), zz);
-    const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(dd));
+    // kernelDecides' inverse length, lane for lane: nearUnitInverseLength where nearUnit holds,
+    // else the square root and division (skipped when every lane is near unit length).
+    const __m256d near =
+        _mm256_cmp_pd(absolute4(_mm256_sub_pd(dd, one)), constant4(kNearUnit), _CMP_LT_OQ);
+    __m256d inv = _mm256_sub_pd(constant4(1.5), _mm256_mul_pd(constant4(0.5), dd));
+    if (_mm256_movemask_pd(near) != 15)
+      inv = select4(near, inv, _mm256_div_pd(one, _mm256_sqrt_pd(dd)));
     const __m256d uy = _mm256_mul_pd(y, inv);
     const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(dd, constant4(1e-200), _CMP_GT_OQ),
                                      _mm256_cmp_pd(dd, constant4(1e200), _CMP_LT_OQ));
