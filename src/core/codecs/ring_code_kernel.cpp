@@ -3,6 +3,7 @@
 // and approximate scores, else the exact scores. Many: the same kernel four lanes at a time
 // with AVX2 where the CPU has it.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -99,7 +100,7 @@ int RingCode::rowBelow(Vec3 u) const {
 // t is within kKernelLngMargin of half-way, or the scores are within 1e-9 of each other. The batch
 // loop (kernelMany) does the same arithmetic four directions at a time.
 inline RingCode::KernelView RingCode::kernelView() const {
-  return {kernelBucketRow_.data(), kernelKey_.data(), kernelRows_.data(), kernelKeyScale_};
+  return {kernelBuckets_.data(), kernelRows_.data(), kernelKeyScale_};
 }
 
 namespace {
@@ -121,8 +122,10 @@ inline double nearUnitInverseLength(double dd) {
 // series whose terms decrease there, so the error is below x^10/10! (< 4.3e-10 at pi/6,
 // < 3e-23 at pi/64) and the value is at most 1.
 inline double cosHalfCell(double x) {
-  const double x2 = x * x;
-  return 1 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320))));
+  // Estrin's scheme (x^2 and x^4 side by side): three multiply-add steps of latency where
+  // Horner's takes four, the same polynomial; the batch loop evaluates it in the same order.
+  const double x2 = x * x, x4 = x2 * x2;
+  return (1 + x2 * -0.5) + x4 * ((1.0 / 24 + x2 * (-1.0 / 720)) + x4 * (1.0 / 40320));
 }
 
 // round(t) = i - 1, -1 .. n, wrapped into the row: the code base + j.
@@ -138,8 +141,8 @@ inline uint32_t wrappedCode(int32_t i, double base, double count) {
 
 inline bool RingCode::kernel(const KernelView& k, double key, double y, double h, double lng,
                              uint32_t* code) {
-  int r = k.bucketRow[static_cast<int32_t>((key + 2) * k.keyScale)];
-  r += k.key[r + 1] <= key;
+  const KernelBucket& bucket = k.bucket[static_cast<int32_t>((key + 2) * k.keyScale)];
+  const int r = bucket.row + (bucket.nextKey <= key);
   const KernelRow& a = k.rows[r];
   const KernelRow& b = k.rows[r + 1];
   // t + 1.5 > 0.5 (|lng| <= pi), so truncation is floor: i - 1 = floor(t + 1/2) = round(t),
@@ -153,7 +156,12 @@ inline bool RingCode::kernel(const KernelView& k, double key, double y, double h
   const double sb = y * b.sinLat + h * b.cosLat * cosHalfCell(fb * b.cellRad);
   const double lead = sb - sa;
   const uint32_t ca = wrappedCode(ia, a.base, a.count), cb = wrappedCode(ib, b.base, b.count);
-  *code = ca + ((cb - ca) & -uint32_t{lead > 0});  // no branch: a coin toss in the band
+  // Row b's code when lead > 0, from the sign bit of -lead (1 for lead > 0, also for lead = +0,
+  // which fails the test below): GCC compiles the comparison "lead > 0" here into a
+  // conditional jump, a coin toss in the band between the rows whose mispredictions made the
+  // scalar encoder's throughput no better than its latency.
+  const uint32_t takeB = static_cast<uint32_t>(std::bit_cast<uint64_t>(-lead) >> 63);
+  *code = ca + ((cb - ca) & -takeB);
   return !halfway & (std::fabs(lead) > 1e-9);
 }
 
@@ -399,12 +407,13 @@ POVCODEC_AVX2 inline void rowSide4(const Row* const q[4], __m256d lng, __m256d y
   const __m256d i = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(t));
   const __m256d f = _mm256_sub_pd(_mm256_sub_pd(t, i), constant4(0.5));
   halfway = _mm256_cmp_pd(absolute4(f), constant4(0.5 - RingCode::kKernelLngMargin), _CMP_GT_OQ);
-  const __m256d x = _mm256_mul_pd(f, f1[0]), x2 = _mm256_mul_pd(x, x);
-  // cosHalfCell, Horner in the same order.
-  __m256d c = _mm256_add_pd(constant4(-1.0 / 720), _mm256_mul_pd(x2, constant4(1.0 / 40320)));
-  c = _mm256_add_pd(constant4(1.0 / 24), _mm256_mul_pd(x2, c));
-  c = _mm256_add_pd(constant4(-0.5), _mm256_mul_pd(x2, c));
-  c = _mm256_add_pd(constant4(1.0), _mm256_mul_pd(x2, c));
+  const __m256d x = _mm256_mul_pd(f, f1[0]), x2 = _mm256_mul_pd(x, x), x4 = _mm256_mul_pd(x2, x2);
+  // cosHalfCell, Estrin in the same order.
+  const __m256d inner =
+      _mm256_add_pd(_mm256_add_pd(constant4(1.0 / 24), _mm256_mul_pd(x2, constant4(-1.0 / 720))),
+                    _mm256_mul_pd(x4, constant4(1.0 / 40320)));
+  const __m256d c = _mm256_add_pd(_mm256_add_pd(constant4(1.0), _mm256_mul_pd(x2, constant4(-0.5))),
+                                  _mm256_mul_pd(x4, inner));
   score = _mm256_add_pd(_mm256_mul_pd(y, f0[2]), _mm256_mul_pd(_mm256_mul_pd(h, f0[3]), c));
   if constexpr (kLowerRow) score = _mm256_add_pd(score, f1[1]);
   __m256d j = _mm256_sub_pd(i, constant4(1.0));
@@ -413,12 +422,12 @@ POVCODEC_AVX2 inline void rowSide4(const Row* const q[4], __m256d lng, __m256d y
   code = _mm256_add_pd(f1[2], j);
 }
 
-template <class Row>
-POVCODEC_AVX2 void blockKernel4(const Row* rows, const int32_t* bucketRow, const double* key,
-                                size_t m, Block4& o, uint32_t* codes) {
+template <class Row, class Bucket>
+POVCODEC_AVX2 void blockKernel4(const Row* rows, const Bucket* buckets, size_t m, Block4& o,
+                                uint32_t* codes) {
   for (size_t i = 0; i < m; ++i) {
-    const int r = bucketRow[o.bucket[i]];
-    o.row[i] = r + (key[r + 1] <= o.key[i]);
+    const Bucket& b = buckets[o.bucket[i]];
+    o.row[i] = b.row + (b.nextKey <= o.key[i]);
   }
   for (size_t i = 0; i < m; i += 4) {
     const Row* qa[4] = {rows + o.row[i], rows + o.row[i + 1], rows + o.row[i + 2],
@@ -465,7 +474,7 @@ void RingCode::kernelMany(std::span<const Vec3> in, uint32_t* out, Declined decl
     for (size_t m; (m = std::min(Block4::kSize, (in.size() - first) & ~size_t{3})) > 0;
          first += m) {
       blockInputs4(in.data() + first, m, k.keyScale, kPolarY, o);
-      blockKernel4(k.rows, k.bucketRow, k.key, m, o, out + first);
+      blockKernel4(k.rows, k.bucket, m, o, out + first);
       for (size_t i = 0; i < m; i += 4) {
         const int decided = o.decided[i / 4];
         if (decided == 15) continue;

@@ -258,21 +258,25 @@ void RingCode::buildKernelKeys() {
     kernelKey_[r] = pole ? inf : kernelKeyOf(sinLat_[r], cosLat_[r]);
   }
   int buckets = 256;
+  std::vector<int32_t> bucketRow;
   for (;;) {
     kernelKeyScale_ = buckets / 4.0;
     kernelKeySteps_ = 0;
-    kernelBucketRow_.resize(buckets + 1);
+    bucketRow.resize(buckets + 1);
     for (int b = 0; b < buckets; ++b) {
       const double lo = b / kernelKeyScale_ - 2 - kTol, hi = (b + 1) / kernelKeyScale_ - 2 + kTol;
-      kernelBucketRow_[b] = highestPassing(L, [&](int r) { return kernelKey_[r] <= lo; });
-      kernelKeySteps_ = std::max(kernelKeySteps_, highestPassing(L, [&](int r) {
-                                                    return kernelKey_[r] <= hi;
-                                                  }) - kernelBucketRow_[b]);
+      bucketRow[b] = highestPassing(L, [&](int r) { return kernelKey_[r] <= lo; });
+      kernelKeySteps_ =
+          std::max(kernelKeySteps_,
+                   highestPassing(L, [&](int r) { return kernelKey_[r] <= hi; }) - bucketRow[b]);
     }
     if (kernelKeySteps_ <= 1 || buckets >= (1 << 20)) break;
     buckets *= 2;
   }
-  kernelBucketRow_[buckets] = kernelBucketRow_[buckets - 1];  // key 2 (the north pole)
+  bucketRow[buckets] = bucketRow[buckets - 1];  // key 2 (the north pole)
+  kernelBuckets_.resize(buckets + 1);
+  for (int b = 0; b <= buckets; ++b)
+    kernelBuckets_[b] = {kernelKey_[bucketRow[b] + 1], bucketRow[b]};
 }
 
 void RingCode::buildKernelRows() {

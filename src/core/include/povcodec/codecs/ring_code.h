@@ -268,9 +268,14 @@ class RingCode {
   // The kernel (ring_code.h): the code of u = d/|d| from K1's key (kernelKeyOf), y = u.y,
   // h = sqrt(u.x^2 + u.z^2) and lng = fastAtan2(u.z, u.x); false leaves u to the general path.
   struct KernelRow;
+  // K1's bucket: its row and the key of the row above it, so that the bucket and the one step
+  // take one load (a renderer encodes a photon now and then, its caches cold).
+  struct KernelBucket {
+    double nextKey;  // K1's key of row + 1 (+inf after the last row)
+    int32_t row;
+  };
   struct KernelView {  // what the kernel reads, out of the vectors (kept in registers)
-    const int32_t* bucketRow;
-    const double* key;  // per row, K1's key; +inf after the last
+    const KernelBucket* bucket;
     const KernelRow* rows;
     double keyScale;
   };
@@ -318,8 +323,8 @@ class RingCode {
   };
   static constexpr uint32_t kKernelMinCount = 6;
   std::vector<KernelRow> kernelRows_;
-  std::vector<int32_t> kernelBucketRow_;  // KernelView::bucketRow, on the key over [-2, 2]
-  std::vector<double> kernelKey_;         // KernelView::key
+  std::vector<KernelBucket> kernelBuckets_;  // KernelView::bucket, on the key over [-2, 2]
+  std::vector<double> kernelKey_;            // per row, K1's key; +inf after the last
   double kernelKeyScale_ = 0;
   int kernelKeySteps_ = 0;
   int yRowSteps_ = 0;  // steps after the y bucket's row: at most 1 (the constructor sees to it)
