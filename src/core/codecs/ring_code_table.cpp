@@ -352,11 +352,19 @@ void RingCode::buildWinnerBands() {
   // quarter of the gap, so three points in four need one row).
   yOnlyLower_.assign(L, 2.0);  // the last row (no gap above): never "up", never "both"
   yOnlyUpper_.assign(L, 2.0);
-  auto farthest = [&](int row, double phi) {
-    const double h = kPi / count_[row];
-    return angleRad(latLngDirection(phi, h), latLngDirection(lat_[row], 0.0));
+  // farthest(row)(phi) = angleRad(latLngDirection(phi, pi/n), latLngDirection(lat[row], 0)), the
+  // same doubles with the row's constants out of the bisection (its sines and cosines were 80% of
+  // the construction, which a renderer pays on its first photon).
+  auto farthest = [&](int row) {
+    const double h = kPi / count_[row], cosH = std::cos(h), sinH = std::sin(h);
+    const Vec3 centre = latLngDirection(lat_[row], 0.0);
+    return [=](double phi) {
+      const double c = std::cos(phi);
+      return angleRad({c * cosH, std::sin(phi), c * sinH}, centre);
+    };
   };
   for (int r = 0; r + 1 < L; ++r) {
+    const auto farthestLower = farthest(r), farthestUpper = farthest(r + 1);
     auto root = [&](auto g) {  // g increasing on [lat[r], lat[r+1]], g(lo) < 0 <= g(hi)
       double lo = lat_[r], hi = lat_[r + 1];
       for (int i = 0; i < 200 && lo < hi; ++i) {
@@ -367,9 +375,8 @@ void RingCode::buildWinnerBands() {
       return lo;
     };
     const double lowerWins =
-        root([&](double phi) { return farthest(r, phi) - (lat_[r + 1] - phi); });
-    const double upperWins =
-        root([&](double phi) { return (phi - lat_[r]) - farthest(r + 1, phi); });
+        root([&](double phi) { return farthestLower(phi) - (lat_[r + 1] - phi); });
+    const double upperWins = root([&](double phi) { return (phi - lat_[r]) - farthestUpper(phi); });
     yOnlyLower_[r] = std::sin(lowerWins - 1e-9);
     yOnlyUpper_[r] = std::sin(upperWins + 1e-9);
   }
