@@ -270,7 +270,7 @@ uint32_t RingCode::encodeNearestGeneral(Vec3 d) const {
 // normalized(d)) when d.d neither overflows nor loses precision (NaN, infinite and zero input
 // fail that test too), then the kernel. Input already of unit length (a renderer's, the bench
 // sets) skips the square root and the division (nearUnit).
-bool RingCode::kernelDecides(Vec3 d, uint32_t* code) const {
+[[gnu::always_inline]] inline bool RingCode::kernelDecidesInline(Vec3 d, uint32_t* code) const {
   const double dd = d.x * d.x + d.y * d.y + d.z * d.z;
   double inv;
   if (nearUnit(dd)) {
@@ -285,9 +285,13 @@ bool RingCode::kernelDecides(Vec3 d, uint32_t* code) const {
   return kernel(k, kernelKeyOf(y, h), y, h, atanOctants(d.z, d.x), code);
 }
 
+bool RingCode::kernelDecides(Vec3 d, uint32_t* code) const {
+  return kernelDecidesInline(d, code);
+}
+
 uint32_t RingCode::encodeNearest(Vec3 d) const {
   uint32_t code = 0;
-  return kernelDecides(d, &code) ? code : encodeNearestGeneral(d);
+  return kernelDecidesInline(d, &code) ? code : encodeNearestGeneral(d);
 }
 
 #if POVCODEC_RING_AVX2

@@ -284,6 +284,8 @@ class RingCode {
     return std::fabs(y) < kPolarY ? y : std::copysign(2 - h, y);
   }
   KernelView kernelView() const;
+  // kernelDecides' body, inlined into it and into encodeNearest (one call fewer per direction).
+  bool kernelDecidesInline(Vec3 d, uint32_t* code) const;
   static bool kernel(const KernelView& k, double key, double y, double h, double lng,
                      uint32_t* code);
   template <class Declined>
