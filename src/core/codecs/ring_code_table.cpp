@@ -136,20 +136,25 @@ void RingCode::buildCodeBuckets() {
   const double avgRow = static_cast<double>(codeCount_) / L;
   codeShift_ = 0;
   while ((2.0 * (1u << codeShift_)) * 8 <= avgRow && codeShift_ < 24) ++codeShift_;
-  auto rowOfCode = [&](uint32_t code) {
-    return static_cast<int>(std::upper_bound(base_.begin(), base_.end() - 1, code) - base_.begin() -
-                            1);
+  // The row of a code (the highest r < L with base_[r] <= code) by a sweep, as the buckets' codes
+  // ascend: a search per bucket was 5.7 million instructions of FS264's construction (2^12 to
+  // 2^16 buckets, five sizes tried), which a renderer pays on its first photon.
+  auto rowFrom = [&](int r, uint32_t code) {
+    while (r + 1 < L && base_[r + 1] <= code) ++r;
+    return r;
   };
   for (;;) {
     const uint32_t buckets = ((codeCount_ - 1) >> codeShift_) + 1;
     codeBucketRow_.resize(buckets);
     codeSteps_ = 0;
+    int first = 0;  // the row of the bucket's first code
     for (uint32_t b = 0; b < buckets; ++b) {
-      const uint32_t first = b << codeShift_;
+      const uint32_t firstCode = b << codeShift_;
       const uint32_t last =
-          std::min<uint64_t>(uint64_t(first) + (1u << codeShift_), codeCount_) - 1;
-      codeBucketRow_[b] = rowOfCode(first);
-      codeSteps_ = std::max(codeSteps_, rowOfCode(last) - codeBucketRow_[b]);
+          std::min<uint64_t>(uint64_t(firstCode) + (1u << codeShift_), codeCount_) - 1;
+      first = rowFrom(first, firstCode);
+      codeBucketRow_[b] = first;
+      codeSteps_ = std::max(codeSteps_, rowFrom(first, last) - first);
     }
     if (codeSteps_ <= 1 || codeShift_ == 0 || 2 * uint64_t(buckets) > (1u << 16)) break;
     --codeShift_;
@@ -258,21 +263,25 @@ void RingCode::buildKernelKeys() {
     kernelKey_[r] = pole ? inf : kernelKeyOf(sinLat_[r], cosLat_[r]);
   }
   int buckets = 256;
+  std::vector<int32_t> bucketRow;
   for (;;) {
     kernelKeyScale_ = buckets / 4.0;
     kernelKeySteps_ = 0;
-    kernelBucketRow_.resize(buckets + 1);
+    bucketRow.resize(buckets + 1);
     for (int b = 0; b < buckets; ++b) {
       const double lo = b / kernelKeyScale_ - 2 - kTol, hi = (b + 1) / kernelKeyScale_ - 2 + kTol;
-      kernelBucketRow_[b] = highestPassing(L, [&](int r) { return kernelKey_[r] <= lo; });
-      kernelKeySteps_ = std::max(kernelKeySteps_, highestPassing(L, [&](int r) {
-                                                    return kernelKey_[r] <= hi;
-                                                  }) - kernelBucketRow_[b]);
+      bucketRow[b] = highestPassing(L, [&](int r) { return kernelKey_[r] <= lo; });
+      kernelKeySteps_ =
+          std::max(kernelKeySteps_,
+                   highestPassing(L, [&](int r) { return kernelKey_[r] <= hi; }) - bucketRow[b]);
     }
     if (kernelKeySteps_ <= 1 || buckets >= (1 << 20)) break;
     buckets *= 2;
   }
-  kernelBucketRow_[buckets] = kernelBucketRow_[buckets - 1];  // key 2 (the north pole)
+  bucketRow[buckets] = bucketRow[buckets - 1];  // key 2 (the north pole)
+  kernelBuckets_.resize(buckets + 1);
+  for (int b = 0; b <= buckets; ++b)
+    kernelBuckets_[b] = {kernelKey_[bucketRow[b] + 1], bucketRow[b]};
 }
 
 void RingCode::buildKernelRows() {
@@ -343,11 +352,19 @@ void RingCode::buildWinnerBands() {
   // quarter of the gap, so three points in four need one row).
   yOnlyLower_.assign(L, 2.0);  // the last row (no gap above): never "up", never "both"
   yOnlyUpper_.assign(L, 2.0);
-  auto farthest = [&](int row, double phi) {
-    const double h = kPi / count_[row];
-    return angleRad(latLngDirection(phi, h), latLngDirection(lat_[row], 0.0));
+  // farthest(row)(phi) = angleRad(latLngDirection(phi, pi/n), latLngDirection(lat[row], 0)), the
+  // same doubles with the row's constants out of the bisection (its sines and cosines were 80% of
+  // the construction, which a renderer pays on its first photon).
+  auto farthest = [&](int row) {
+    const double h = kPi / count_[row], cosH = std::cos(h), sinH = std::sin(h);
+    const Vec3 centre = latLngDirection(lat_[row], 0.0);
+    return [=](double phi) {
+      const double c = std::cos(phi);
+      return angleRad({c * cosH, std::sin(phi), c * sinH}, centre);
+    };
   };
   for (int r = 0; r + 1 < L; ++r) {
+    const auto farthestLower = farthest(r), farthestUpper = farthest(r + 1);
     auto root = [&](auto g) {  // g increasing on [lat[r], lat[r+1]], g(lo) < 0 <= g(hi)
       double lo = lat_[r], hi = lat_[r + 1];
       for (int i = 0; i < 200 && lo < hi; ++i) {
@@ -358,9 +375,8 @@ void RingCode::buildWinnerBands() {
       return lo;
     };
     const double lowerWins =
-        root([&](double phi) { return farthest(r, phi) - (lat_[r + 1] - phi); });
-    const double upperWins =
-        root([&](double phi) { return (phi - lat_[r]) - farthest(r + 1, phi); });
+        root([&](double phi) { return farthestLower(phi) - (lat_[r + 1] - phi); });
+    const double upperWins = root([&](double phi) { return (phi - lat_[r]) - farthestUpper(phi); });
     yOnlyLower_[r] = std::sin(lowerWins - 1e-9);
     yOnlyUpper_[r] = std::sin(upperWins + 1e-9);
   }
