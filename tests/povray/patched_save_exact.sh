@@ -76,7 +76,10 @@ for case in "mirror legacy $SRC/scenes/mirror.truth.json 1" "mirror fs264 $SRC/s
             "grazing legacy $SRC/scenes/grazing.truth.json 1" "media legacy - 1" "beam legacy - 1"; do
   read -r name code truth legacy <<<"$case"
   d=$TMP/$name.$code
-  povray_run "$PATCHED_POVRAY" "$d" "$(scene "$name" "$code" "#declare ExactFile = \"$name.exact\";")" || true
+  # One thread (+WT1) for both shoots compared below: POV-Ray 3.7 shoots photons on every render
+  # thread and merges their maps as the threads finish, so under load two 2-thread shoots of one
+  # scene can store the same photons in another order (seen once, on beam, in a loaded full run).
+  povray_run "$PATCHED_POVRAY" "$d" "$(scene "$name" "$code" "#declare ExactFile = \"$name.exact\";")" +WT1 || true
   check_rendered "$name $code save_exact" "$d" || continue
   checks=$((checks + 1))
   if [[ ! -s $d/$name.exact ]]; then
@@ -90,7 +93,7 @@ for case in "mirror legacy $SRC/scenes/mirror.truth.json 1" "mirror fs264 $SRC/s
     fail "$name $code: $summary"
   fi
   # The map is the one the same shoot saves without save_exact.
-  povray_run "$PATCHED_POVRAY" "$d.plain" "$(scene "$name" "$code")" || true
+  povray_run "$PATCHED_POVRAY" "$d.plain" "$(scene "$name" "$code")" +WT1 || true
   checks=$((checks + 1))
   if [[ ! -s $d.plain/$name.ph ]]; then
     fail "$name $code: the shoot without save_exact saved no map: $(tail -n 3 "$d.plain/log")"
