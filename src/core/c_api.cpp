@@ -15,6 +15,7 @@
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/codecs/octahedral.h"
+#include "povcodec/codecs/ring_code.h"
 #include "povcodec/codecs/tuned16.h"
 #include "povcodec/format/exact_file.h"
 #include "povcodec/format/map_reader.h"
@@ -205,6 +206,41 @@ int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned
       return povcodec_put_direction(scheme, povcodec_encode(scheme, x, y, z), bytes);
   }
   return -1;
+}
+
+int povcodec_encode_directions(int scheme, size_t n, const double* xyz,
+                               unsigned char* const* bytes) {
+  const povcodec::RingCode* ring = nullptr;
+  switch (scheme) {
+    case POVCODEC_FS264:
+      ring = &povcodec::fs264RingCode();
+      break;
+    case POVCODEC_TUNED16:
+      ring = &povcodec::tuned16RingCode();
+      break;
+    case POVCODEC_LEGACY:
+    case POVCODEC_OCT24:
+      // No batch kernel: their single encode is already straight-line arithmetic.
+      for (size_t i = 0; i < n; ++i)
+        povcodec_encode_direction(scheme, xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], bytes[i]);
+      return 0;
+    default:
+      return -1;
+  }
+  // Chunks on the stack: no allocation (a renderer calls this from every shooting thread).
+  constexpr size_t kChunk = 256;
+  povcodec::Vec3 in[kChunk];
+  uint32_t codes[kChunk];
+  for (size_t start = 0; start < n; start += kChunk) {
+    const size_t m = std::min(kChunk, n - start);
+    for (size_t i = 0; i < m; ++i) {
+      const double* d = xyz + 3 * (start + i);
+      in[i] = povcodec::Vec3{d[0], d[1], d[2]};
+    }
+    ring->encodeNearestMany(std::span<const povcodec::Vec3>(in, m), std::span<uint32_t>(codes, m));
+    for (size_t i = 0; i < m; ++i) povcodec_put_direction(scheme, codes[i], bytes[start + i]);
+  }
+  return 0;
 }
 
 int povcodec_decode_direction(int scheme, const unsigned char bytes[3], double out[3]) {

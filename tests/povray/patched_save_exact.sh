@@ -70,10 +70,13 @@ PYEOF
 }
 
 # name code truth legacy(0/1) [declarations]
+# The fs264 and tuned16 cases also check patch 0006: their plain shoot encodes in batches, the
+# save_exact shoot one photon at a time, and the two maps must be the same bytes.
 # pole, pole_up and grazing have truth models too; beam (no truth file) fills both sections.
 for case in "mirror legacy $SRC/scenes/mirror.truth.json 1" "mirror fs264 $SRC/scenes/mirror.truth.json 0" \
             "pole legacy $SRC/scenes/pole.truth.json 1" "pole_up legacy $SRC/scenes/pole_up.truth.json 1" \
-            "grazing legacy $SRC/scenes/grazing.truth.json 1" "media legacy - 1" "beam legacy - 1"; do
+            "grazing legacy $SRC/scenes/grazing.truth.json 1" "media legacy - 1" "media tuned16 - 0" \
+            "beam legacy - 1"; do
   read -r name code truth legacy <<<"$case"
   d=$TMP/$name.$code
   # One thread (+WT1) for both shoots compared below: POV-Ray 3.7 shoots photons on every render

@@ -142,6 +142,38 @@ TEST(CApi, EncodeDirectionAcceptsExactlyTheNamedSchemes) {
   }
 }
 
+// The batch call is what the patched POV-Ray's shoot uses: byte for byte the single call's
+// codes, across chunk edges (n not a multiple of the chunk or of the kernel's four lanes), with
+// poles, the equator and non-unit input mixed in; untouched bytes[i][2] where a scheme leaves it.
+TEST(CApi, EncodeDirectionsIsTheSingleCallInBatches) {
+  test::Rng rng(2024);
+  const size_t n = 1000 + 3;
+  std::vector<double> xyz(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    Vec3 d = rng.direction();
+    if (i % 7 == 0) d = Vec3{d.x * 1e-3, 1.0, d.z * 1e-3};  // near the north pole
+    if (i % 11 == 0) d = Vec3{d.x, 0.0, d.z};               // on the equator
+    if (i % 13 == 0) d = Vec3{3 * d.x, 3 * d.y, 3 * d.z};   // not unit length
+    xyz[3 * i] = d.x, xyz[3 * i + 1] = d.y, xyz[3 * i + 2] = d.z;
+  }
+  for (int scheme : {POVCODEC_LEGACY, POVCODEC_FS264, POVCODEC_TUNED16, POVCODEC_OCT24}) {
+    std::vector<unsigned char> batch(3 * n, 0x5a), single(3 * n, 0x5a);
+    std::vector<unsigned char*> ptrs(n);
+    for (size_t i = 0; i < n; ++i) ptrs[i] = &batch[3 * i];
+    ASSERT_EQ(povcodec_encode_directions(scheme, n, xyz.data(), ptrs.data()), 0);
+    for (size_t i = 0; i < n; ++i)
+      ASSERT_EQ(povcodec_encode_direction(scheme, xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2],
+                                          &single[3 * i]),
+                0);
+    EXPECT_EQ(batch, single) << povcodec_scheme_name(scheme);
+  }
+  unsigned char b[3] = {7, 7, 7};
+  unsigned char* one[1] = {b};
+  EXPECT_EQ(povcodec_encode_directions(3000, 1, xyz.data(), one), -1);
+  EXPECT_EQ(b[0] == 7 && b[1] == 7 && b[2] == 7, true);
+  EXPECT_EQ(povcodec_encode_directions(POVCODEC_FS264, 0, nullptr, nullptr), 0);
+}
+
 TEST(CApi, PerPhotonRoundTripWithinTheSchemesBound) {
   struct Case {
     int scheme;

@@ -33,13 +33,14 @@ extern "C" {
 
 /* Direction scheme ids, as stored in the trailer. */
 enum {
-  POVCODEC_LEGACY = 0, /* POV-Ray 3.7's two truncated angle bytes */
-  POVCODEC_FS264 = 1,  /* FS264 (POV-Ray task 264), nearest encoder */
+  POVCODEC_LEGACY = 0,  /* POV-Ray 3.7's two truncated angle bytes */
+  POVCODEC_FS264 = 1,   /* FS264 (POV-Ray task 264), nearest encoder */
   POVCODEC_TUNED16 = 2, /* povcodec's tuned 16-bit ring table, nearest encoder */
   POVCODEC_OCT24 = 3    /* octahedral 12:12 in 24 bits, round to nearest */
 };
 
-/* The id of a scheme name ("legacy", "fs264", "tuned16", "oct24"), or -1 for any other string or NULL. */
+/* The id of a scheme name ("legacy", "fs264", "tuned16", "oct24"), or -1 for any other string or
+ * NULL. */
 int povcodec_scheme_id(const char* name);
 
 /* The name of a scheme id, or NULL when the id is unknown. */
@@ -66,6 +67,15 @@ uint32_t povcodec_get_direction(int scheme, const unsigned char bytes[3]);
  * unknown scheme (encode then writes nothing; decode sets out to +X). */
 int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned char bytes[3]);
 int povcodec_decode_direction(int scheme, const unsigned char bytes[3], double out[3]);
+
+/* Encodes n directions at once: xyz holds 3n doubles (x, y, z of each direction), and the code
+ * of direction i goes into bytes[i] (its record's byte 17 onwards, as above). The same bytes as
+ * n calls of povcodec_encode_direction, but the 16-bit ring codes (FS264, tuned16) run their
+ * batch kernel, four directions at a time with AVX2 where the CPU has it: about a quarter of
+ * the single call's time a direction. For a renderer that can hold back a few stored photons'
+ * directions before encoding them. Returns 0, or -1 for an unknown scheme (nothing written). */
+int povcodec_encode_directions(int scheme, size_t n, const double* xyz,
+                               unsigned char* const* bytes);
 
 /* zlib's CRC-32 of size bytes, continued from crc (start with 0). */
 uint32_t povcodec_crc32(uint32_t crc, const void* data, size_t size);
