@@ -2,9 +2,9 @@
 # Benchmark (not a test): the patched POV-Ray's shoot time (photons traced, encoded, sorted and
 # saved) and render time (the gathers decode every photon they use) with direction_code legacy,
 # fs264, tuned16 and oct24, side by side in one run: every round shoots and renders each scheme
-# once, in a rotating order, and the table gives medians and their ratio to legacy, then one
-# line per scheme and phase: "met" or "missed" against the goal of issue 13, within 2% of
-# legacy or faster (ratio of the CPU medians <= 1.02).
+# once, in a rotating order, and the tables give medians and the least CPU times and their
+# ratio to legacy, then one line per scheme and phase: "met" or "missed" against the goal of
+# issue 13, within 2% of legacy or faster (ratio of the least CPU times <= 1.02).
 #
 #   tools/bench_povray.sh [POVRAY] [ROUNDS] [SCENE] [COUNT] [SIZE] [THREADS]
 #
@@ -76,6 +76,10 @@ done
 median() {
   cut -d' ' -f"$1" "$2" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
+# least COLUMN FILE: the fastest round. This VM's slow phases (another guest on the host) add
+# 40-50% to whole rounds at random, in bursts, so a median over rounds can land on a slow one;
+# the least CPU time is the estimate that such additive noise cannot raise.
+least() { cut -d' ' -f"$1" "$2" | sort -g | head -n 1; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 echo "medians of $rounds rounds, seconds as POV-Ray reports them (wall, CPU); ratio = scheme / legacy"
 printf '%-8s %9s | %9s %6s %9s %6s | %9s %6s %9s %6s\n' scheme photons shoot ratio "shoot cpu" ratio \
@@ -89,13 +93,23 @@ for code in "${codes[@]}"; do
     "$rw" "$(ratio "$rw" "$(median 1 "$work/legacy.render")")" \
     "$rc" "$(ratio "$rc" "$(median 2 "$work/legacy.render")")"
 done
-goal=1.02  # within 2% of legacy or faster, on the CPU medians
+echo "least of $rounds rounds, CPU seconds; ratio = scheme / legacy"
+printf '%-8s | %9s %6s | %9s %6s\n' scheme "shoot cpu" ratio "rend. cpu" ratio
+for code in "${codes[@]}"; do
+  sc=$(least 2 "$work/$code.shoot") rc=$(least 2 "$work/$code.render")
+  printf '%-8s | %9.3f %6s | %9.3f %6s\n' "$code" "$sc" "$(ratio "$sc" "$(least 2 "$work/legacy.shoot")")" \
+    "$rc" "$(ratio "$rc" "$(least 2 "$work/legacy.render")")"
+done
+# Within 2% of legacy or faster: met when the least CPU ratio is (the median's ratio is printed
+# beside it; where the two disagree, the run had slow phases and more rounds decide).
+goal=1.02
 for code in "${codes[@]}"; do
   [[ $code == legacy ]] && continue
   for phase in shoot render; do
-    a=$(median 2 "$work/$code.$phase") b=$(median 2 "$work/legacy.$phase")
+    a=$(least 2 "$work/$code.$phase") b=$(least 2 "$work/legacy.$phase")
     verdict=$(awk -v a="$a" -v b="$b" -v g="$goal" 'BEGIN { print (a / b <= g) ? "met" : "missed" }')
-    echo "$code $phase: $verdict (CPU ratio $(ratio "$a" "$b"), goal <= $goal)"
+    echo "$code $phase: $verdict (least CPU ratio $(ratio "$a" "$b"), median $(ratio \
+      "$(median 2 "$work/$code.$phase")" "$(median 2 "$work/legacy.$phase")"), goal <= $goal)"
   done
 done
 for code in "${codes[@]}"; do
