@@ -208,6 +208,45 @@ int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned
   return -1;
 }
 
+namespace {
+
+// Every 16-bit code's decodeF32 direction, as floats (decodeF32's doubles are floats converted),
+// by the batch decode: a renderer pays this on its first photon (callgrind: one decodeF32 a code
+// took 14.6 million instructions for the table).
+std::vector<float> decodeTableOf(const povcodec::RingCode& ring) {
+  constexpr uint32_t kCodes = 65536;
+  std::vector<uint32_t> codes(kCodes);
+  for (uint32_t code = 0; code < kCodes; ++code) codes[code] = code;
+  std::vector<povcodec::Vec3> d(kCodes);
+  ring.decodeMany(povcodec::RingDecoder::tableF32, codes, d);
+  std::vector<float> t(3 * size_t{kCodes});
+  for (uint32_t code = 0; code < kCodes; ++code) {
+    t[3 * code] = static_cast<float>(d[code].x);
+    t[3 * code + 1] = static_cast<float>(d[code].y);
+    t[3 * code + 2] = static_cast<float>(d[code].z);
+  }
+  return t;
+}
+
+}  // namespace
+
+const float* povcodec_decode_table(int scheme) {
+  try {
+    switch (scheme) {
+      case POVCODEC_FS264: {
+        static const std::vector<float> table = decodeTableOf(povcodec::fs264RingCode());
+        return table.data();
+      }
+      case POVCODEC_TUNED16: {
+        static const std::vector<float> table = decodeTableOf(povcodec::tuned16RingCode());
+        return table.data();
+      }
+    }
+  } catch (const std::exception&) {  // no memory: the caller decodes one call a photon
+  }
+  return nullptr;
+}
+
 int povcodec_encode_directions(int scheme, size_t n, const double* xyz,
                                unsigned char* const* bytes) {
   const povcodec::RingCode* ring = nullptr;

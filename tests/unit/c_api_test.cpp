@@ -174,6 +174,29 @@ TEST(CApi, EncodeDirectionsIsTheSingleCallInBatches) {
   EXPECT_EQ(povcodec_encode_directions(POVCODEC_FS264, 0, nullptr, nullptr), 0);
 }
 
+// The gathers of the patched POV-Ray decode FS264 and tuned16 by this table: every code gives
+// povcodec_decode_direction's doubles exactly, so a render is the same as one call a photon.
+TEST(CApi, DecodeTableIsTheDecodeOfEveryCode) {
+  for (int scheme : {POVCODEC_FS264, POVCODEC_TUNED16}) {
+    const float* t = povcodec_decode_table(scheme);
+    ASSERT_NE(t, nullptr) << povcodec_scheme_name(scheme);
+    EXPECT_EQ(povcodec_decode_table(scheme), t);  // built once
+    size_t differ = 0;
+    for (uint32_t code = 0; code < 65536; ++code) {
+      unsigned char b[3] = {0, 0, 0};
+      ASSERT_EQ(povcodec_put_direction(scheme, code, b), 0);
+      ASSERT_EQ(povcodec_code16(b), code);
+      double d[3];
+      ASSERT_EQ(povcodec_decode_direction(scheme, b, d), 0);
+      const float* e = t + 3 * povcodec_code16(b);
+      differ += double(e[0]) != d[0] || double(e[1]) != d[1] || double(e[2]) != d[2];
+    }
+    EXPECT_EQ(differ, 0u) << povcodec_scheme_name(scheme);
+  }
+  for (int scheme : {int{POVCODEC_LEGACY}, int{POVCODEC_OCT24}, 7, -1})
+    EXPECT_EQ(povcodec_decode_table(scheme), nullptr) << scheme;
+}
+
 TEST(CApi, PerPhotonRoundTripWithinTheSchemesBound) {
   struct Case {
     int scheme;

@@ -68,6 +68,18 @@ uint32_t povcodec_get_direction(int scheme, const unsigned char bytes[3]);
 int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned char bytes[3]);
 int povcodec_decode_direction(int scheme, const unsigned char bytes[3], double out[3]);
 
+/* For the 16-bit schemes (FS264, tuned16): every code's unit vector as povcodec_decode_direction
+ * gives it, x, y, z as floats (the values are floats: the same doubles once converted), 3 * 65536
+ * floats indexed by 3 * povcodec_code16(bytes). Built on the first call (768 KiB a scheme), never
+ * freed. NULL for any other scheme, or when the memory is not there. For a renderer's gather,
+ * which decodes every photon it uses: a load instead of a call. */
+const float* povcodec_decode_table(int scheme);
+
+/* The 16-bit code in a record's direction bytes (FS264, tuned16: see the layout above). */
+static inline uint32_t povcodec_code16(const unsigned char bytes[3]) {
+  return (uint32_t)bytes[1] | (uint32_t)bytes[2] << 8;
+}
+
 /* Encodes n directions at once: xyz holds 3n doubles (x, y, z of each direction), and the code
  * of direction i goes into bytes[i] (its record's byte 17 onwards, as above). The same bytes as
  * n calls of povcodec_encode_direction, but the 16-bit ring codes (FS264, tuned16) run their
