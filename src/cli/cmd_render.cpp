@@ -404,8 +404,12 @@ int run(const RenderFlags& f) {
     return kBadInput;
   }
   if (!f.png.empty()) {
-    const PreviewImage preview = makePreview(image);
-    if (auto ok = writePng(f.png, preview.width, preview.height, preview.rgb,
+    const auto preview = makePreview(image);
+    if (!preview) {
+      std::cerr << "povcodec: " << preview.error().describe() << "\n";
+      return kBadInput;
+    }
+    if (auto ok = writePng(f.png, preview->width, preview->height, preview->rgb,
                            f.output.rules({f.map, f.truth, f.receiver}));
         !ok) {
       std::cerr << "povcodec: " << ok.error().describe() << "\n";

@@ -1,3 +1,4 @@
+// The EXR encoder of image_codecs.h: the only file in the project that writes through OpenEXR.
 #include "exr_image.h"
 
 #include <ImfChannelList.h>
@@ -10,11 +11,14 @@
 #include <algorithm>
 #include <cstring>
 
+#include "image_codecs.h"
+
 namespace povcodec {
 
 namespace {
 
-// OpenEXR's output stream, in memory: the encoded image is then written by the output rules.
+// OpenEXR's output stream, in memory: it seeks back to write its offset table, which a FIFO
+// cannot take, so the image is encoded whole and then written by the output rules.
 class MemoryStream : public Imf::OStream {
  public:
   explicit MemoryStream(const std::string& name) : Imf::OStream(name.c_str()) {}
@@ -26,7 +30,7 @@ class MemoryStream : public Imf::OStream {
   }
   uint64_t tellp() override { return at_; }
   void seekp(uint64_t pos) override { at_ = static_cast<size_t>(pos); }
-  const std::string& bytes() const { return bytes_; }
+  std::string take() { return std::move(bytes_); }
 
  private:
   std::string bytes_;
@@ -35,16 +39,8 @@ class MemoryStream : public Imf::OStream {
 
 }  // namespace
 
-Result<void> writeExr(const std::string& path, const ExrImage& image, const OutputRules& rules) {
-  if (image.width <= 0 || image.height <= 0) return fail(path, "empty image");
-  const size_t n = static_cast<size_t>(image.width) * image.height;
-  for (const auto& c : image.channels)
-    if (c.pixels.size() != n) return fail(path, "channel " + c.name + " has the wrong size");
-
-  // The output first: a refused OUT (an input, --no-clobber) costs no encoding.
-  auto out = OutputFile::create(path, rules);
-  if (!out) return povcodec::unexpected(out.error());
-  MemoryStream stream(path);
+bool encodeExr(const ExrImage& image, std::string& bytes, std::string& error) {
+  MemoryStream stream("image.exr");
   try {
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -59,10 +55,11 @@ Result<void> writeExr(const std::string& path, const ExrImage& image, const Outp
     file.setFrameBuffer(fb);
     file.writePixels(image.height);
   } catch (const std::exception& e) {
-    return fail(path, std::string("cannot encode EXR: ") + e.what());
+    error = e.what();
+    return false;
   }
-  if (auto ok = out->writeAll(stream.bytes().data(), stream.bytes().size()); !ok) return ok;
-  return out->commit();
+  bytes = stream.take();
+  return true;
 }
 
 }  // namespace povcodec

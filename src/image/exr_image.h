@@ -1,5 +1,5 @@
-// Writes float images with named channels through OpenEXR's own library. The only file in the
-// project that includes OpenEXR; the core library stays free of image dependencies.
+// Writes float images with named channels through OpenEXR's own library (exr_image.cpp encodes,
+// image_files.cpp writes); the core library stays free of image dependencies.
 #pragma once
 
 #include <string>

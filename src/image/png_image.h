@@ -1,5 +1,5 @@
-// Writes 8-bit RGB PNG images through libpng: the previews `povcodec render` draws. Beside the
-// EXR writer, in the image layer; the core library stays free of image dependencies.
+// Writes 8-bit RGB PNG images through libpng: the previews `povcodec render` draws (png_image.cpp
+// encodes, image_files.cpp writes); the core library stays free of image dependencies.
 #pragma once
 
 #include <cstdint>

@@ -1,3 +1,4 @@
+// The preview picture of image_codecs.h: panels and labels drawn by Cairo (render --png).
 #include "preview.h"
 
 #include <cairo.h>
@@ -10,6 +11,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "image_codecs.h"
 
 namespace povcodec {
 
@@ -116,7 +119,7 @@ std::string percent(double fraction) {
 
 namespace {
 
-PreviewImage drawPreview(const IrradianceImage& image) {
+PreviewImage drawPanels(const IrradianceImage& image) {
   const int w = image.width, h = image.height;
   const int columns = static_cast<int>(image.sets.size());
   if (w <= 0 || h <= 0 || columns == 0) return {};
@@ -212,8 +215,8 @@ PreviewImage drawPreview(const IrradianceImage& image) {
 
 }  // namespace
 
-PreviewImage makePreview(const IrradianceImage& image) {
-  PreviewImage out = drawPreview(image);
+PreviewImage drawPreview(const IrradianceImage& image) {
+  PreviewImage out = drawPanels(image);
   // Cairo and fontconfig keep their font caches for the process's lifetime; release them once
   // the canvas is gone, so a leak checker (the AddressSanitizer build) sees no memory left.
   cairo_debug_reset_static_data();

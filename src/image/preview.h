@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "povcodec/error.h"
 #include "povcodec/render/irradiance.h"
 
 namespace povcodec {
@@ -21,6 +22,7 @@ struct PreviewImage {
   int width = 0, height = 0;
   std::vector<uint8_t> rgb;  // width * height * 3, top row first
 };
-PreviewImage makePreview(const IrradianceImage& image);
+// Drawn by the image module (image_codecs.h); an error when it cannot be loaded.
+Result<PreviewImage> makePreview(const IrradianceImage& image);
 
 }  // namespace povcodec
