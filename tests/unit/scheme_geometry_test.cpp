@@ -217,33 +217,47 @@ TEST(Utilisation, CellIntegralAgreesWithAFineGrid) {
               1e-12);
 }
 
-// fs264-nearest's rows are tabulated (scheme_geometry.cpp) from the exact computation: recompute
-// them. On a mismatch the fresh table is printed, ready to paste.
-TEST(Utilisation, TabulatedFs264NearestRowsAreTheExactOnes) {
-  const auto fresh = computeCoderGeometry("fs264-nearest");
-  ASSERT_TRUE(fresh);
-  const CoderGeometry& used = *coderGeometry("fs264-nearest");
-  ASSERT_EQ(fresh->rows.size(), used.rows.size());
-  bool same = true;
-  for (size_t r = 0; r < used.rows.size(); ++r) {
-    const RowGeometry &a = fresh->rows[r], &b = used.rows[r];
-    same = same && a.lngCount == b.lngCount && std::fabs(a.maxErrorDeg - b.maxErrorDeg) < 1e-9 &&
-           std::fabs(a.meanErrorDeg - b.meanErrorDeg) < 1e-9 &&
-           std::fabs(a.cellAreaSr - b.cellAreaSr) < 1e-12;
-  }
-  EXPECT_NEAR(fresh->meanErrorDeg, used.meanErrorDeg, 1e-9);
-  if (!same) {
-    std::string table;
-    char line[160];
-    for (size_t r = 0; r < fresh->rows.size() / 2; ++r) {
-      const RowGeometry& a = fresh->rows[r];
-      std::snprintf(line, sizeof line, "    {%u, %.12g, %.12g, %.12g},\n", a.lngCount,
-                    a.maxErrorDeg, a.meanErrorDeg, a.cellAreaSr);
-      table += line;
+// The rows of legacy-edge, legacy-centre, fs264-nearest and tuned16 are tabulated
+// (scheme_geometry_tables.h) from the exact computation: recompute them. On a mismatch the fresh
+// table is printed, ready to paste.
+TEST(Utilisation, TabulatedRowsAreTheExactOnes) {
+  for (const char* name : {"legacy-edge", "legacy-centre", "fs264-nearest", "tuned16"}) {
+    SCOPED_TRACE(name);
+    const auto fresh = computeCoderGeometry(name);
+    ASSERT_TRUE(fresh);
+    const CoderGeometry& used = *coderGeometry(name);
+    ASSERT_EQ(fresh->rows.size(), used.rows.size());
+    bool same = true;
+    for (size_t r = 0; r < used.rows.size(); ++r) {
+      const RowGeometry &a = fresh->rows[r], &b = used.rows[r];
+      same = same && a.lngCount == b.lngCount && std::fabs(a.maxErrorDeg - b.maxErrorDeg) < 1e-9 &&
+             std::fabs(a.meanErrorDeg - b.meanErrorDeg) < 1e-9 &&
+             std::fabs(a.cellAreaSr - b.cellAreaSr) < 1e-12 && a.latDeg == b.latDeg &&
+             a.latBase == b.latBase;
     }
-    ADD_FAILURE() << "kFs264NearestSouth is stale; the exact rows are:\n" << table;
+    EXPECT_NEAR(fresh->meanErrorDeg, used.meanErrorDeg, 1e-9);
+    EXPECT_NEAR(fresh->maxErrorDeg, used.maxErrorDeg, 1e-9);
+    if (!same) {
+      // fs264-nearest's table holds the south half (the north mirrors it, checked below).
+      const bool legacy = fresh->scheme == DirectionScheme::legacy;
+      const size_t n =
+          std::string(name) == "fs264-nearest" ? fresh->rows.size() / 2 : fresh->rows.size();
+      std::string table;
+      char line[160];
+      for (size_t r = 0; r < n; ++r) {
+        const RowGeometry& a = fresh->rows[r];
+        if (legacy)
+          std::snprintf(line, sizeof line, "    {%.17g, %.17g},\n", a.maxErrorDeg, a.meanErrorDeg);
+        else
+          std::snprintf(line, sizeof line, "    {%u, %.17g, %.17g, %.17g},\n", a.lngCount,
+                        a.maxErrorDeg, a.meanErrorDeg, a.cellAreaSr);
+        table += line;
+      }
+      ADD_FAILURE() << "the table of " << name << " is stale; the exact rows are:\n" << table;
+    }
   }
-  // The north half mirrors the south.
+  // The north half of fs264-nearest mirrors the south.
+  const auto fresh = computeCoderGeometry("fs264-nearest");
   for (size_t r = 0; r < fresh->rows.size(); ++r)
     EXPECT_NEAR(fresh->rows[r].meanErrorDeg, fresh->rows[fresh->rows.size() - 1 - r].meanErrorDeg,
                 1e-12);

@@ -16,6 +16,7 @@
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/codecs/octahedral.h"
 #include "povcodec/codecs/tuned16.h"
+#include "scheme_geometry_tables.h"
 
 namespace povcodec {
 
@@ -166,8 +167,9 @@ void finishGeometry(CoderGeometry& g) {
 // Legacy (legacy.h): theta row t covers [t, t+1) steps of pi/127 above the equator, (t-1, t]
 // below, (-1, 1) at t = 0, clipped to the poles (63.5 steps); phi cells alike up to +-127 steps.
 // In a row the phi = 0 cell is double width; the 126 cells either side are mirror images of each
-// other, so two cells give the whole row.
-CoderGeometry legacyGeometry(LegacyDecode how) {
+// other, so two cells give the whole row. With `tabulated` (127 rows, scheme_geometry_tables.h)
+// each row's max and mean are taken from it instead of the quadrature.
+CoderGeometry legacyGeometry(LegacyDecode how, std::span<const tables::LegacyRow> tabulated = {}) {
   static constexpr double step = kPi / 127;
   CoderGeometry g;
   g.codec = LegacyCodec(how).name();
@@ -193,9 +195,14 @@ CoderGeometry legacyGeometry(LegacyDecode how) {
     r.latLoDeg = latLo * kDegPerRad;
     r.latHiDeg = latHi * kDegPerRad;
     r.lngCount = 253;
-    r.maxErrorDeg = std::max(cellMaxErrorDeg(zero), cellMaxErrorDeg(one));
-    const double integral = cellErrorIntegral(zero) + 252 * cellErrorIntegral(one);
-    r.meanErrorDeg = integral / bandArea(r.latLoDeg, r.latHiDeg);
+    if (!tabulated.empty()) {
+      r.maxErrorDeg = tabulated[static_cast<size_t>(r.row)].maxErrorDeg;
+      r.meanErrorDeg = tabulated[static_cast<size_t>(r.row)].meanErrorDeg;
+    } else {
+      r.maxErrorDeg = std::max(cellMaxErrorDeg(zero), cellMaxErrorDeg(one));
+      const double integral = cellErrorIntegral(zero) + 252 * cellErrorIntegral(one);
+      r.meanErrorDeg = integral / bandArea(r.latLoDeg, r.latHiDeg);
+    }
     g.rows.push_back(r);
   }
   finishGeometry(g);
@@ -378,139 +385,22 @@ CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring,
   return g;
 }
 
-// fs264-nearest's rows 0 .. 112 (the south half; the north mirrors it) as nearestGeometry()
-// computes them: LngCount, max, mean, mean cell area. The exact computation takes about 0.2 s,
-// more than `stats` needs for a whole 10-million-photon map, so it is fixed here; the unit test
-// recomputes every row (and prints this table anew should FS264 ever change), and
-// coderGeometry() falls back to computing when the table's LngCount differ from FS264's.
-struct TabulatedRow {
-  uint32_t lngCount;
-  double maxErrorDeg, meanErrorDeg, cellAreaSr;
-};
-constexpr std::array<TabulatedRow, 113> kFs264NearestSouth = {{
-    {1, 0.461877714125, 0.280816065389, 0.000168834739881},
-    {6, 0.568874260221, 0.302201717293, 0.000191346134843},
-    {13, 0.568874222185, 0.301589059681, 0.00019014973193},
-    {19, 0.562900395322, 0.302489772455, 0.000192569843217},
-    {26, 0.556462821417, 0.300010645427, 0.000188977680899},
-    {32, 0.554773233724, 0.301446736083, 0.000191177857146},
-    {38, 0.558513473572, 0.302565915885, 0.000192787624372},
-    {45, 0.560318768496, 0.301066543952, 0.000190597118145},
-    {51, 0.562162523645, 0.301816419647, 0.000191723283636},
-    {57, 0.562162287447, 0.302446799335, 0.000192635433745},
-    {64, 0.559299275917, 0.30133924282, 0.000191022015771},
-    {70, 0.558027671051, 0.301803284157, 0.000191721023538},
-    {76, 0.559420577953, 0.302202885784, 0.000192306687926},
-    {83, 0.560282306694, 0.301298361631, 0.000190994323196},
-    {89, 0.561127949649, 0.301598540374, 0.000191453463772},
-    {95, 0.561820739531, 0.302000576773, 0.000191993000383},
-    {101, 0.561820745363, 0.302192258717, 0.000192287690501},
-    {108, 0.559836867115, 0.301402789042, 0.000191153094156},
-    {114, 0.553966393397, 0.301537617991, 0.000191376044074},
-    {120, 0.554654563435, 0.301761626591, 0.000191676629157},
-    {126, 0.555233935125, 0.301937761124, 0.000191912953085},
-    {132, 0.555714309956, 0.30207122529, 0.000192092043578},
-    {138, 0.556104329229, 0.302166328342, 0.000192219711417},
-    {144, 0.560103788594, 0.302129559369, 0.00019219741948},
-    {151, 0.560149916553, 0.301404600848, 0.000191171436248},
-    {157, 0.560188124535, 0.301339456026, 0.000191113631709},
-    {163, 0.560187873154, 0.301432712949, 0.00019121413745},
-    {168, 0.560151553679, 0.302085016708, 0.000192137327586},
-    {174, 0.556966630341, 0.302098770487, 0.000192130902498},
-    {180, 0.556960459734, 0.30200083371, 0.000192000007695},
-    {186, 0.556903062282, 0.301882166843, 0.000191841328109},
-    {192, 0.556797675565, 0.301743873601, 0.000191656329609},
-    {198, 0.560463460967, 0.301658789445, 0.00019152231689},
-    {203, 0.561460510397, 0.302041817384, 0.000192076090925},
-    {209, 0.561459825393, 0.30190282488, 0.000191869441986},
-    {215, 0.561034340672, 0.301740856981, 0.000191634125601},
-    {220, 0.560099799043, 0.30201275542, 0.000192035878254},
-    {226, 0.560099724876, 0.30180532198, 0.000191739161197},
-    {232, 0.560205269481, 0.30157809623, 0.000191417724155},
-    {237, 0.560755954595, 0.301814635109, 0.000191752730198},
-    {242, 0.560755948347, 0.30201637905, 0.000192039247475},
-    {248, 0.560534340885, 0.30177926116, 0.000191688417748},
-    {253, 0.560902173265, 0.301859910491, 0.000191829199601},
-    {259, 0.560902246884, 0.3015822731, 0.0001914253736},
-    {264, 0.560371249783, 0.301663499317, 0.000191550532117},
-    {269, 0.560555525331, 0.30176968406, 0.00019169272664},
-    {274, 0.560678161601, 0.30184460156, 0.000191793041081},
-    {279, 0.560745126924, 0.301889409168, 0.000191853038209},
-    {284, 0.560756131693, 0.301905191551, 0.000191874177769},
-    {289, 0.560756964983, 0.301892966935, 0.000191857825522},
-    {294, 0.560715464816, 0.301853692751, 0.000191805261359},
-    {299, 0.560621421411, 0.301788270715, 0.000191717686603},
-    {304, 0.560479841813, 0.30169755144, 0.000191596230591},
-    {309, 0.56092953887, 0.301628887732, 0.000191491165798},
-    {313, 0.560928844042, 0.301852401219, 0.00019181685426},
-    {318, 0.561149352425, 0.301775293193, 0.000191687618678},
-    {322, 0.56114974299, 0.301935919178, 0.000191928276976},
-    {327, 0.561150240142, 0.301805046853, 0.000191727820962},
-    {331, 0.561150641513, 0.301906172462, 0.000191888124355},
-    {336, 0.560663190021, 0.301724498552, 0.000191620300196},
-    {340, 0.559562275608, 0.301811596205, 0.000191749358416},
-    {344, 0.559742712299, 0.301912078278, 0.000191883871513},
-    {348, 0.560655805119, 0.301941170877, 0.000191934350221},
-    {353, 0.560709122536, 0.301659505151, 0.000191533836871},
-    {357, 0.560714211545, 0.301634837888, 0.000191512693155},
-    {361, 0.560714089725, 0.301664230899, 0.000191540730014},
-    {364, 0.560666029839, 0.301938417261, 0.000191930448028},
-    {368, 0.559822348212, 0.301909662937, 0.000191880622297},
-    {372, 0.559680515655, 0.301814249653, 0.000191752889867},
-    {376, 0.560694215877, 0.301731734292, 0.000191631588153},
-    {379, 0.561113040779, 0.301885470807, 0.000191859141701},
-    {383, 0.561114371837, 0.30178720179, 0.000191706055721},
-    {386, 0.561056814535, 0.3018825685, 0.000191855053988},
-    {390, 0.561056075753, 0.301731005345, 0.000191630989474},
-    {393, 0.560092743034, 0.301806856098, 0.00019174320256},
-    {396, 0.560234000422, 0.30189104559, 0.000191855904878},
-    {399, 0.560320080127, 0.3019462469, 0.000191929792604},
-    {402, 0.560351122349, 0.3019728832, 0.00019196544125},
-    {405, 0.56035185405, 0.301971373847, 0.000191963416464},
-    {408, 0.560329105939, 0.301942134522, 0.000191924274441},
-    {411, 0.560254821315, 0.30188557736, 0.000191848562327},
-    {414, 0.560128593502, 0.301802111088, 0.000191736818595},
-    {417, 0.561029911895, 0.301726939568, 0.000191626373352},
-    {419, 0.561030723067, 0.301862146669, 0.000191827020622},
-    {422, 0.560743940879, 0.301766967336, 0.000191680082783},
-    {424, 0.560662211401, 0.301845001731, 0.000191803948193},
-    {427, 0.560861708891, 0.301695711211, 0.000191584768808},
-    {429, 0.56100748594, 0.301751670221, 0.000191669403231},
-    {431, 0.561099038932, 0.301813390246, 0.000191752033791},
-    {433, 0.561136138571, 0.301846751603, 0.000191796693188},
-    {435, 0.561135800025, 0.301852006603, 0.000191803724588},
-    {437, 0.561119161933, 0.301829411635, 0.000191773472096},
-    {439, 0.561050119309, 0.301779227076, 0.000191706280763},
-    {441, 0.560926179273, 0.301734722262, 0.000191637393732},
-    {442, 0.560751278339, 0.301887490854, 0.000191860498652},
-    {444, 0.560862843697, 0.301820309527, 0.000191752054515},
-    {445, 0.561146986287, 0.301916208367, 0.000191898868567},
-    {447, 0.561147429583, 0.301793796357, 0.000191716610959},
-    {448, 0.560934758409, 0.301866039286, 0.000191822552604},
-    {449, 0.561056930223, 0.301910295972, 0.000191890858294},
-    {451, 0.561057199765, 0.301705734301, 0.000191598755977},
-    {452, 0.560526871435, 0.30169424553, 0.000191592553001},
-    {453, 0.560526833202, 0.301687334146, 0.000191583296528},
-    {454, 0.561001273314, 0.302561620514, 0.000191569450196},
-    {454, 0.56100178532, 0.302751656689, 0.000191842190648},
-    {455, 0.560853130348, 0.30181437967, 0.000191753380125},
-    {456, 0.5610034797, 0.302605204583, 0.000191627933072},
-    {456, 0.561003769532, 0.302710345375, 0.000191786715229},
-    {457, 0.560938232347, 0.30259856478, 0.000191620169395},
-    {457, 0.561126525763, 0.303558153545, 0.000191736723386},
-    {457, 0.561261211211, 0.303645816601, 0.000191848958573},
-    {457, 0.561261400498, 0.302790781881, 0.000191890117374},
-    {458, 0.560765880528, 0.302563204825, 0.000191575689623},
-}};
-
-std::optional<CoderGeometry> tabulatedFs264Nearest(const DirectionCodec& codec,
-                                                   const RingCode& ring) {
-  CoderGeometry g = ringRows(codec, ring, DirectionScheme::fs264);
+// A ring code's rows from a table (scheme_geometry_tables.h): `rows` all of them, or with
+// `southHalf` rows 0 .. L/2 - 1 of a code symmetric about the equator. nullopt when the table
+// does not fit the code.
+std::optional<CoderGeometry> tabulatedRing(const DirectionCodec& codec, const RingCode& ring,
+                                           DirectionScheme scheme,
+                                           std::span<const tables::RingRow> rows, bool southHalf) {
+  CoderGeometry g = ringRows(codec, ring, scheme);
   const int L = ring.rowCount();
-  if (L != 2 * static_cast<int>(kFs264NearestSouth.size()) || !ring.symmetric())
+  if (southHalf ? L != 2 * static_cast<int>(rows.size()) || !ring.symmetric()
+                : L != static_cast<int>(rows.size()))
     return std::nullopt;
+  auto rowOf = [&](const RowGeometry& row) -> const tables::RingRow& {
+    return rows[static_cast<size_t>(southHalf ? std::min(row.row, L - 1 - row.row) : row.row)];
+  };
   for (RowGeometry& row : g.rows) {
-    const TabulatedRow& t = kFs264NearestSouth[std::min(row.row, L - 1 - row.row)];
+    const tables::RingRow& t = rowOf(row);
     if (t.lngCount != row.lngCount) return std::nullopt;
     row.maxErrorDeg = t.maxErrorDeg;
     row.meanErrorDeg = t.meanErrorDeg;
@@ -518,8 +408,7 @@ std::optional<CoderGeometry> tabulatedFs264Nearest(const DirectionCodec& codec,
   finishGeometry(g);
   double errorSum = 0, areaSum = 0;
   for (RowGeometry& row : g.rows) {
-    const TabulatedRow& t = kFs264NearestSouth[std::min(row.row, L - 1 - row.row)];
-    row.cellAreaSr = t.cellAreaSr;
+    row.cellAreaSr = rowOf(row).cellAreaSr;
     errorSum += row.meanErrorDeg * row.cellAreaSr * row.lngCount;
     areaSum += row.cellAreaSr * row.lngCount;
   }
@@ -618,9 +507,16 @@ const CoderGeometry* coderGeometry(std::string_view codecName) {
   std::lock_guard guard(lock);
   if (auto it = built.find(codecName); it != built.end()) return it->second.get();
   std::optional<CoderGeometry> g;
+  if (codecName == "legacy-edge") g = legacyGeometry(LegacyDecode::edge, tables::kLegacyEdge);
+  if (codecName == "legacy-centre") g = legacyGeometry(LegacyDecode::centre, tables::kLegacyCentre);
   if (codecName == "fs264-nearest")
     if (const DirectionCodec* codec = findCodec(codecName))
-      g = tabulatedFs264Nearest(*codec, fs264RingCode());
+      g = tabulatedRing(*codec, fs264RingCode(), DirectionScheme::fs264, tables::kFs264NearestSouth,
+                        true);
+  if (codecName == "tuned16")
+    if (const DirectionCodec* codec = findCodec(codecName))
+      g = tabulatedRing(*codec, tuned16RingCode(), DirectionScheme::tuned16, tables::kTuned16,
+                        false);
   if (!g) g = computeCoderGeometry(codecName);
   if (!g) return nullptr;
   auto [it, added] =

@@ -80,9 +80,10 @@ struct CoderGeometry {
   IntrinsicError inRange(double loDeg, double hiDeg) const;
 };
 
-// Built on first use (about 10 ms each; fs264-nearest's rows are tabulated from
-// computeCoderGeometry, see scheme_geometry.cpp; tuned16's are computed, about 0.2 s) and kept for
-// the program's lifetime. nullptr for a codec name without known cell geometry.
+// Built on first use and kept for the program's lifetime: the rows of legacy-edge,
+// legacy-centre, fs264-nearest and tuned16 are tabulated from computeCoderGeometry
+// (scheme_geometry_tables.h; computed they took 20 ms to 0.2 s each, paid by every `stats`),
+// fs264-seed's and oct12-rtn's computed. nullptr for a codec name without known cell geometry.
 const CoderGeometry* coderGeometry(std::string_view codecName);
 // The same computed from the cells every time (fs264-nearest: about 0.2 s).
 std::optional<CoderGeometry> computeCoderGeometry(std::string_view codecName);
