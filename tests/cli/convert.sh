@@ -136,6 +136,29 @@ else
   echo "note: not root or no tmpfs: full-disk case not run" >&2
 fi
 
+# A map of 2^20 records or more from a regular file is converted in two halves at once (pread,
+# pwrite); from a pipe, in order. A SYNTHETIC map (tools/synthetic_map.py, random records, not a
+# POV-Ray map) of 1,100,001 records: both ways give the same bytes, with and without a trailer
+# on the input, and a full disk loses nothing on the parallel path either.
+"$PY" "$SRC/tools/synthetic_map.py" 1100001 "$TMP/big.ph" 7 || fail "cannot make the synthetic map"
+expect 0 "$POVCODEC" convert "$TMP/big.ph" "$TMP/big.fs.ph" --to fs264 --no-sync
+expect 0 sh -c "cat '$TMP/big.ph' | '$POVCODEC' convert - '$TMP/big.fs.pipe.ph' --to fs264"
+cmp -s "$TMP/big.fs.ph" "$TMP/big.fs.pipe.ph" || fail "big map: two halves at once differ from the stream"
+expect 0 "$POVCODEC" convert "$TMP/big.fs.ph" "$TMP/big.t16.ph" --to tuned16
+expect 0 sh -c "cat '$TMP/big.fs.ph' | '$POVCODEC' convert - - --from fs264 --to tuned16 > '$TMP/big.t16.pipe.ph'"
+cmp -s "$TMP/big.t16.ph" "$TMP/big.t16.pipe.ph" || fail "big map, fs264 -> tuned16: halves differ from the stream"
+run "$POVCODEC" info "$TMP/big.t16.ph"  # exit 1: random records are not POV-Ray's kd-tree
+contains "scheme: tuned16 \(from povcodec trailer\)" "$TMP/out"
+if [[ $(id -u) -eq 0 ]] && mount -t tmpfs -o size=64k tmpfs "$TMP/full" 2>/dev/null; then
+  for sync in "" --no-sync; do
+    expect_error 3 "^povcodec: $TMP/full/o.ph: cannot write: No space left on device$" \
+      "$POVCODEC" convert "$TMP/big.ph" "$TMP/full/o.ph" --to fs264 $sync
+    [[ -z "$(ls -A "$TMP/full")" ]] || fail "full disk, big map $sync: files left behind: $(ls -A "$TMP/full")"
+  done
+  umount "$TMP/full"
+fi
+rm -f "$TMP"/big*.ph
+
 # Batch: many inputs into a folder; one bad file does not stop the others, and makes the exit 3.
 mkdir "$TMP/batch"
 cp "$MAP" "$TMP/a.ph"

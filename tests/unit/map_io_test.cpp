@@ -549,6 +549,41 @@ TEST(Convert, ManyChunksInBothSections) {
   EXPECT_EQ(test::readBytes(dir.file("sync.ph")), test::readBytes(dir.file("none.ph")));
 }
 
+// From a regular file of 2^20 records or more convert reads, translates and writes the two
+// halves on two threads at once (pread/pwrite, MapWriter::Part): wherever the split falls
+// (inside the surface section, on the media count, inside the media section, no media photon,
+// no surface photon) every record comes out translated in its place, both counts and the
+// trailer's chained body CRC hold, and both durabilities write the same bytes.
+TEST(Convert, InPartsAtEverySplit) {
+  TempDir dir;
+  struct Case {
+    size_t surface, media;
+  };
+  for (Case c : {Case{900000, 300001}, Case{600000, 600000}, Case{200001, 1000000},
+                 Case{1100001, 0}, Case{0, 1100001}}) {
+    const auto s = test::syntheticRecords(c.surface, 5), m = test::syntheticRecords(c.media, 6);
+    test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, m));
+    ASSERT_TRUE(MapReader::open(dir.file("in.ph"))->readsInParallel(2));
+    for (const Durability d : {Durability::sync, Durability::none}) {
+      ConvertOptions o;
+      o.durability = d;
+      const std::string out = d == Durability::sync ? "sync.ph" : "none.ph";
+      auto rep = convertMap(dir.file("in.ph"), dir.file(out), o);
+      ASSERT_TRUE(rep) << rep.error().describe();
+      EXPECT_EQ(rep->surface, s.size());
+      EXPECT_EQ(rep->media, m.size());
+      const auto after = readAll(dir.file(out));  // checks the body CRC
+      ASSERT_TRUE(after) << after.error().describe();
+      const auto table = buildTranslation(DirectionScheme::legacy, DirectionScheme::fs264,
+                                          o.legacyDecode, o.encoder);
+      for (const auto& [in, got] : {std::pair{&s, &after->surface}, std::pair{&m, &after->media}})
+        ASSERT_NO_FATAL_FAILURE(
+            expectTranslated(*in, *got, DirectionScheme::legacy, DirectionScheme::fs264, table));
+    }
+    EXPECT_EQ(test::readBytes(dir.file("sync.ph")), test::readBytes(dir.file("none.ph")));
+  }
+}
+
 }  // namespace
 }  // namespace povcodec
 
@@ -579,7 +614,7 @@ TEST(MapReader, ReadAllOnTwoWorkersMatchesNext) {
       ASSERT_TRUE(r) << r.error().describe();
       std::vector<PhotonRecord> got[2][2];  // worker, section
       std::array<std::vector<uint64_t>, 2> firsts;
-      auto done = r->readAll(2, 1000, [&](int w, const Chunk& k, std::span<const PhotonRecord> x) {
+      auto done = r->readAll(2, 1000, [&](int w, const Chunk& k, std::span<PhotonRecord> x) {
         const int sec = k.section == Section::surface ? 0 : 1;
         firsts[w].push_back(k.first);
         got[w][sec].insert(got[w][sec].end(), x.begin(), x.end());

@@ -20,6 +20,70 @@ namespace {
 // records per chunk for a 10M-photon map here (--no-sync, best of 5, same run).
 constexpr size_t kChunkRecords = 1 << 14;
 
+// Undefined legacy codes: bit 31 of a lookup entry (convertMap).
+uint64_t translateInPlace(DirectionScheme from, DirectionScheme to,
+                          std::span<const uint32_t> lookup, std::span<PhotonRecord> records) {
+  uint64_t undefined = 0;
+  for (PhotonRecord& r : records) {
+    const uint32_t t = lookup[readDirectionCode(from, r)];
+    undefined += t >> 31;
+    writeDirectionCode(to, t & 0xffffff, r);
+  }
+  return undefined;
+}
+
+// A regular input of 2^20 records or more into OUT's temporary file: both halves at once. Each
+// of two threads reads its run of records with pread(2) (MapReader::readAll), translates it in
+// its own buffer and writes it with pwrite(2) at the same offset in OUT (records keep their
+// places: the converted body is as long as the input's, the trailer after it), so each core
+// makes a whole pass over half of the map. The sequential path's pipeline (read and translate
+// here, write on a second thread) left the reading core the bottleneck and the writer idle
+// half of the time. The split is readAll's: part 0 from the surface count, the media count in
+// the part where the media section starts (with no media photon, at the end of the last).
+Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
+                                     std::span<const uint32_t> lookup, ConvertReport report) {
+  constexpr int kWorkers = 2;
+  const MapLayout& layout = reader.layout();
+  const uint64_t s = layout.surfaceCount, m = *layout.mediaCount, split = (s + m) / 2;
+  const uint64_t splitByte = split <= s ? 4 + kRecordBytes * split : 8 + kRecordBytes * split;
+  std::array<MapWriter::Part, kWorkers> parts = {writer.part(0), writer.part(splitByte)};
+  std::array<std::optional<Error>, kWorkers> errors;
+  struct Tally {
+    uint64_t undefined = 0, surface = 0, media = 0;
+  };
+  std::array<Tally, kWorkers> tallies{};
+  if (auto ok = parts[0].putCount(Section::surface, s); !ok)
+    return povcodec::unexpected(ok.error());
+  const DirectionScheme from = report.from, to = report.to;
+  auto read = reader.readAll(
+      kWorkers, kChunkRecords,
+      [&](int w, const Chunk& c, std::span<PhotonRecord> records) {
+        auto& error = errors[static_cast<size_t>(w)];
+        if (error) return;  // a failed write: the rest of this part is read but not written
+        MapWriter::Part& part = parts[static_cast<size_t>(w)];
+        Tally& t = tallies[static_cast<size_t>(w)];
+        if (c.section == Section::media && c.first == 0)
+          if (auto ok = part.putCount(Section::media, m); !ok) return void(error = ok.error());
+        t.undefined += translateInPlace(from, to, lookup, records);
+        (c.section == Section::surface ? t.surface : t.media) += records.size();
+        if (auto ok = part.put(records); !ok) error = ok.error();
+      },
+      split);
+  if (!read) return povcodec::unexpected(read.error());
+  for (const auto& e : errors)
+    if (e) return povcodec::unexpected(*e);
+  if (m == 0)
+    if (auto ok = parts.back().putCount(Section::media, 0); !ok)
+      return povcodec::unexpected(ok.error());
+  for (const Tally& t : tallies) {
+    report.undefinedSourceCodes += t.undefined;
+    report.surface += t.surface;
+    report.media += t.media;
+  }
+  if (auto ok = writer.finishParts(to, parts); !ok) return povcodec::unexpected(ok.error());
+  return report;
+}
+
 }  // namespace
 
 using WriteBehind = WorkBehind;
@@ -120,6 +184,8 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   rules.durability = options.durability;
   auto writer = MapWriter::create(out, layout.endian, rules);
   if (!writer) return povcodec::unexpected(writer.error());
+  if (!match && !lookup.empty() && reader->readsInParallel(2) && writer->writesInParts())
+    return convertInParts(*reader, *writer, lookup, report);
   // Declared after the writer and the buffers: destroyed (joined) first, so no task outlives
   // what it writes from or to, whichever way this function returns.
   WriteBehind behind;
@@ -168,14 +234,8 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
         writeDirectionCode(report.to, exactCodes[i], r);
       }
     } else if (!lookup.empty()) {
-      // Locals, so the compiler keeps the schemes in registers across the records' stores.
-      const DirectionScheme from = report.from, to = report.to;
-      for (size_t i = 0; i < chunk->count; ++i) {
-        PhotonRecord& r = buffer[i];
-        const uint32_t t = lookup[readDirectionCode(from, r)];
-        undefined += t >> 31;
-        writeDirectionCode(to, t & 0xffffff, r);
-      }
+      undefined =
+          translateInPlace(report.from, report.to, lookup, std::span(buffer.data(), chunk->count));
     } else {
       const size_t n = chunk->count;
       for (size_t i = 0; i < n; ++i) {

@@ -309,7 +309,7 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
       auto c = next(buffer);
       if (!c) return povcodec::unexpected(c.error());
       if (c->count == 0) return {};
-      visit(0, *c, std::span<const PhotonRecord>(buffer.data(), c->count));
+      visit(0, *c, std::span<PhotonRecord>(buffer.data(), c->count));
     }
   }
   const uint64_t m = *layout_.mediaCount;
@@ -367,7 +367,7 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
                   std::string(sectionName(section)) + " photon " + std::to_string(first) + " of " +
                       std::to_string(surface ? s : m)))
         return;
-      visit(k, Chunk{section, first, take}, std::span<const PhotonRecord>(buffer.data(), take));
+      visit(k, Chunk{section, first, take}, std::span<PhotonRecord>(buffer.data(), take));
       i += take;
     }
     if (m == 0 && p.to == total && k + 1 == workers)

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <isa-l/crc.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <bit>
@@ -80,18 +81,83 @@ Result<void> MapWriter::put(const void* data, uint64_t n) {
   return writeAll(data, n);
 }
 
+namespace {
+
+// A section's count as the map stores it: POV-Ray's int, in the map's byte order.
+Result<uint32_t> countBytes(const std::string& name, Endian endian, Section s, uint64_t count) {
+  if (count > static_cast<uint64_t>(std::numeric_limits<int32_t>::max()))
+    return fail(name, std::string(sectionName(s)) + " photon count " + std::to_string(count) +
+                          " does not fit POV-Ray's int count");
+  uint32_t v = static_cast<uint32_t>(count);
+  if (endian != kNative) v = (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24);
+  return v;
+}
+
+}  // namespace
+
 Result<void> MapWriter::beginSection(Section s, uint64_t count) {
   const int expected = s == Section::surface ? 0 : 1;
   if (finished_ || sectionsBegun_ != expected || remaining_ != 0)
     return fail(out_.name(), "internal error: sections written out of order");
-  if (count > static_cast<uint64_t>(std::numeric_limits<int32_t>::max()))
-    return fail(out_.name(), std::string(sectionName(s)) + " photon count " +
-                                 std::to_string(count) + " does not fit POV-Ray's int count");
-  uint32_t v = static_cast<uint32_t>(count);
-  if (endian_ != kNative) v = (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24);
+  auto v = countBytes(out_.name(), endian_, s, count);
+  if (!v) return povcodec::unexpected(v.error());
   ++sectionsBegun_;
   remaining_ = count;
-  return put(&v, 4);
+  return put(&*v, 4);
+}
+
+MapWriter::Part MapWriter::part(uint64_t at) const {
+  Part p;
+  p.writer_ = this;
+  p.begin_ = p.at_ = p.writebackFrom_ = at;
+  return p;
+}
+
+Result<void> MapWriter::Part::put(const void* data, uint64_t n) {
+  crc_ = crc32Fast(crc_, data, n);
+  if (auto ok = writer_->out_.writeAt(data, n, at_); !ok) return ok;
+  at_ += n;
+  // Writeback of this part's stretch, as startWriteback does for a sequential body.
+  if (writer_->out_.durability() == Durability::sync && at_ - writebackFrom_ >= kWritebackStep) {
+    const uint64_t end = at_ & ~uint64_t{4095};
+    ::sync_file_range(writer_->out_.fd(), static_cast<off_t>(writebackFrom_),
+                      static_cast<off_t>(end - writebackFrom_), SYNC_FILE_RANGE_WRITE);
+    writebackFrom_ = end;
+  }
+  return {};
+}
+
+Result<void> MapWriter::Part::putCount(Section s, uint64_t count) {
+  auto v = countBytes(writer_->out_.name(), writer_->endian_, s, count);
+  if (!v) return povcodec::unexpected(v.error());
+  return put(&*v, 4);
+}
+
+Result<void> MapWriter::Part::put(std::span<const PhotonRecord> records) {
+  return put(records.data(), records.size() * kRecordBytes);
+}
+
+Result<void> MapWriter::finishParts(DirectionScheme scheme, std::span<const Part> parts) {
+  if (!writesInParts() || parts.empty() || parts.front().begin() != 0)
+    return fail(out_.name(), "internal error: a body in parts written out of order");
+  uint32_t crc = 0;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    if (parts[k].writer_ != this || (k > 0 && parts[k].begin() != parts[k - 1].end()))
+      return fail(out_.name(), "internal error: the parts of a body leave a gap");
+    crc = static_cast<uint32_t>(::crc32_combine(
+        crc, parts[k].crc_, static_cast<z_off_t>(parts[k].end() - parts[k].begin())));
+  }
+  // The trailer follows the body: write(2) continues at the file offset, which the parts'
+  // pwrite(2) left at 0.
+  const uint64_t end = parts.back().end();
+  if (::lseek(out_.fd(), static_cast<off_t>(end), SEEK_SET) < 0)
+    return fail(out_.name(), std::string("cannot write: ") + std::strerror(errno));
+  written_ = writebackFrom_ = end;
+  bodyCrc_ = crc;
+  sectionsBegun_ = 2;
+  remaining_ = 0;
+  startWriteback(true);
+  return finish(scheme);
 }
 
 Result<void> MapWriter::write(std::span<const PhotonRecord> records) {
