@@ -14,6 +14,7 @@
 #include "povcodec/codec.h"
 #include "povcodec/codecs/octahedral.h"
 #include "povcodec/io/work_behind.h"
+#include "povcodec/io/working_memory.h"
 
 namespace povcodec {
 
@@ -23,18 +24,15 @@ namespace {
 // the records read(2) has just copied there.
 constexpr size_t kChunkRecords = 1 << 14;
 
-// Zeroed memory from calloc: a 24-bit code space's arrays (64 MiB of counts, 2 MiB a code set)
-// cost only the pages a map's codes touch, where a std::vector would write them all.
+// Zeroed working memory (io/working_memory.h: huge pages, so the 16-bit code space's arrays cost
+// a fault or two instead of 64 a histogram): a 24-bit code space's arrays (64 MiB of counts,
+// 2 MiB a code set) cost only the pages a map's codes touch, where a std::vector would write
+// them all.
 template <class T>
 struct CallocArray {
-  struct Free {
-    void operator()(T* p) const { std::free(p); }
-  };
-  std::unique_ptr<T[], Free> data;
+  WorkingArray<T> data;
   size_t size = 0;
-  explicit CallocArray(size_t n) : data(static_cast<T*>(std::calloc(n, sizeof(T)))), size(n) {
-    if (!data) throw std::bad_alloc();
-  }
+  explicit CallocArray(size_t n) : data(n), size(n) {}
   T& operator[](size_t i) { return data[i]; }
   T operator[](size_t i) const { return data[i]; }
 };
@@ -55,12 +53,12 @@ struct CodeSet {
 // comparisons that use it; a 24-bit coder (oct12-rtn: a 400 MB table) decodes when asked.
 class Directions {
  public:
-  Directions(const DirectionCodec& c, const std::vector<Vec3>* table) : codec_(&c), table_(table) {}
-  Vec3 operator[](uint32_t code) const { return table_ ? (*table_)[code] : codec_->decode(code); }
+  Directions(const DirectionCodec& c, const Vec3* table) : codec_(&c), table_(table) {}
+  Vec3 operator[](uint32_t code) const { return table_ ? table_[code] : codec_->decode(code); }
 
  private:
   const DirectionCodec* codec_;
-  const std::vector<Vec3>* table_;
+  const Vec3* table_;
 };
 
 class DecodeCache {
@@ -69,14 +67,14 @@ class DecodeCache {
     if (c.bits() > 16) return {c, nullptr};
     auto [it, added] = tables_.try_emplace(c.name());
     if (added) {
-      it->second.resize(kCodeSpace);
+      it->second = WorkingArray<Vec3>(kCodeSpace);
       for (uint32_t code = 0; code < kCodeSpace; ++code) it->second[code] = c.decode(code);
     }
-    return {c, &it->second};
+    return {c, it->second.data()};
   }
 
  private:
-  std::map<std::string, std::vector<Vec3>> tables_;
+  std::map<std::string, WorkingArray<Vec3>> tables_;
 };
 
 // One comparison being measured.
@@ -480,7 +478,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
                      : o.truth ? "truth"
                                : coderName(stored, o.legacyDecode, o.encoder);
   auto entropy = [&](const CallocArray<uint32_t>& h) {
-    return entropyOf<uint32_t>(std::span<const uint32_t>(h.data.get(), h.size));
+    return entropyOf<uint32_t>(std::span<const uint32_t>(h.data.data(), h.size));
   };
   report.entropyBits = combinedBits;
   report.entropySurfaceBits = entropy(histogram[0]);

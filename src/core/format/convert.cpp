@@ -9,6 +9,7 @@
 #include "povcodec/codecs/octahedral.h"
 #include "povcodec/format/map_writer.h"
 #include "povcodec/io/work_behind.h"
+#include "povcodec/io/working_memory.h"
 
 namespace povcodec {
 
@@ -123,13 +124,23 @@ void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legac
   }
 }
 
+void buildTranslation(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
+                      Fs264Encoder encoder, std::span<uint32_t> table) {
+  // The source codes in blocks on the stack (translateCodes works in blocks of 2048 too).
+  std::array<uint32_t, 2048> codes;
+  for (uint32_t first = 0; first < table.size(); first += codes.size()) {
+    const size_t n = std::min(codes.size(), table.size() - first);
+    for (uint32_t i = 0; i < n; ++i) codes[i] = first + i;
+    translateCodes(from, to, legacyDecode, encoder, std::span(codes.data(), n),
+                   table.subspan(first, n));
+  }
+}
+
 std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
                                        LegacyDecode legacyDecode, Fs264Encoder encoder) {
   if (schemeCodeBits(from) > 16) return {};
-  std::vector<uint32_t> codes(1 << 16);
-  for (uint32_t c = 0; c < codes.size(); ++c) codes[c] = c;
-  std::vector<uint32_t> table(codes.size());
-  translateCodes(from, to, legacyDecode, encoder, codes, table);
+  std::vector<uint32_t> table(1 << 16);
+  buildTranslation(from, to, legacyDecode, encoder, table);
   return table;
 }
 
@@ -145,25 +156,23 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   report.from = layout.scheme;
   report.to = options.to;
   report.endian = layout.endian;
-  const auto table =
-      buildTranslation(report.from, report.to, options.legacyDecode, options.encoder);
-
   // From a 16-bit scheme, one lookup per record: bits 0-23 the target code, bit 31 set for a
   // legacy source code POV-Ray never writes (the loop runs 10 million times on a 10M-photon
   // map; with the inline byte accessors of photon_map.h it is a few instructions). From oct24
-  // (no table) the chunk's codes are translated by translateCodes.
-  std::vector<uint32_t> lookup(table.size());
-  const bool fromLegacy = report.from == DirectionScheme::legacy;
-  for (uint32_t c = 0; c < table.size(); ++c) {
-    const bool undefined = fromLegacy && isUndefinedLegacyCode(static_cast<uint16_t>(c));
-    lookup[c] = table[c] | (undefined ? 1u << 31 : 0u);
-  }
+  // (no table) the chunk's codes are translated by translateCodes. In working memory
+  // (io/working_memory.h), as are the chunk buffers: a few huge pages instead of 400 faults.
+  WorkingArray<uint32_t> lookup(schemeCodeBits(report.from) > 16 ? 0 : 1 << 16);
+  buildTranslation(report.from, report.to, options.legacyDecode, options.encoder, lookup.span());
+  if (report.from == DirectionScheme::legacy)
+    for (uint32_t c = 0; c < lookup.size(); ++c)
+      lookup[c] |= isUndefinedLegacyCode(static_cast<uint16_t>(c)) ? 1u << 31 : 0u;
   std::vector<uint32_t> sourceCodes, targetCodes;
   if (lookup.empty()) sourceCodes.resize(kChunkRecords), targetCodes.resize(kChunkRecords);
 
   // Chunk k is read into buffer k % kBuffers once the write of chunk k - kBuffers is done.
   constexpr size_t kBuffers = 3;
-  std::array<std::vector<PhotonRecord>, kBuffers> buffers;
+  WorkingArray<PhotonRecord> bufferMemory;  // made on the first chunk: not for the parallel path
+  std::array<std::span<PhotonRecord>, kBuffers> buffers;
   std::array<uint64_t, kBuffers> lastWrite{};  // ticket of the write that last used each buffer
 
   // With an exact file: its directions, encoded per chunk in place of the lookup's code.
@@ -185,7 +194,7 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   auto writer = MapWriter::create(out, layout.endian, rules);
   if (!writer) return povcodec::unexpected(writer.error());
   if (!match && !lookup.empty() && reader->readsInParallel(2) && writer->writesInParts())
-    return convertInParts(*reader, *writer, lookup, report);
+    return convertInParts(*reader, *writer, lookup.span(), report);
   // Declared after the writer and the buffers: destroyed (joined) first, so no task outlives
   // what it writes from or to, whichever way this function returns.
   WriteBehind behind;
@@ -208,8 +217,12 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     const size_t b = k % kBuffers;
     if (k >= kBuffers) behind.waitFor(lastWrite[b]);
     if (behind.failed()) break;  // the writer's error is returned below
-    std::vector<PhotonRecord>& buffer = buffers[b];
-    if (buffer.empty()) buffer.resize(kChunkRecords);
+    if (bufferMemory.empty()) {
+      bufferMemory = WorkingArray<PhotonRecord>(kBuffers * kChunkRecords);
+      for (size_t i = 0; i < kBuffers; ++i)
+        buffers[i] = bufferMemory.span().subspan(i * kChunkRecords, kChunkRecords);
+    }
+    const std::span<PhotonRecord> buffer = buffers[b];
     auto chunk = reader->next(buffer);
     if (!chunk) return povcodec::unexpected(chunk.error());
     // At the end, an exact file of other photons fails before the held writes go out.
@@ -234,8 +247,8 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
         writeDirectionCode(report.to, exactCodes[i], r);
       }
     } else if (!lookup.empty()) {
-      undefined =
-          translateInPlace(report.from, report.to, lookup, std::span(buffer.data(), chunk->count));
+      undefined = translateInPlace(report.from, report.to, lookup.span(),
+                                   std::span(buffer.data(), chunk->count));
     } else {
       const size_t n = chunk->count;
       for (size_t i = 0; i < n; ++i) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "povcodec/format/map_writer.h"
+#include "povcodec/io/working_memory.h"
 
 namespace povcodec {
 
@@ -304,12 +305,12 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
   const uint64_t s = layout_.surfaceCount;
   const uint64_t total = s + layout_.mediaCount.value_or(0);
   if (!readsInParallel(workers)) {
-    std::vector<PhotonRecord> buffer(chunkRecords);
+    WorkingArray<PhotonRecord> buffer(chunkRecords);  // io/working_memory.h: huge pages
     for (;;) {
-      auto c = next(buffer);
+      auto c = next(buffer.span());
       if (!c) return povcodec::unexpected(c.error());
       if (c->count == 0) return {};
-      visit(0, *c, std::span<PhotonRecord>(buffer.data(), c->count));
+      visit(0, *c, buffer.span().first(c->count));
     }
   }
   const uint64_t m = *layout_.mediaCount;
@@ -352,7 +353,7 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
     };
     const uint64_t mediaCountAt = kCountBytes + kRecordBytes * s;
     uint8_t count[4];
-    std::vector<PhotonRecord> buffer(chunkRecords);
+    WorkingArray<PhotonRecord> buffer(chunkRecords);  // io/working_memory.h: huge pages
     for (uint64_t i = p.from; i < p.to;) {
       if (i == s && !readAt(mediaCountAt, count, 4, "the media photon count")) return;
       const bool surface = i < s;
@@ -367,7 +368,7 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
                   std::string(sectionName(section)) + " photon " + std::to_string(first) + " of " +
                       std::to_string(surface ? s : m)))
         return;
-      visit(k, Chunk{section, first, take}, std::span<PhotonRecord>(buffer.data(), take));
+      visit(k, Chunk{section, first, take}, buffer.span().first(take));
       i += take;
     }
     if (m == 0 && p.to == total && k + 1 == workers)

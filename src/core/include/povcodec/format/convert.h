@@ -58,6 +58,9 @@ const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
 // source is oct24 (translateCodes then does the same code by code).
 std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
                                        LegacyDecode legacyDecode, Fs264Encoder encoder);
+// The same into `table` (its size the source's code count, 65536; from a 16-bit scheme only).
+void buildTranslation(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
+                      Fs264Encoder encoder, std::span<uint32_t> table);
 
 // out[i] = target code of in[i] (out.size() >= in.size()), whatever the source: the code itself
 // when from == to, else the target's encode of the source's decode (what the table holds).

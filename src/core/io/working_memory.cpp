@@ -1,0 +1,78 @@
+#include "povcodec/io/working_memory.h"
+
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+#include <utility>
+
+namespace povcodec {
+
+namespace {
+
+constexpr size_t kHugePage = 2u << 20;
+
+size_t roundUp(size_t n, size_t to) {
+  return (n + to - 1) / to * to;
+}
+
+}  // namespace
+
+WorkingMemory::WorkingMemory(size_t bytes) : size_(bytes) {
+  if (bytes == 0) return;
+  if (bytes >= kHugePagesFrom) {
+    // A mapping one huge page longer than needed, so that a 2 MiB-aligned range of whole huge
+    // pages fits in it; the unaligned ends are given back at once.
+    const size_t span = roundUp(bytes, kHugePage);
+    void* raw = ::mmap(nullptr, span + kHugePage, PROT_READ | PROT_WRITE,
+                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (raw != MAP_FAILED) {
+      auto* start = static_cast<char*>(raw);
+      auto* aligned =
+          reinterpret_cast<char*>(roundUp(reinterpret_cast<uintptr_t>(start), kHugePage));
+      if (aligned > start) ::munmap(start, static_cast<size_t>(aligned - start));
+      const size_t tail = static_cast<size_t>(start + span + kHugePage - (aligned + span));
+      if (tail) ::munmap(aligned + span, tail);
+      // Advice only: without huge pages the range is ordinary zeroed memory.
+      (void)::madvise(aligned, span, MADV_HUGEPAGE);
+      mapping_ = data_ = aligned;
+      mapped_ = span;
+      return;
+    }
+  }
+  data_ = std::calloc(bytes, 1);
+  if (!data_) throw std::bad_alloc();
+}
+
+WorkingMemory::WorkingMemory(WorkingMemory&& other) noexcept
+    : data_(std::exchange(other.data_, nullptr)),
+      size_(std::exchange(other.size_, 0)),
+      mapping_(std::exchange(other.mapping_, nullptr)),
+      mapped_(std::exchange(other.mapped_, 0)) {}
+
+WorkingMemory& WorkingMemory::operator=(WorkingMemory&& other) noexcept {
+  if (this != &other) {
+    release();
+    data_ = std::exchange(other.data_, nullptr);
+    size_ = std::exchange(other.size_, 0);
+    mapping_ = std::exchange(other.mapping_, nullptr);
+    mapped_ = std::exchange(other.mapped_, 0);
+  }
+  return *this;
+}
+
+WorkingMemory::~WorkingMemory() {
+  release();
+}
+
+void WorkingMemory::release() {
+  if (mapping_)
+    ::munmap(mapping_, mapped_);
+  else
+    std::free(data_);
+  data_ = mapping_ = nullptr;
+  size_ = mapped_ = 0;
+}
+
+}  // namespace povcodec
