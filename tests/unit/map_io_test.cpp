@@ -523,12 +523,12 @@ TEST(MapReader, Oct24TrailerIsChecked) {
   }
 }
 
-// A map of many chunks in both sections, the surface ending inside a chunk: every record comes
-// out translated in order (the writes run behind the reads on a second thread, in buffers that
-// are reused), both counts and the trailer's body CRC hold.
-TEST(Convert, ManyChunksInBothSections) {
+// Converts a map of these records legacy -> fs264 with both durabilities: every record comes out
+// translated in its place, both counts and the trailer's body CRC hold, and both write the same
+// bytes.
+void expectConvertedInBothDurabilities(const std::vector<PhotonRecord>& s,
+                                       const std::vector<PhotonRecord>& m) {
   TempDir dir;
-  const auto s = test::syntheticRecords(70001, 21), m = test::syntheticRecords(40003, 22);
   test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, m));
   for (const Durability d : {Durability::sync, Durability::none}) {
     ConvertOptions o;
@@ -549,38 +549,29 @@ TEST(Convert, ManyChunksInBothSections) {
   EXPECT_EQ(test::readBytes(dir.file("sync.ph")), test::readBytes(dir.file("none.ph")));
 }
 
+// A map of many chunks in both sections, the surface ending inside a chunk (the writes run
+// behind the reads on a second thread, in buffers that are reused).
+TEST(Convert, ManyChunksInBothSections) {
+  expectConvertedInBothDurabilities(test::syntheticRecords(70001, 21),
+                                    test::syntheticRecords(40003, 22));
+}
+
 // From a regular file of 2^20 records or more convert reads, translates and writes the two
-// halves on two threads at once (pread/pwrite, MapWriter::Part): wherever the split falls
-// (inside the surface section, on the media count, inside the media section, no media photon,
-// no surface photon) every record comes out translated in its place, both counts and the
-// trailer's chained body CRC hold, and both durabilities write the same bytes.
+// halves on two threads at once (pread/pwrite, MapWriter::Part), wherever the split falls:
+// inside the surface section, on the media count, inside the media section, no media photon,
+// no surface photon.
 TEST(Convert, InPartsAtEverySplit) {
-  TempDir dir;
   struct Case {
     size_t surface, media;
   };
   for (Case c : {Case{900000, 300001}, Case{600000, 600000}, Case{200001, 1000000},
                  Case{1100001, 0}, Case{0, 1100001}}) {
+    SCOPED_TRACE(std::to_string(c.surface) + " + " + std::to_string(c.media));
     const auto s = test::syntheticRecords(c.surface, 5), m = test::syntheticRecords(c.media, 6);
-    test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, m));
-    ASSERT_TRUE(MapReader::open(dir.file("in.ph"))->readsInParallel(2));
-    for (const Durability d : {Durability::sync, Durability::none}) {
-      ConvertOptions o;
-      o.durability = d;
-      const std::string out = d == Durability::sync ? "sync.ph" : "none.ph";
-      auto rep = convertMap(dir.file("in.ph"), dir.file(out), o);
-      ASSERT_TRUE(rep) << rep.error().describe();
-      EXPECT_EQ(rep->surface, s.size());
-      EXPECT_EQ(rep->media, m.size());
-      const auto after = readAll(dir.file(out));  // checks the body CRC
-      ASSERT_TRUE(after) << after.error().describe();
-      const auto table = buildTranslation(DirectionScheme::legacy, DirectionScheme::fs264,
-                                          o.legacyDecode, o.encoder);
-      for (const auto& [in, got] : {std::pair{&s, &after->surface}, std::pair{&m, &after->media}})
-        ASSERT_NO_FATAL_FAILURE(
-            expectTranslated(*in, *got, DirectionScheme::legacy, DirectionScheme::fs264, table));
-    }
-    EXPECT_EQ(test::readBytes(dir.file("sync.ph")), test::readBytes(dir.file("none.ph")));
+    TempDir dir;
+    test::writeBytes(dir.file("probe.ph"), test::syntheticMapBytes(s, m));
+    ASSERT_TRUE(MapReader::open(dir.file("probe.ph"))->readsInParallel(2));
+    ASSERT_NO_FATAL_FAILURE(expectConvertedInBothDurabilities(s, m));
   }
 }
 
