@@ -32,13 +32,16 @@
 # Prints a Markdown table of every scene and scheme on stdout; progress on stderr. Exit 0, 1 when
 # a check failed (the maps are not the same photons), 2 usage, 3 a render or tool failed.
 #
-# A scene of your own works when its global photons block honours these hooks (declared by the
-# wrapper this script writes before including the scene; see scenes/mirror.pov):
+# The scene's global photons block has to honour these hooks (declared by the wrapper this
+# script writes before including the scene; see scenes/mirror.pov):
 #   #ifndef (MapFile) #declare MapFile = "x.ph"; #end   #ifndef (LoadMap) #declare LoadMap = 0; #end
 #   photons { ... #if (LoadMap) load_file #else save_file #end MapFile
 #             #ifdef (ExactFile) save_exact ExactFile #end
 #             #ifdef (LoadExact) load_exact LoadExact #end }
-# and it declares no other global_settings photons block after that one.
+# and declare no other global_settings photons block after that one. A scene whose code does
+# not name MapFile gets them added to a copy, DIR/NAME/NAME.hooked.pov, by tools/photons_hooks.py
+# (POV-Ray resets every photon setting at each photons block, so a block appended after the
+# scene could not add them); its own folder stays on the include path (+L).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -90,14 +93,15 @@ wrapper() {
   } >"$dir/$file"
 }
 
-# render DIR POV IMAGE: POV-Ray in DIR, no user or system configuration, log in DIR/IMAGE.log.
+# render DIR POV IMAGE: POV-Ray in DIR, no user or system configuration, log in DIR/IMAGE.log;
+# the scene's own folder ($sceneDir) on the include path.
 render() {
   local dir=$1 pov=$2 image=$3
   mkdir -p "$dir/.povray/3.7"
   : >"$dir/.povray/3.7/povray.conf"
   printf '%s\n' Display=Off Verbose=Off Pause_When_Done=Off >"$dir/render.ini"
   (cd "$dir" && HOME="$dir" POVINI="$dir/render.ini" "$PATCHED_POVRAY" "+I$pov" "+O$image" \
-     +W"$W" +H"$H" +Q9 -A -D +FE +WT1 >"$image.log" 2>&1) ||
+     "+L$sceneDir" +W"$W" +H"$H" +Q9 -A -D +FE +WT1 >"$image.log" 2>&1) ||
     fail "POV-Ray failed on $dir/$pov; see $dir/$image.log"
 }
 
@@ -111,6 +115,12 @@ for scene in "$@"; do
   rm -rf "$dir"
   mkdir -p "$dir"
   dir=$(cd "$dir" && pwd)
+  sceneDir=$(dirname "$abs")
+  if ! "$here/photons_hooks.py" --has-hooks "$abs"; then
+    "$here/photons_hooks.py" "$abs" "$dir/$name.hooked.pov" || exit 3
+    say "$name: no render_impact hooks in the scene: added them to a copy ($name.hooked.pov)"
+    abs=$dir/$name.hooked.pov
+  fi
 
   say "$name: shoot (save_exact)"
   wrapper "$dir" shoot.pov "$abs" "#declare MapFile = \"$name.ph\";" "#declare ExactFile = \"$name.exact\";"

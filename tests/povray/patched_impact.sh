@@ -1,6 +1,6 @@
 # load_exact (patch 0005) and tools/render_impact.sh on the mirror scene at 64 x 48, 3000 photons:
 #  - the script runs: same photons in all four maps, the two exact renders identical, a table
-#    row per scheme;
+#    row per scheme; on a copy without the hooks it adds them and gives the same table;
 #  - the photons light pixels in the exact render (against photons off);
 #  - load_exact refuses another map's exact file with one error naming it, and without
 #    load_file is a parse error.
@@ -20,6 +20,27 @@ t=$TMP/impact/mirror/table.tsv
 checks=$((checks + 1))
 lit=$(awk -F'\t' '$1 == "legacy.exr" { print $3 }' "$t")
 [[ ${lit:-0} -gt 0 ]] || fail "no lit pixels: $(cat "$t")"
+
+# A scene without the hooks (the mirror scene with its own save_file instead): render_impact adds
+# them to a copy (tools/photons_hooks.py), and the figures are those of the hooked scene.
+mkdir -p "$TMP/plain"
+sed -e '/#ifndef (MapFile)/d; /#ifndef (LoadMap)/d; /ExactFile\|LoadExact/d' \
+  -e 's/#if (LoadMap) load_file #else save_file #end MapFile/save_file "own.ph"/' \
+  "$SRC/scenes/mirror.pov" >"$TMP/plain/mirror.pov"
+checks=$((checks + 1))
+/usr/bin/python3 "$SRC/tools/photons_hooks.py" --has-hooks "$TMP/plain/mirror.pov" &&
+  fail "the plain copy still has hooks"
+checks=$((checks + 1))
+/usr/bin/python3 "$SRC/tools/photons_hooks.py" --has-hooks "$SRC/scenes/mirror.pov" ||
+  fail "photons_hooks.py --has-hooks does not see mirror.pov's hooks"
+expect 0 bash "$SRC/tools/render_impact.sh" -o "$TMP/impact2" -W 64 -H 48 -c 3000 "$TMP/plain/mirror.pov"
+contains "no render_impact hooks in the scene: added them to a copy" "$TMP/err"
+checks=$((checks + 1))
+cmp -s "$t" "$TMP/impact2/mirror/table.tsv" ||
+  fail "hooks added by the script: another table: $(diff "$t" "$TMP/impact2/mirror/table.tsv")"
+printf 'global_settings { assumed_gamma 1 }\ncamera { location -5 look_at 0 }\n' >"$TMP/plain/none.pov"
+expect_error 3 "photons_hooks: .*none.pov: no global_settings \{ photons \{ \} \} block in the file itself" \
+  bash "$SRC/tools/render_impact.sh" -o "$TMP/impact3" -W 16 -H 12 "$TMP/plain/none.pov"
 
 # The labelled picture (tools/impact_picture.py): a PNG; with every error zero it says so in
 # place of a scale, with a scale it draws one; a table without scheme rows is refused.
