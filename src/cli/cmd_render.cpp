@@ -468,7 +468,7 @@ Command setupRender(CLI::App& root) {
       "and decoding. Per pixel about 40 + 16 x C bytes. Before the map is read this is checked "
       "against the physical memory and the process's address-space and data limits (ulimit -v, "
       "-d); a map that would not fit is refused (exit 3). 10^8 surface photons with two codecs: "
-      "about 11.2 GB.\n"
+      "about 11.2 GB counted, 11.4 GB peak resident measured (README, Performance).\n"
       "Exit 0 done, 2 bad arguments, 3 unreadable or malformed map, truth, exact-direction or "
       "receiver file, an exact-direction file of another map, a map that would not fit in memory, "
       "or an unwritable output.");
