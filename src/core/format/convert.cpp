@@ -37,10 +37,12 @@ uint64_t translateInPlace(DirectionScheme from, DirectionScheme to,
 // of two threads reads its run of records with pread(2) (MapReader::readAll), translates it in
 // its own buffer and writes it with pwrite(2) at the same offset in OUT (records keep their
 // places: the converted body is as long as the input's, the trailer after it), so each core
-// makes a whole pass over half of the map. The sequential path's pipeline (read and translate
-// here, write on a second thread) left the reading core the bottleneck and the writer idle
-// half of the time. The split is readAll's: part 0 from the surface count, the media count in
-// the part where the media section starts (with no media photon, at the end of the last).
+// makes a whole pass over half of the map, where the sequential path reads and translates on
+// one and writes on the other. Measured (2026-12-19, --no-sync, alternating runs): 10M photons
+// 81 ms against 85 (medians of 9), 100M 425 against 500 (of 5); the writes take turns on the
+// file's inode lock, which bounds the gain. The split is readAll's: part 0 from the surface
+// count, the media count in the part where the media section starts (with no media photon, at
+// the end of the last).
 Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
                                      std::span<const uint32_t> lookup, ConvertReport report) {
   constexpr int kWorkers = 2;
