@@ -28,9 +28,12 @@ DEFAULTS = ('#ifndef (MapFile) #declare MapFile = "photons.ph"; #end\n'
             "#ifndef (LoadMap) #declare LoadMap = 0; #end\n")
 
 
+IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
+
+
 def tokens(text):
-    """(kind, start, end) of identifiers, braces and other characters outside comments and
-    strings."""
+    """(kind, start, end, text) of the identifiers ("word") and braces outside comments and
+    strings. Block comments nest, as POV-Ray's tokenizer takes them."""
     i, n = 0, len(text)
     while i < n:
         c = text[i]
@@ -38,15 +41,21 @@ def tokens(text):
             j = text.find("\n", i)
             i = n if j < 0 else j + 1
         elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            i = n if j < 0 else j + 2
+            depth, i = 1, i + 2
+            while i < n and depth:
+                if text.startswith("/*", i):
+                    depth, i = depth + 1, i + 2
+                elif text.startswith("*/", i):
+                    depth, i = depth - 1, i + 2
+                else:
+                    i += 1
         elif c == '"':
             j = i + 1
             while j < n and text[j] != '"':
                 j += 2 if text[j] == "\\" else 1
             i = j + 1
         elif c.isalpha() or c == "_":
-            m = re.compile(r"[A-Za-z_][A-Za-z_0-9]*").match(text, i)
+            m = IDENTIFIER.match(text, i)
             yield "word", m.start(), m.end(), m.group()
             i = m.end()
         elif c in "{}":

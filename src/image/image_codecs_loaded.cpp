@@ -29,8 +29,8 @@ std::vector<std::string> modulePaths() {
 }
 
 Result<const ImageCodecs*> load() {
-  std::string why;
-  for (const std::string& path : modulePaths()) {
+  const auto paths = modulePaths();
+  for (const std::string& path : paths) {
     if (::access(path.c_str(), F_OK) != 0) continue;
     void* module = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!module) return fail(path, std::string("cannot load the image module: ") + ::dlerror());
@@ -41,7 +41,6 @@ Result<const ImageCodecs*> load() {
       return fail(path, "is not the image module of this povcodec (another build); reinstall");
     return table;  // never closed: the process keeps it to its end
   }
-  const auto paths = modulePaths();
   return fail(paths.front(), "image module not found (nor " + paths.back() +
                                  "): povcodec writes no EXR or PNG without it; reinstall");
 }

@@ -38,6 +38,13 @@ contains "no render_impact hooks in the scene: added them to a copy" "$TMP/err"
 checks=$((checks + 1))
 cmp -s "$t" "$TMP/impact2/mirror/table.tsv" ||
   fail "hooks added by the script: another table: $(diff "$t" "$TMP/impact2/mirror/table.tsv")"
+# Block comments nest in POV-Ray: a photons block inside a nested comment is not the scene's.
+printf '/* a /* b */ global_settings { photons { fake } } */\nglobal_settings { photons { count 9 } }\n' \
+  >"$TMP/plain/nested.pov"
+expect 0 /usr/bin/python3 "$SRC/tools/photons_hooks.py" "$TMP/plain/nested.pov" "$TMP/plain/nested.hooked.pov"
+checks=$((checks + 1))
+grep -A1 'count 9' "$TMP/plain/nested.hooked.pov" | grep -q 'render_impact hooks' ||
+  fail "photons_hooks.py put the hooks elsewhere: $(cat "$TMP/plain/nested.hooked.pov")"
 printf 'global_settings { assumed_gamma 1 }\ncamera { location -5 look_at 0 }\n' >"$TMP/plain/none.pov"
 expect_error 3 "photons_hooks: .*none.pov: no global_settings \{ photons \{ \} \} block in the file itself" \
   bash "$SRC/tools/render_impact.sh" -o "$TMP/impact3" -W 16 -H 12 "$TMP/plain/none.pov"

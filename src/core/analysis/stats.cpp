@@ -24,27 +24,19 @@ namespace {
 // the records read(2) has just copied there.
 constexpr size_t kChunkRecords = 1 << 14;
 
-// Zeroed working memory (io/working_memory.h: huge pages, so the 16-bit code space's arrays cost
-// a fault or two instead of 64 a histogram): a 24-bit code space's arrays (64 MiB of counts,
-// 2 MiB a code set) cost only the pages a map's codes touch, where a std::vector would write
-// them all.
-template <class T>
-struct CallocArray {
-  WorkingArray<T> data;
-  size_t size = 0;
-  explicit CallocArray(size_t n) : data(n), size(n) {}
-  T& operator[](size_t i) { return data[i]; }
-  T operator[](size_t i) const { return data[i]; }
-};
+// Counts and code sets live in zeroed working memory (io/working_memory.h): huge pages, so the
+// 16-bit code space's arrays cost a fault or two instead of 64 a histogram, while a 24-bit code
+// space's (64 MiB of counts, 2 MiB a code set) cost only the 2 MiB pages a map's codes touch,
+// where a std::vector would write them all.
 
 // A set of codes of one scheme (16 or 24 bits).
 struct CodeSet {
-  CallocArray<uint64_t> words;
+  WorkingArray<uint64_t> words;
   explicit CodeSet(DirectionScheme s) : words(codeSpaceSize(s) / 64) {}
   void insert(uint32_t c) { words[c >> 6] |= uint64_t{1} << (c & 63); }
   uint64_t size() const {
     uint64_t n = 0;
-    for (size_t i = 0; i < words.size; ++i) n += std::popcount(words[i]);
+    for (size_t i = 0; i < words.size(); ++i) n += std::popcount(words[i]);
     return n;
   }
 };
@@ -323,8 +315,8 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
 
   // Photons per stored code, per section: counts fit 32 bits (a section's count is a C int).
   const size_t kCodes = codeSpaceSize(stored);
-  CallocArray<uint32_t> histogram[2] = {CallocArray<uint32_t>(kCodes),
-                                        CallocArray<uint32_t>(kCodes)};
+  WorkingArray<uint32_t> histogram[2] = {WorkingArray<uint32_t>(kCodes),
+                                         WorkingArray<uint32_t>(kCodes)};
   std::map<Unexplained, uint64_t> excluded;
   std::vector<PhotonRecord> buffer(kChunkRecords);
   // Codes the stored scheme's encoder never writes: legacy's outside POV-Ray's range, oct24's
@@ -374,14 +366,14 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     // file on two threads (MapReader::readAll), each into its own histograms, added up after.
     // One for oct24, whose 2^24-entry histograms are 64 MiB each.
     const int workers = schemeCodeBits(stored) > 16 ? 1 : 2;
-    std::vector<CallocArray<uint32_t>> more;  // worker 1's, by section
+    std::vector<WorkingArray<uint32_t>> more;  // worker 1's, by section
     if (workers > 1) more.emplace_back(kCodes), more.emplace_back(kCodes);
     uint64_t counted[2][2] = {};  // photons per worker and section
     auto read = reader->readAll(
         workers, kChunkRecords, [&](int w, const Chunk& c, std::span<const PhotonRecord> records) {
           const int section = c.section == Section::surface ? 0 : 1;
           if (!(section == 0 ? o.surface : o.media)) return;
-          CallocArray<uint32_t>& h = w == 0 ? histogram[section] : more[section];
+          WorkingArray<uint32_t>& h = w == 0 ? histogram[section] : more[section];
           counted[w][section] += records.size();
           for (const PhotonRecord& r : records) ++h[readDirectionCode(stored, r)];
         });
@@ -404,7 +396,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     const bool surface = chunk->section == Section::surface;
     if (!(surface ? o.surface : o.media)) continue;
     (surface ? report.surface : report.media) += chunk->count;
-    CallocArray<uint32_t>& h = histogram[surface ? 0 : 1];
+    WorkingArray<uint32_t>& h = histogram[surface ? 0 : 1];
     for (size_t i = 0; i < chunk->count; ++i) {
       const PhotonRecord& r = buffer[i];
       const uint32_t code = readDirectionCode(stored, r);
@@ -477,9 +469,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
   report.reference = o.exact   ? "exact"
                      : o.truth ? "truth"
                                : coderName(stored, o.legacyDecode, o.encoder);
-  auto entropy = [&](const CallocArray<uint32_t>& h) {
-    return entropyOf<uint32_t>(std::span<const uint32_t>(h.data.data(), h.size));
-  };
+  auto entropy = [&](const WorkingArray<uint32_t>& h) { return entropyOf<uint32_t>(h.span()); };
   report.entropyBits = combinedBits;
   report.entropySurfaceBits = entropy(histogram[0]);
   report.entropyMediaBits = entropy(histogram[1]);

@@ -51,17 +51,26 @@ Result<void> MapWriter::writeAll(const void* data, uint64_t n) {
   return {};
 }
 
+namespace {
+
+// Starts writeback of [from, written) of `out` and moves `from` to where it stopped: whole
+// pages only unless `all`. Only the temporary file: the data has to reach the disk before the
+// rename anyway, and starting now overlaps the disk with the conversion. SYNC_FILE_RANGE_WRITE
+// starts I/O without waiting for it; its errors are not checked because fsync in finish()
+// reports any that matter (a failure here changes nothing).
+void startWritebackOf(const OutputFile& out, uint64_t& from, uint64_t written, bool all) {
+  if (out.direct() || out.durability() == Durability::none) return;
+  const uint64_t end = all ? written : written & ~uint64_t{4095};
+  if (end <= from) return;
+  ::sync_file_range(out.fd(), static_cast<off_t>(from), static_cast<off_t>(end - from),
+                    SYNC_FILE_RANGE_WRITE);
+  from = end;
+}
+
+}  // namespace
+
 void MapWriter::startWriteback(bool all) {
-  // Only the temporary file: the data has to reach the disk before the rename anyway, and
-  // starting now overlaps the disk with the conversion. Whole pages only, except at the end.
-  // SYNC_FILE_RANGE_WRITE starts I/O without waiting for it; its errors are not checked
-  // because fsync in finish() reports any that matter (a failure here changes nothing).
-  if (out_.direct() || out_.durability() == Durability::none) return;
-  const uint64_t end = all ? written_ : written_ & ~uint64_t{4095};
-  if (end <= writebackFrom_) return;
-  ::sync_file_range(out_.fd(), static_cast<off_t>(writebackFrom_),
-                    static_cast<off_t>(end - writebackFrom_), SYNC_FILE_RANGE_WRITE);
-  writebackFrom_ = end;
+  startWritebackOf(out_, writebackFrom_, written_, all);
 }
 
 Result<void> MapWriter::flushPending() {
@@ -117,13 +126,9 @@ Result<void> MapWriter::Part::put(const void* data, uint64_t n) {
   crc_ = crc32Fast(crc_, data, n);
   if (auto ok = writer_->out_.writeAt(data, n, at_); !ok) return ok;
   at_ += n;
-  // Writeback of this part's stretch, as startWriteback does for a sequential body.
-  if (writer_->out_.durability() == Durability::sync && at_ - writebackFrom_ >= kWritebackStep) {
-    const uint64_t end = at_ & ~uint64_t{4095};
-    ::sync_file_range(writer_->out_.fd(), static_cast<off_t>(writebackFrom_),
-                      static_cast<off_t>(end - writebackFrom_), SYNC_FILE_RANGE_WRITE);
-    writebackFrom_ = end;
-  }
+  // Writeback of this part's stretch, as for a sequential body.
+  if (at_ - writebackFrom_ >= kWritebackStep)
+    startWritebackOf(writer_->out_, writebackFrom_, at_, false);
   return {};
 }
 

@@ -23,10 +23,11 @@ WorkingMemory::WorkingMemory(size_t bytes) : size_(bytes) {
   if (bytes == 0) return;
   if (bytes >= kHugePagesFrom) {
     // A mapping one huge page longer than needed, so that a 2 MiB-aligned range of whole huge
-    // pages fits in it; the unaligned ends are given back at once.
+    // pages fits in it; the unaligned ends are given back at once. Accounted as calloc's memory
+    // is (no MAP_NORESERVE): a request the system cannot back fails here, as bad_alloc.
     const size_t span = roundUp(bytes, kHugePage);
     void* raw = ::mmap(nullptr, span + kHugePage, PROT_READ | PROT_WRITE,
-                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+                       MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw != MAP_FAILED) {
       auto* start = static_cast<char*>(raw);
       auto* aligned =
