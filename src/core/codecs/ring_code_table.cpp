@@ -35,6 +35,41 @@ int highestPassing(int L, Pass pass) {
 // Rounding allowance of the bucket bounds.
 constexpr double kTol = 1e-12;
 
+// [lo, hi] around the root of g, increasing on [a, b]: g(lo) < 0 <= g(hi) and hi - lo <= 1e-9
+// rad, or both ends at a (g(a) >= 0) or at b (g(b) < 0). Regula falsi with the Illinois step (an
+// end kept twice has its value halved, so both ends close in): on FS264's 225 gaps, 442 of the
+// 450 roots take 8 evaluations of g. Bisection to adjacent doubles (some 47 halvings of a
+// 0.8-degree gap) took 6.9 of the construction's 10.3 million instructions, this 1.2 (callgrind),
+// paid by every convert and by a renderer on its first photon. How narrow the bracket is only
+// sets how much of a gap the general path treats as "both rows" (about a quarter, give or take
+// 1e-9 rad); either end is on the safe side of the root it stands for.
+struct Bracket {
+  double lo, hi;
+};
+template <class G>
+Bracket bracketRoot(G g, double a, double b) {
+  double lo = a, hi = b, gLo = g(a), gHi = g(b);
+  if (!(gLo < 0)) return {a, a};
+  if (gHi < 0) return {b, b};
+  int kept = 0;  // -1: lo moved last, +1: hi moved last
+  for (int i = 0; i < 200 && hi - lo > 1e-9; ++i) {
+    double x = hi - gHi * (hi - lo) / (gHi - gLo);
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    if (x <= lo || x >= hi) break;  // lo and hi adjacent doubles
+    const double gx = g(x);
+    if (gx < 0) {
+      lo = x, gLo = gx;
+      if (kept == -1) gHi *= 0.5;
+      kept = -1;
+    } else {
+      hi = x, gHi = gx;
+      if (kept == 1) gLo *= 0.5;
+      kept = 1;
+    }
+  }
+  return {lo, hi};
+}
+
 }  // namespace
 
 RingCode::RingCode(RingTable t) {
@@ -136,28 +171,42 @@ void RingCode::buildCodeBuckets() {
   const double avgRow = static_cast<double>(codeCount_) / L;
   codeShift_ = 0;
   while ((2.0 * (1u << codeShift_)) * 8 <= avgRow && codeShift_ < 24) ++codeShift_;
-  // The row of a code (the highest r < L with base_[r] <= code) by a sweep, as the buckets' codes
-  // ascend: a search per bucket was 5.7 million instructions of FS264's construction (2^12 to
-  // 2^16 buckets, five sizes tried), which a renderer pays on its first photon.
+  // One step finishes when no bucket holds two row boundaries after its first code (rowOf's
+  // steps count the boundaries base_[1] .. base_[L-1] in (first code, code]): a test of the L
+  // boundaries per size tried, then one sweep fills the buckets of the size chosen (the sweep
+  // per size tried was 1.7 million instructions of FS264's construction, callgrind).
+  auto steps = [&](int shift) {  // the most boundaries after a bucket's first code, capped at 2
+    int most = 0;
+    for (int r = 1; r + 1 < L && most < 2; ++r) {
+      const bool afterFirst = (base_[r] & ((1u << shift) - 1)) != 0;
+      most = std::max(most, afterFirst ? 1 : 0);
+      if (afterFirst && (base_[r] >> shift) == (base_[r + 1] >> shift)) most = 2;
+    }
+    return most;
+  };
+  for (;;) {
+    const uint32_t buckets = ((codeCount_ - 1) >> codeShift_) + 1;
+    if (steps(codeShift_) <= 1 || codeShift_ == 0 || 2 * uint64_t(buckets) > (1u << 16)) break;
+    --codeShift_;
+  }
+  // The row of each bucket's first code (the highest r < L with base_[r] <= code) by a sweep, as
+  // the buckets' codes ascend (a search per bucket was 5.7 million instructions), and the steps
+  // after it, counted.
+  const uint32_t buckets = ((codeCount_ - 1) >> codeShift_) + 1;
+  codeBucketRow_.resize(buckets);
+  codeSteps_ = 0;
   auto rowFrom = [&](int r, uint32_t code) {
     while (r + 1 < L && base_[r + 1] <= code) ++r;
     return r;
   };
-  for (;;) {
-    const uint32_t buckets = ((codeCount_ - 1) >> codeShift_) + 1;
-    codeBucketRow_.resize(buckets);
-    codeSteps_ = 0;
-    int first = 0;  // the row of the bucket's first code
-    for (uint32_t b = 0; b < buckets; ++b) {
-      const uint32_t firstCode = b << codeShift_;
-      const uint32_t last =
-          std::min<uint64_t>(uint64_t(firstCode) + (1u << codeShift_), codeCount_) - 1;
-      first = rowFrom(first, firstCode);
-      codeBucketRow_[b] = first;
-      codeSteps_ = std::max(codeSteps_, rowFrom(first, last) - first);
-    }
-    if (codeSteps_ <= 1 || codeShift_ == 0 || 2 * uint64_t(buckets) > (1u << 16)) break;
-    --codeShift_;
+  int first = 0;  // the row of the bucket's first code
+  for (uint32_t b = 0; b < buckets; ++b) {
+    const uint32_t firstCode = b << codeShift_;
+    const uint32_t last =
+        std::min<uint64_t>(uint64_t(firstCode) + (1u << codeShift_), codeCount_) - 1;
+    first = rowFrom(first, firstCode);
+    codeBucketRow_[b] = first;
+    codeSteps_ = std::max(codeSteps_, rowFrom(first, last) - first);
   }
 }
 
@@ -347,14 +396,16 @@ void RingCode::buildWinnerBands() {
   // row r+1, and at most D_r(phi) = angle((phi, pi/n_r), (lat[r], 0)) from the nearest code of row
   // r (the longitude difference to it is at most half a cell). So row r wins outright below the
   // root of D_r(phi) = lat[r+1] - phi, and row r+1 above the root of D_{r+1}(phi) = phi - lat[r].
-  // Both sides of each equation are 1-Lipschitz in phi with opposite slopes, so bisection finds
-  // the roots; a 1e-9 rad allowance covers the rounding of y and sin (FS264's band is about a
-  // quarter of the gap, so three points in four need one row).
+  // Both sides of each equation are 1-Lipschitz in phi with opposite slopes, so each difference is
+  // increasing and its root is bracketed: row r's band ends at the bracket's lower end, row r+1's
+  // starts at its upper end, so a bracket of any width leaves the bands on the safe side, and a
+  // 1e-9 rad allowance covers the rounding of y and sin (FS264's band is about a quarter of the
+  // gap, so three points in four need one row).
   yOnlyLower_.assign(L, 2.0);  // the last row (no gap above): never "up", never "both"
   yOnlyUpper_.assign(L, 2.0);
   // farthest(row)(phi) = angleRad(latLngDirection(phi, pi/n), latLngDirection(lat[row], 0)), the
-  // same doubles with the row's constants out of the bisection (its sines and cosines were 80% of
-  // the construction, which a renderer pays on its first photon).
+  // same doubles with the row's constants out of the root search (its sines and cosines were 80%
+  // of the construction, which a renderer pays on its first photon).
   auto farthest = [&](int row) {
     const double h = kPi / count_[row], cosH = std::cos(h), sinH = std::sin(h);
     const Vec3 centre = latLngDirection(lat_[row], 0.0);
@@ -365,20 +416,12 @@ void RingCode::buildWinnerBands() {
   };
   for (int r = 0; r + 1 < L; ++r) {
     const auto farthestLower = farthest(r), farthestUpper = farthest(r + 1);
-    auto root = [&](auto g) {  // g increasing on [lat[r], lat[r+1]], g(lo) < 0 <= g(hi)
-      double lo = lat_[r], hi = lat_[r + 1];
-      for (int i = 0; i < 200 && lo < hi; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        if (mid <= lo || mid >= hi) break;
-        (g(mid) < 0 ? lo : hi) = mid;
-      }
-      return lo;
-    };
-    const double lowerWins =
-        root([&](double phi) { return farthestLower(phi) - (lat_[r + 1] - phi); });
-    const double upperWins = root([&](double phi) { return (phi - lat_[r]) - farthestUpper(phi); });
-    yOnlyLower_[r] = std::sin(lowerWins - 1e-9);
-    yOnlyUpper_[r] = std::sin(upperWins + 1e-9);
+    const Bracket lowerWins = bracketRoot(
+        [&](double phi) { return farthestLower(phi) - (lat_[r + 1] - phi); }, lat_[r], lat_[r + 1]);
+    const Bracket upperWins = bracketRoot(
+        [&](double phi) { return (phi - lat_[r]) - farthestUpper(phi); }, lat_[r], lat_[r + 1]);
+    yOnlyLower_[r] = std::sin(lowerWins.lo - 1e-9);
+    yOnlyUpper_[r] = std::sin(upperWins.hi + 1e-9);
   }
 }
 
