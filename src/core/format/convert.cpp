@@ -20,6 +20,11 @@ namespace {
 // write(2)'s copy find the records read(2) just put there: 80-82 ms against 89 ms with 2^16
 // records per chunk for a 10M-photon map here (--no-sync, best of 5, same run).
 constexpr size_t kChunkRecords = 1 << 14;
+// The parallel path's (convertInParts): 1.25 MiB a pread and a pwrite. Its two threads take
+// turns on OUT's inode lock, so what counts is how long each write holds it and how many times
+// the lock changes hands: measured side by side (10M photons, --no-sync, medians of 11
+// interleaved runs, 2026-12-19): 2^14 records 56.3 ms, 2^15 53.1, 2^16 51.0 (`cp` 43.2).
+constexpr size_t kPartChunkRecords = 1 << 16;
 
 // Undefined legacy codes: bit 31 of a lookup entry (convertMap).
 uint64_t translateInPlace(DirectionScheme from, DirectionScheme to,
@@ -59,7 +64,7 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
     return povcodec::unexpected(ok.error());
   const DirectionScheme from = report.from, to = report.to;
   auto read = reader.readAll(
-      kWorkers, kChunkRecords,
+      kWorkers, kPartChunkRecords,
       [&](int w, const Chunk& c, std::span<PhotonRecord> records) {
         auto& error = errors[static_cast<size_t>(w)];
         if (error) return;  // a failed write: the rest of this part is read but not written
@@ -105,6 +110,41 @@ const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
   return *findCodec(name);
 }
 
+namespace {
+
+// translateCodes over blocks of `directions`, the caller's scratch (Vec3's members have
+// initialisers: a fresh block per call of the table's 32 was 1.5 MB of memset per table).
+void translateCodesVia(const DirectionCodec& source, const DirectionCodec& target,
+                       std::span<const uint32_t> in, std::span<uint32_t> out,
+                       std::span<Vec3> directions) {
+  // The batch forms: no virtual call per code, and FS264's encoder runs its vector kernel
+  // (the same codes as encode(), which the fast encoder's identity tests hold it to). In
+  // blocks: 1.5 MB of directions at once would be fresh memory, and page faults cost more than
+  // the 65536 encodes on the VMs this was measured on.
+  for (size_t first = 0; first < in.size(); first += directions.size()) {
+    const size_t n = std::min(directions.size(), in.size() - first);
+    source.decodeMany(in.subspan(first, n), directions.first(n));
+    target.encodeMany(directions.first(n), out.subspan(first, n));
+  }
+}
+
+constexpr size_t kTranslateBlock = 2048;
+
+// table[c] for every source code c, the codes in blocks on the stack.
+void translateAll(const DirectionCodec& source, const DirectionCodec& target,
+                  std::span<uint32_t> table) {
+  std::array<uint32_t, kTranslateBlock> codes;
+  std::array<Vec3, kTranslateBlock> directions;
+  for (size_t first = 0; first < table.size(); first += codes.size()) {
+    const size_t n = std::min(codes.size(), table.size() - first);
+    for (uint32_t i = 0; i < n; ++i) codes[i] = static_cast<uint32_t>(first) + i;
+    translateCodesVia(source, target, std::span(codes.data(), n), table.subspan(first, n),
+                      directions);
+  }
+}
+
+}  // namespace
+
 void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
                     Fs264Encoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out) {
   if (from == to) {
@@ -113,29 +153,23 @@ void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legac
   }
   const DirectionCodec& source = schemeCodec(from, legacyDecode, encoder);
   const DirectionCodec& target = schemeCodec(to, legacyDecode, encoder);
-  // The batch forms: no virtual call per code, and FS264's encoder runs its vector kernel
-  // (the same codes as encode(), which the fast encoder's identity tests hold it to). In
-  // blocks: 1.5 MB of directions at once would be fresh memory, and page faults cost more than
-  // the 65536 encodes on the VMs this was measured on.
-  constexpr size_t kBlock = 2048;
-  std::array<Vec3, kBlock> directions;
-  for (size_t first = 0; first < in.size(); first += kBlock) {
-    const size_t n = std::min(kBlock, in.size() - first);
-    source.decodeMany(in.subspan(first, n), std::span(directions.data(), n));
-    target.encodeMany(std::span<const Vec3>(directions.data(), n), out.subspan(first, n));
+  if (in.size() <= 16) {  // stats translates an oct24 map's codes one at a time
+    std::array<Vec3, 16> directions;
+    translateCodesVia(source, target, in, out, directions);
+  } else {
+    std::array<Vec3, kTranslateBlock> directions;
+    translateCodesVia(source, target, in, out, directions);
   }
 }
 
 void buildTranslation(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
                       Fs264Encoder encoder, std::span<uint32_t> table) {
-  // The source codes in blocks on the stack (translateCodes works in blocks of 2048 too).
-  std::array<uint32_t, 2048> codes;
-  for (uint32_t first = 0; first < table.size(); first += codes.size()) {
-    const size_t n = std::min(codes.size(), table.size() - first);
-    for (uint32_t i = 0; i < n; ++i) codes[i] = first + i;
-    translateCodes(from, to, legacyDecode, encoder, std::span(codes.data(), n),
-                   table.subspan(first, n));
+  if (from == to) {
+    for (uint32_t c = 0; c < table.size(); ++c) table[c] = c;
+    return;
   }
+  translateAll(schemeCodec(from, legacyDecode, encoder), schemeCodec(to, legacyDecode, encoder),
+               table);
 }
 
 std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
