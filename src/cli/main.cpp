@@ -8,6 +8,8 @@
 #include <ext/stdio_sync_filebuf.h>
 #include <iostream>
 #include <new>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "commands.h"
@@ -82,19 +84,38 @@ int main(int argc, char** argv) {
   povcodec::installOutputCleanup();
   recordStdoutErrors();
 
-  const std::vector<Command> commands = {
-      setupConvert(app), setupInfo(app),  setupCompare(app), setupScheme(app),
-      setupStats(app),   setupBench(app), setupRender(app),
+  // Only the named command registers its options: registering all seven took about a million
+  // instructions (callgrind: `info` of a small map 6.3 million with them, 5.3 without), which a
+  // script converting or checking many maps pays at each. Without a command word (`--help`,
+  // `--version`, nothing), all of them, for the listing.
+  struct Entry {
+    const char* name;
+    Command (*setup)(CLI::App&);
   };
-
-  // CLI11 would only say that a subcommand is required; name the word it did not know.
+  static constexpr Entry kCommands[] = {
+      {"convert", setupConvert}, {"info", setupInfo},   {"compare", setupCompare},
+      {"scheme", setupScheme},   {"stats", setupStats}, {"bench", setupBench},
+      {"render", setupRender},
+  };
+  std::vector<Command> commands;
+  auto add = [&](const Entry& e) {
+    commands.push_back(e.setup(app));
+    if (commands.back().app->get_name() != e.name)  // the table and the setups must agree
+      throw std::logic_error(std::string("command table names '") + e.name + "', setup '" +
+                             commands.back().app->get_name() + "'");
+  };
   if (argc > 1 && argv[1][0] != '-') {
-    bool known = false;
-    for (const auto& c : commands) known |= c.app->get_name() == argv[1];
-    if (!known) {
+    const Entry* named = nullptr;
+    for (const Entry& e : kCommands)
+      if (std::strcmp(e.name, argv[1]) == 0) named = &e;
+    // CLI11 would only say that a subcommand is required; name the word it did not know.
+    if (!named) {
       std::cerr << "povcodec: unknown command '" << argv[1] << "' (see povcodec --help)\n";
       return kUsage;
     }
+    add(*named);
+  } else {
+    for (const Entry& e : kCommands) add(e);
   }
   try {
     app.parse(argc, argv);
