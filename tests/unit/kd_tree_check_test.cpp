@@ -230,7 +230,9 @@ TEST(KdTreeCheck, InfoOnTwoThreadsGivesTheReferenceCounts) {
     ASSERT_TRUE(info) << info.error().describe();
     expectSameCounts(info->surface.kdTree, want, n, variant, 0);
     expectSameCounts(info->media.kdTree, want, n, variant, 0);
-    if (variant == 0) EXPECT_TRUE(info->surface.kdTree.ok());
+    if (variant == 0) {
+      EXPECT_TRUE(info->surface.kdTree.ok());
+    }
   }
 }
 

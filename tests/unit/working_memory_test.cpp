@@ -23,8 +23,9 @@ TEST(WorkingMemory, ZeroedWritableAndMovable) {
     WorkingArray<uint8_t> b = std::move(a);
     ASSERT_EQ(b.size(), bytes);
     for (uint8_t v : b) ASSERT_EQ(v, 0xab);
-    if (bytes >= WorkingMemory::kHugePagesFrom)
+    if (bytes >= WorkingMemory::kHugePagesFrom) {
       EXPECT_EQ(reinterpret_cast<uintptr_t>(b.data()) % (2u << 20), 0u);
+    }
   }
 }
 
