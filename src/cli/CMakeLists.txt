@@ -4,6 +4,16 @@ add_executable(povcodec ${POVCODEC_CLI_SOURCES})
 target_link_libraries(povcodec PRIVATE povcodec::core povcodec_image_loaded CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(povcodec PRIVATE POVCODEC_VERSION="${PROJECT_VERSION}")
+# The C++ runtime linked in: loading and relocating libstdc++.so (and its iostreams' set-up) is
+# paid at every start, which a script running povcodec over many maps pays for each (measured
+# on a 2-core VM: `convert --to fs264` of a 260 KB map 13.4 -> 11.4 ms, of a 10M-photon map
+# 51.3 -> 48.2 ms, medians of 31 interleaved runs). The image module keeps the shared one that
+# OpenEXR needs; only data crosses its table (src/image/image_codecs.h). Not in sanitizer
+# builds, whose runtime must replace operator new and delete.
+option(POVCODEC_STATIC_CXX_RUNTIME "Link libstdc++ and libgcc into the povcodec executable" ON)
+if(POVCODEC_STATIC_CXX_RUNTIME AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  target_link_options(povcodec PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 # build/povcodec, where the README and the scripts look for it.
 set_target_properties(povcodec PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 install(TARGETS povcodec RUNTIME DESTINATION bin)

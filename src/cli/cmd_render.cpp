@@ -404,7 +404,7 @@ int run(const RenderFlags& f) {
     return kBadInput;
   }
   if (!f.png.empty()) {
-    const auto preview = makePreview(image);
+    const auto preview = makePreview(image, f.png);
     if (!preview) {
       std::cerr << "povcodec: " << preview.error().describe() << "\n";
       return kBadInput;

@@ -17,16 +17,20 @@
 namespace povcodec {
 
 // Bumped whenever the table or a type it passes changes: a module of another build is refused.
-inline constexpr uint32_t kImageCodecsAbi = 1;
+inline constexpr uint32_t kImageCodecsAbi = 2;
 
+// Each entry returns false with the reason in `error` and throws nothing (image_codecs.cpp wraps
+// the encoders, their libraries' exceptions and a bad_alloc included): the executable runs on
+// its own copy of the C++ runtime (linked in, src/cli/CMakeLists.txt) and the module on the
+// shared one that OpenEXR needs, so only data crosses the table, never an exception. The
+// strings and vectors it fills allocate by malloc on both sides.
 struct ImageCodecs {
   uint32_t abi = kImageCodecsAbi;
-  // The whole file's bytes in `bytes`; false with the reason in `error` (encoders catch their
-  // libraries' exceptions and longjmps: nothing but a bad_alloc crosses the table).
+  // The whole file's bytes in `bytes`.
   bool (*encodeExr)(const ExrImage& image, std::string& bytes, std::string& error);
   bool (*encodePng)(int width, int height, const uint8_t* rgb, std::string& bytes,
                     std::string& error);
-  PreviewImage (*drawPreview)(const IrradianceImage& image);
+  bool (*drawPreview)(const IrradianceImage& image, PreviewImage& out, std::string& error);
 };
 
 // The module's one exported symbol (image_codecs.cpp).

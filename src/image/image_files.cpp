@@ -44,10 +44,14 @@ Result<void> writePng(const std::string& path, int width, int height,
   return writeBytes(*out, bytes);
 }
 
-Result<PreviewImage> makePreview(const IrradianceImage& image) {
+Result<PreviewImage> makePreview(const IrradianceImage& image, const std::string& forPath) {
   auto codecs = imageCodecs();
   if (!codecs) return povcodec::unexpected(codecs.error());
-  return (*codecs)->drawPreview(image);
+  PreviewImage out;
+  std::string error;
+  if (!(*codecs)->drawPreview(image, out, error))
+    return fail(forPath, "cannot draw the preview: " + error);
+  return out;
 }
 
 }  // namespace povcodec

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "povcodec/error.h"
@@ -22,7 +23,8 @@ struct PreviewImage {
   int width = 0, height = 0;
   std::vector<uint8_t> rgb;  // width * height * 3, top row first
 };
-// Drawn by the image module (image_codecs.h); an error when it cannot be loaded.
-Result<PreviewImage> makePreview(const IrradianceImage& image);
+// Drawn by the image module (image_codecs.h); an error naming `forPath` (the PNG it is for) when
+// it cannot be drawn, or the module when it cannot be loaded.
+Result<PreviewImage> makePreview(const IrradianceImage& image, const std::string& forPath);
 
 }  // namespace povcodec

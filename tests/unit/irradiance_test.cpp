@@ -291,7 +291,7 @@ TEST_F(MirrorMap, BumpedFloorShowsLegacyErrorAboveFs264s) {
   EXPECT_GT(img.figures[0].rmseRelative, 4 * img.figures[1].rmseRelative);
   EXPECT_GT(img.figures[1].rmseRelative, 0.0);
   // The preview: one column per set, labelled panels; writes as a PNG.
-  const auto drawn = makePreview(img);
+  const auto drawn = makePreview(img, "preview.png");
   ASSERT_TRUE(drawn.has_value());
   const PreviewImage& preview = *drawn;
   EXPECT_GT(preview.width, 3 * img.width);
