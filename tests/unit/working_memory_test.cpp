@@ -59,5 +59,21 @@ TEST(WorkingMemory, BigBlocksAreHugePagesWhereTheKernelGivesThem) {
   EXPECT_GT(hugeKbAt(a.data()), 0) << "THP mode " << modes;
 }
 
+// A last huge page the block would fill by a few bytes stays in small pages: 2 MiB and 8 bytes
+// (the size of convert's chunk buffers, 104858 records) is one huge page and one small one, not
+// two huge pages. Under THP mode "madvise" only, where only the advised range gets huge pages.
+TEST(WorkingMemory, AFewBytesPastAHugePageStayInSmallPages) {
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  std::getline(mode, modes);
+  if (modes.find("[madvise]") == std::string::npos)
+    GTEST_SKIP() << "transparent huge pages are not in madvise mode here: " << modes;
+  WorkingArray<uint8_t> b((size_t{2} << 20) + 8);
+  for (size_t i = 0; i < b.size(); i += 4096) b[i] = 1;
+  b[b.size() - 1] = 1;
+  EXPECT_EQ(hugeKbAt(b.data() + (size_t{2} << 20)), 0) << "the last 8 bytes got a huge page";
+  EXPECT_LE(hugeKbAt(b.data()), 2048);
+}
+
 }  // namespace
 }  // namespace povcodec

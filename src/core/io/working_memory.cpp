@@ -35,8 +35,12 @@ WorkingMemory::WorkingMemory(size_t bytes) : size_(bytes) {
       if (aligned > start) ::munmap(start, static_cast<size_t>(aligned - start));
       const size_t tail = static_cast<size_t>(start + span + kHugePage - (aligned + span));
       if (tail) ::munmap(aligned + span, tail);
-      // Advice only: without huge pages the range is ordinary zeroed memory.
-      (void)::madvise(aligned, span, MADV_HUGEPAGE);
+      // Advice only: without huge pages the range is ordinary zeroed memory. A last huge page
+      // the block fills by less than kHugePagesFrom stays in small pages: convert's chunks of
+      // 2 MiB and 20 bytes would otherwise zero (and hold) a second 2 MiB for their last 8.
+      const size_t last = bytes % kHugePage;
+      const size_t advised = last != 0 && last < kHugePagesFrom ? span - kHugePage : span;
+      if (advised > 0) (void)::madvise(aligned, advised, MADV_HUGEPAGE);
       mapping_ = data_ = aligned;
       mapped_ = span;
       return;
