@@ -60,8 +60,8 @@ TEST(WorkingMemory, BigBlocksAreHugePagesWhereTheKernelGivesThem) {
 }
 
 // A last huge page the block would fill by a few bytes stays in small pages: 2 MiB and 8 bytes
-// (the size of convert's chunk buffers, 104858 records) is one huge page and one small one, not
-// two huge pages. Under THP mode "madvise" only, where only the advised range gets huge pages.
+// is one huge page and one small one, not two huge pages. Under THP mode "madvise" only, where only
+// the advised range gets huge pages.
 TEST(WorkingMemory, AFewBytesPastAHugePageStayInSmallPages) {
   std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string modes;

@@ -20,14 +20,15 @@ namespace {
 // write(2)'s copy find the records read(2) just put there: 80-82 ms against 89 ms with 2^16
 // records per chunk for a 10M-photon map here (--no-sync, best of 5, same run).
 constexpr size_t kChunkRecords = 1 << 14;
-// The parallel path's (convertInParts): a little over 2 MiB, so that every full chunk crosses
-// one multiple of 2 MiB of the file, where the reader ends it and the writer cuts its write
-// (MapWriter::Part). Its two threads take turns on OUT's inode lock, so what counts is how
-// long each write holds it and how many times the lock changes hands. Measured side by side
-// (10M photons, --no-sync, interleaved runs, 2026-12-19): 2^14 records 56.3 ms, 2^15 53.1,
-// 2^16 51.0 (medians of 11; `cp` 43.2); then 2^16 55.9 against 53.9 for these aligned writes
-// (medians of 41, the VM in a slower phase: `cp` 50.6).
-constexpr size_t kPartChunkRecords = kFileAlignBytes / kRecordBytes + 1;
+// The parallel path's (convertInParts): 1.25 MiB a pread and a pwrite. Its two threads take
+// turns on OUT's inode lock, so what counts is how long each write holds it and how many times
+// the lock changes hands: measured side by side (10M photons, --no-sync, medians of 11
+// interleaved runs, 2026-12-19): 2^14 records 56.3 ms, 2^15 53.1, 2^16 51.0 (`cp` 43.2).
+// Tried and dropped: chunks of 2 MiB and 20 bytes, each write cut at a multiple of 2 MiB of the
+// file (the page cache's largest folios). --no-sync gained about 2 ms in 55, but durable
+// convert's fsync then took 350-520 ms instead of 150-200 in two to four runs of seven (1 MiB
+// cuts the same), which 2^16-record chunks never showed in 35 runs.
+constexpr size_t kPartChunkRecords = 1 << 16;
 
 // Undefined legacy codes: bit 31 of a lookup entry (convertMap).
 uint64_t translateInPlace(DirectionScheme from, DirectionScheme to,

@@ -359,15 +359,9 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
       const bool surface = i < s;
       const size_t n =
           static_cast<size_t>(std::min<uint64_t>(chunkRecords, (surface ? s : p.to) - i));
-      size_t take = static_cast<size_t>(std::min<uint64_t>(n, p.to - i));
+      const size_t take = static_cast<size_t>(std::min<uint64_t>(n, p.to - i));
       // Surface record i is at 4 + 20 i; media record j = i - s at 4 + 20 s + 4 + 20 j.
       const uint64_t at = (surface ? kCountBytes : 2 * kCountBytes) + kRecordBytes * i;
-      // A full chunk that crosses a multiple of kFileAlignBytes ends at the first record end at
-      // or past it, so that convert's writes of it can end on that multiple (MapWriter::Part).
-      if (take == chunkRecords) {
-        const uint64_t cut = (at + kRecordBytes * take) / kFileAlignBytes * kFileAlignBytes;
-        if (cut > at) take = static_cast<size_t>((cut - at + kRecordBytes - 1) / kRecordBytes);
-      }
       const Section section = surface ? Section::surface : Section::media;
       const uint64_t first = surface ? i : i - s;
       if (!readAt(at, buffer.data(), take * kRecordBytes,

@@ -122,37 +122,13 @@ MapWriter::Part MapWriter::part(uint64_t at) const {
   return p;
 }
 
-// A part's writes end on multiples of kFileAlignBytes (2 MiB) of the file, the bytes past the
-// last one held for the next write when they are a few (the two-thread readers' chunks end just
-// past one): the page cache then takes each 2 MiB whole. In a test program writing a
-// 10M-photon map's 200 MB on two threads, 2 MiB writes on 2 MiB boundaries took 37.3 ms
-// (median of 21), 1,310,720-byte ones on page boundaries 42.4, 1 MiB ones 4 bytes off page
-// boundaries 47.6 (2026-12-19, this project's 2-core VM).
 Result<void> MapWriter::Part::put(const void* data, uint64_t n) {
   crc_ = crc32Fast(crc_, data, n);
-  // Pending: held_[0, heldLen_) then data[0, n), file bytes [from, end); write [from, writeTo).
-  const uint64_t from = at_ - heldLen_, end = at_ + n;
-  const uint64_t cut = end / kFileAlignBytes * kFileAlignBytes;
-  const uint64_t writeTo = cut >= from && end - cut <= kHeldMax ? cut : end;
-  const size_t headN = static_cast<size_t>(std::min<uint64_t>(heldLen_, writeTo - from));
-  const size_t dataN = static_cast<size_t>(writeTo - from - headN);
-  const auto* bytes = static_cast<const uint8_t*>(data);
-  if (auto ok = writer_->out_.writeAt(std::span(held_.data(), headN), bytes, dataN, from); !ok)
-    return ok;
-  std::memmove(held_.data(), held_.data() + headN, heldLen_ - headN);
-  std::memcpy(held_.data() + (heldLen_ - headN), bytes + dataN, n - dataN);
-  heldLen_ = static_cast<size_t>(end - writeTo);
-  at_ = end;
+  if (auto ok = writer_->out_.writeAt(data, n, at_); !ok) return ok;
+  at_ += n;
   // Writeback of this part's stretch, as for a sequential body.
-  if (writeTo - writebackFrom_ >= kWritebackStep)
-    startWritebackOf(writer_->out_, writebackFrom_, writeTo, false);
-  return {};
-}
-
-Result<void> MapWriter::Part::flush() {
-  if (heldLen_ == 0) return {};
-  if (auto ok = writer_->out_.writeAt(held_.data(), heldLen_, at_ - heldLen_); !ok) return ok;
-  heldLen_ = 0;
+  if (at_ - writebackFrom_ >= kWritebackStep)
+    startWritebackOf(writer_->out_, writebackFrom_, at_, false);
   return {};
 }
 
@@ -166,17 +142,15 @@ Result<void> MapWriter::Part::put(std::span<const PhotonRecord> records) {
   return put(records.data(), records.size() * kRecordBytes);
 }
 
-Result<void> MapWriter::finishParts(DirectionScheme scheme, std::span<Part> parts) {
+Result<void> MapWriter::finishParts(DirectionScheme scheme, std::span<const Part> parts) {
   if (!writesInParts() || parts.empty() || parts.front().begin() != 0)
     return fail(out_.name(), "internal error: a body in parts written out of order");
-  for (size_t k = 0; k < parts.size(); ++k)
+  uint32_t crc = 0;
+  for (size_t k = 0; k < parts.size(); ++k) {
     if (parts[k].writer_ != this || (k > 0 && parts[k].begin() != parts[k - 1].end()))
       return fail(out_.name(), "internal error: the parts of a body leave a gap");
-  uint32_t crc = 0;
-  for (Part& p : parts) {
-    if (auto ok = p.flush(); !ok) return ok;
-    crc = static_cast<uint32_t>(
-        ::crc32_combine(crc, p.crc_, static_cast<z_off_t>(p.end() - p.begin())));
+    crc = static_cast<uint32_t>(::crc32_combine(
+        crc, parts[k].crc_, static_cast<z_off_t>(parts[k].end() - parts[k].begin())));
   }
   // The trailer follows the body: write(2) continues at the file offset, which the parts'
   // pwrite(2) left at 0.

@@ -5,7 +5,6 @@
 #include <signal.h>
 #include <stdio.h>
 #include <sys/stat.h>
-#include <sys/uio.h>
 #include <unistd.h>
 
 #include <array>
@@ -239,32 +238,18 @@ Result<void> OutputFile::writeAll(const void* data, size_t n) {
 }
 
 Result<void> OutputFile::writeAt(const void* data, size_t n, uint64_t at) const {
-  return writeAt({}, data, n, at);
-}
-
-Result<void> OutputFile::writeAt(std::span<const uint8_t> head, const void* data, size_t n,
-                                 uint64_t at) const {
   if (direct()) return fail(name_, "internal error: positioned write to a direct output");
-  std::array<iovec, 2> iov;
-  size_t count = 0;  // iov[next .. count) is what is left to write, no entry empty
-  if (!head.empty()) iov[count++] = {const_cast<uint8_t*>(head.data()), head.size()};
-  if (n > 0) iov[count++] = {const_cast<void*>(data), n};
-  size_t next = 0;
-  while (next < count) {
-    const ssize_t k =
-        ::pwritev(fd_, iov.data() + next, static_cast<int>(count - next), static_cast<off_t>(at));
+  auto* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::pwrite(fd_, p, std::min<size_t>(n, 1u << 30), static_cast<off_t>(at));
     if (k < 0 && errno == EINTR) continue;
     if (k <= 0) {
       if (k == 0) errno = ENOSPC;
       return fail(name_, "cannot write: " + systemError());
     }
+    p += k;
     at += static_cast<uint64_t>(k);
-    size_t done = static_cast<size_t>(k);
-    while (next < count && done >= iov[next].iov_len) done -= iov[next++].iov_len;
-    if (next < count) {
-      iov[next].iov_base = static_cast<char*>(iov[next].iov_base) + done;
-      iov[next].iov_len -= done;
-    }
+    n -= static_cast<size_t>(k);
   }
   return {};
 }

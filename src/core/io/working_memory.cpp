@@ -36,8 +36,8 @@ WorkingMemory::WorkingMemory(size_t bytes) : size_(bytes) {
       const size_t tail = static_cast<size_t>(start + span + kHugePage - (aligned + span));
       if (tail) ::munmap(aligned + span, tail);
       // Advice only: without huge pages the range is ordinary zeroed memory. A last huge page
-      // the block fills by less than kHugePagesFrom stays in small pages: convert's chunks of
-      // 2 MiB and 20 bytes would otherwise zero (and hold) a second 2 MiB for their last 8.
+      // the block fills by less than kHugePagesFrom stays in small pages: a block of 2 MiB and
+      // 8 bytes would otherwise zero (and hold) a second 2 MiB for its last 8.
       const size_t last = bytes % kHugePage;
       const size_t advised = last != 0 && last < kHugePagesFrom ? span - kHugePage : span;
       if (advised > 0) (void)::madvise(aligned, advised, MADV_HUGEPAGE);

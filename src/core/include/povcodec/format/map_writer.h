@@ -15,7 +15,6 @@
 // trade and wording as PostgreSQL's pg_dump --no-sync.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -61,20 +60,13 @@ class MapWriter {
    private:
     friend class MapWriter;
     Result<void> put(const void* data, uint64_t n);
-    Result<void> flush();  // writes the bytes held
-    static constexpr size_t kHeldMax = 64;
     const MapWriter* writer_ = nullptr;
     uint64_t begin_ = 0, at_ = 0, writebackFrom_ = 0;
     uint32_t crc_ = 0;
-    // The bytes after the last multiple of kFileAlignBytes put so far, when they are at most
-    // kHeldMax: written with the next put's, so that each pwrite(2) ends on such a multiple.
-    std::array<uint8_t, kHeldMax> held_{};
-    size_t heldLen_ = 0;
   };
   bool writesInParts() const { return !out_.direct() && sectionsBegun_ == 0 && written_ == 0; }
   Part part(uint64_t at) const;
-  // Writes what each part holds, then as said above.
-  Result<void> finishParts(DirectionScheme scheme, std::span<Part> parts);
+  Result<void> finishParts(DirectionScheme scheme, std::span<const Part> parts);
 
  private:
   explicit MapWriter(OutputFile out) : out_(std::move(out)) {}

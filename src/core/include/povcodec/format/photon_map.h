@@ -23,10 +23,6 @@ static_assert(sizeof(PhotonRecord) == 20, "the on-disk record is 20 bytes");
 
 inline constexpr uint64_t kRecordBytes = 20;
 inline constexpr uint64_t kCountBytes = 4;
-// Where the two-thread readers cut their chunks and convert's parallel writer its writes: just
-// past, and exactly at, multiples of 2 MiB of the file (the page cache's largest folios; see
-// MapWriter::Part).
-inline constexpr uint64_t kFileAlignBytes = uint64_t{2} << 20;
 
 enum class Section { surface, media };
 std::string_view sectionName(Section s);

@@ -21,7 +21,6 @@
 
 #include <sys/types.h>
 
-#include <span>
 #include <string>
 #include <vector>
 
@@ -59,9 +58,6 @@ class OutputFile {
   // several threads at once: not on a direct output, and a failure only returns the error
   // (the caller discards once every thread has stopped writing).
   Result<void> writeAt(const void* data, size_t n, uint64_t at) const;
-  // The same for `head` followed by `data`, in one pwritev(2).
-  Result<void> writeAt(std::span<const uint8_t> head, const void* data, size_t n,
-                       uint64_t at) const;
   // Syncs (unless Durability::none), closes and renames the temporary file over OUT.
   Result<void> commit();
   // Removes the temporary file (nothing happens to a direct output but closing it).
