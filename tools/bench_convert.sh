@@ -49,7 +49,7 @@ source "$(dirname "$0")/bench_lib.sh"
 echo "bench_convert: $(nproc) cores; load before: $(cut -d' ' -f1-3 /proc/loadavg); $RUNS rounds"
 tools=(cp cpsync dd ddread convert nosync info)
 [[ -n $OLD ]] && tools+=(convert-old)
-chunk=327680  # convert's read and write size (format/convert.cpp: 2^14 records)
+chunk=327680  # convert's sequential read and write size (format/convert.cpp: 2^14 records)
 IFS=, read -ra sizes <<<"$PHOTONS"
 for photons in "${sizes[@]}"; do
   map=$(bench_map "$photons")

@@ -27,7 +27,7 @@ constexpr size_t kChunkRecords = 1 << 14;
 // Tried and dropped: chunks of 2 MiB and 20 bytes, each write cut at a multiple of 2 MiB of the
 // file (the page cache's largest folios). --no-sync gained about 2 ms in 55, but durable
 // convert's fsync then took 350-520 ms instead of 150-200 in two to four runs of seven (1 MiB
-// cuts the same), which 2^16-record chunks never showed in 35 runs.
+// cuts the same), which builds with 2^16-record chunks never showed in 56 runs.
 constexpr size_t kPartChunkRecords = 1 << 16;
 
 // Undefined legacy codes: bit 31 of a lookup entry (convertMap).
