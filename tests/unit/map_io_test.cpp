@@ -538,6 +538,14 @@ void expectConvertedInBothDurabilities(const std::vector<PhotonRecord>& s,
     ASSERT_TRUE(rep) << rep.error().describe();
     EXPECT_EQ(rep->surface, s.size());
     EXPECT_EQ(rep->media, m.size());
+    // Random bytes: about half the codes are ones POV-Ray never writes, whose table entries
+    // convert computes on first use (on either thread of the parallel path); all are counted.
+    uint64_t undefined = 0;
+    for (const auto* records : {&s, &m})
+      for (const PhotonRecord& r : *records)
+        undefined += isUndefinedLegacyCode(
+            static_cast<uint16_t>(readDirectionCode(DirectionScheme::legacy, r)));
+    EXPECT_EQ(rep->undefinedSourceCodes, undefined);
     const auto after = readAll(dir.file(out));  // checks the body CRC
     ASSERT_TRUE(after) << after.error().describe();
     const auto table = buildTranslation(DirectionScheme::legacy, DirectionScheme::fs264,

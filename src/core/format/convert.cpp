@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <optional>
 #include <vector>
 
@@ -30,12 +31,39 @@ constexpr size_t kChunkRecords = 1 << 14;
 // cuts the same), which builds with 2^16-record chunks never showed in 56 runs.
 constexpr size_t kPartChunkRecords = 1 << 16;
 
-// Undefined legacy codes: bit 31 of a lookup entry (convertMap).
-uint64_t translateInPlace(DirectionScheme from, DirectionScheme to,
-                          std::span<const uint32_t> lookup, std::span<PhotonRecord> records) {
+// From a 16-bit scheme, one table lookup per record. An entry holds the target code in bits
+// 0-23, bit 31 set for a legacy code POV-Ray never writes (isUndefinedLegacyCode: 33,151 of the
+// 65,536, the theta bytes beyond +-63 and phi -128), and bit 30 while such an entry is not
+// computed yet: convertMap encodes only the codes POV-Ray writes up front, the others the first
+// time a map holds one (the two workers of the parallel path may both compute one; they store
+// the same value).
+constexpr uint32_t kUndefinedSource = 1u << 31;
+constexpr uint32_t kNotYet = 1u << 30;
+
+struct Lookup {
+  std::span<uint32_t> table;  // empty: from oct24, no table
+  DirectionScheme from = DirectionScheme::legacy, to = DirectionScheme::legacy;
+  LegacyDecode legacyDecode = LegacyDecode::centre;
+  Fs264Encoder encoder = Fs264Encoder::nearest;
+
+  uint32_t at(uint32_t code) const {
+    const uint32_t t = std::atomic_ref<uint32_t>(table[code]).load(std::memory_order_relaxed);
+    return t & kNotYet ? fill(code) : t;
+  }
+  [[gnu::noinline]] uint32_t fill(uint32_t code) const {
+    uint32_t target = 0;
+    translateCodes(from, to, legacyDecode, encoder, std::span(&code, 1), std::span(&target, 1));
+    const uint32_t t = target | kUndefinedSource;
+    std::atomic_ref<uint32_t>(table[code]).store(t, std::memory_order_relaxed);
+    return t;
+  }
+};
+
+uint64_t translateInPlace(const Lookup& lookup, std::span<PhotonRecord> records) {
+  const DirectionScheme from = lookup.from, to = lookup.to;
   uint64_t undefined = 0;
   for (PhotonRecord& r : records) {
-    const uint32_t t = lookup[readDirectionCode(from, r)];
+    const uint32_t t = lookup.at(readDirectionCode(from, r));
     undefined += t >> 31;
     writeDirectionCode(to, t & 0xffffff, r);
   }
@@ -52,8 +80,8 @@ uint64_t translateInPlace(DirectionScheme from, DirectionScheme to,
 // file's inode lock, which bounds the gain. The split is readAll's: part 0 from the surface
 // count, the media count in the part where the media section starts (with no media photon, at
 // the end of the last).
-Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
-                                     std::span<const uint32_t> lookup, ConvertReport report) {
+Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer, const Lookup& lookup,
+                                     ConvertReport report) {
   constexpr int kWorkers = 2;
   const MapLayout& layout = reader.layout();
   const uint64_t s = layout.surfaceCount, m = *layout.mediaCount, split = (s + m) / 2;
@@ -66,7 +94,6 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
   std::array<Tally, kWorkers> tallies{};
   if (auto ok = parts[0].putCount(Section::surface, s); !ok)
     return povcodec::unexpected(ok.error());
-  const DirectionScheme from = report.from, to = report.to;
   auto read = reader.readAll(
       kWorkers, kPartChunkRecords,
       [&](int w, const Chunk& c, std::span<PhotonRecord> records) {
@@ -76,7 +103,7 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
         Tally& t = tallies[static_cast<size_t>(w)];
         if (c.section == Section::media && c.first == 0)
           if (auto ok = part.putCount(Section::media, m); !ok) return void(error = ok.error());
-        t.undefined += translateInPlace(from, to, lookup, records);
+        t.undefined += translateInPlace(lookup, records);
         (c.section == Section::surface ? t.surface : t.media) += records.size();
         if (auto ok = part.put(records); !ok) error = ok.error();
       },
@@ -92,7 +119,7 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
     report.surface += t.surface;
     report.media += t.media;
   }
-  if (auto ok = writer.finishParts(to, parts); !ok) return povcodec::unexpected(ok.error());
+  if (auto ok = writer.finishParts(report.to, parts); !ok) return povcodec::unexpected(ok.error());
   return report;
 }
 
@@ -196,18 +223,42 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   report.from = layout.scheme;
   report.to = options.to;
   report.endian = layout.endian;
-  // From a 16-bit scheme, one lookup per record: bits 0-23 the target code, bit 31 set for a
-  // legacy source code POV-Ray never writes (the loop runs 10 million times on a 10M-photon
-  // map; with the inline byte accessors of photon_map.h it is a few instructions). From oct24
-  // (no table) the chunk's codes are translated by translateCodes. In working memory
-  // (io/working_memory.h), as are the chunk buffers: a few huge pages instead of 400 faults.
-  WorkingArray<uint32_t> lookup(schemeCodeBits(report.from) > 16 ? 0 : 1 << 16);
-  buildTranslation(report.from, report.to, options.legacyDecode, options.encoder, lookup.span());
-  if (report.from == DirectionScheme::legacy)
-    for (uint32_t c = 0; c < lookup.size(); ++c)
-      lookup[c] |= isUndefinedLegacyCode(static_cast<uint16_t>(c)) ? 1u << 31 : 0u;
+  // From a 16-bit scheme, one lookup per record (Lookup above; the loop runs 10 million times
+  // on a 10M-photon map; with the inline byte accessors of photon_map.h it is a few
+  // instructions). From oct24 (no table) the chunk's codes are translated by translateCodes. In
+  // working memory (io/working_memory.h), as are the chunk buffers: a few huge pages instead of
+  // 400 faults.
+  WorkingArray<uint32_t> table(schemeCodeBits(report.from) > 16 ? 0 : 1 << 16);
+  const Lookup lookup{table.span(), report.from, report.to, options.legacyDecode, options.encoder};
+  if (report.from == DirectionScheme::legacy && report.to != DirectionScheme::legacy) {
+    // The codes POV-Ray writes now, in blocks on the stack; the others on first use (Lookup):
+    // the 65,536 decodes and encodes were 6.7 of the 12.8 million instructions of a convert to
+    // fs264 of a small map (callgrind).
+    std::array<uint32_t, kTranslateBlock> codes, targets;
+    size_t n = 0;
+    auto flush = [&] {
+      translateCodes(report.from, report.to, options.legacyDecode, options.encoder,
+                     std::span(codes.data(), n), std::span(targets.data(), n));
+      for (size_t i = 0; i < n; ++i) table[codes[i]] = targets[i];
+      n = 0;
+    };
+    for (uint32_t c = 0; c < table.size(); ++c) {
+      if (isUndefinedLegacyCode(static_cast<uint16_t>(c))) {
+        table[c] = kNotYet | kUndefinedSource;
+        continue;
+      }
+      codes[n++] = c;
+      if (n == codes.size()) flush();
+    }
+    if (n > 0) flush();
+  } else {
+    buildTranslation(report.from, report.to, options.legacyDecode, options.encoder, table.span());
+    if (report.from == DirectionScheme::legacy)
+      for (uint32_t c = 0; c < table.size(); ++c)
+        table[c] |= isUndefinedLegacyCode(static_cast<uint16_t>(c)) ? kUndefinedSource : 0u;
+  }
   std::vector<uint32_t> sourceCodes, targetCodes;
-  if (lookup.empty()) sourceCodes.resize(kChunkRecords), targetCodes.resize(kChunkRecords);
+  if (table.empty()) sourceCodes.resize(kChunkRecords), targetCodes.resize(kChunkRecords);
 
   // Chunk k is read into buffer k % kBuffers once the write of chunk k - kBuffers is done.
   constexpr size_t kBuffers = 3;
@@ -233,8 +284,8 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   rules.durability = options.durability;
   auto writer = MapWriter::create(out, layout.endian, rules);
   if (!writer) return povcodec::unexpected(writer.error());
-  if (!match && !lookup.empty() && reader->readsInParallel(2) && writer->writesInParts())
-    return convertInParts(*reader, *writer, lookup.span(), report);
+  if (!match && !table.empty() && reader->readsInParallel(2) && writer->writesInParts())
+    return convertInParts(*reader, *writer, lookup, report);
   // Declared after the writer and the buffers: destroyed (joined) first, so no task outlives
   // what it writes from or to, whichever way this function returns.
   WriteBehind behind;
@@ -283,12 +334,11 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
         PhotonRecord& r = buffer[i];
         // The source's undefined codes are still counted (oct24 has no lookup table).
         const uint32_t source = readDirectionCode(report.from, r);
-        undefined += lookup.empty() ? source >= kOct24CodeCount : lookup[source] >> 31;
+        undefined += table.empty() ? source >= kOct24CodeCount : table[source] >> 31;
         writeDirectionCode(report.to, exactCodes[i], r);
       }
-    } else if (!lookup.empty()) {
-      undefined = translateInPlace(report.from, report.to, lookup.span(),
-                                   std::span(buffer.data(), chunk->count));
+    } else if (!table.empty()) {
+      undefined = translateInPlace(lookup, std::span(buffer.data(), chunk->count));
     } else {
       const size_t n = chunk->count;
       for (size_t i = 0; i < n; ++i) {
