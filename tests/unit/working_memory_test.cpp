@@ -72,7 +72,7 @@ TEST(WorkingMemory, AFewBytesPastAHugePageStayInSmallPages) {
   for (size_t i = 0; i < b.size(); i += 4096) b[i] = 1;
   b[b.size() - 1] = 1;
   EXPECT_EQ(hugeKbAt(b.data() + (size_t{2} << 20)), 0) << "the last 8 bytes got a huge page";
-  EXPECT_LE(hugeKbAt(b.data()), 2048);
+  EXPECT_GT(hugeKbAt(b.data()), 0) << "the first 2 MiB lost its huge page";
 }
 
 }  // namespace

@@ -161,17 +161,43 @@ void translateCodesVia(const DirectionCodec& source, const DirectionCodec& targe
 
 constexpr size_t kTranslateBlock = 2048;
 
-// table[c] for every source code c, the codes in blocks on the stack.
+// table[c] for every source code c but those `skip` leaves to the caller, the codes in blocks
+// on the stack.
+template <class Skip>
 void translateAll(const DirectionCodec& source, const DirectionCodec& target,
-                  std::span<uint32_t> table) {
-  std::array<uint32_t, kTranslateBlock> codes;
+                  std::span<uint32_t> table, Skip skip) {
+  std::array<uint32_t, kTranslateBlock> codes, targets;
   std::array<Vec3, kTranslateBlock> directions;
-  for (size_t first = 0; first < table.size(); first += codes.size()) {
-    const size_t n = std::min(codes.size(), table.size() - first);
-    for (uint32_t i = 0; i < n; ++i) codes[i] = static_cast<uint32_t>(first) + i;
-    translateCodesVia(source, target, std::span(codes.data(), n), table.subspan(first, n),
+  size_t n = 0;
+  auto flush = [&] {
+    translateCodesVia(source, target, std::span(codes.data(), n), std::span(targets.data(), n),
                       directions);
+    for (size_t i = 0; i < n; ++i) table[codes[i]] = targets[i];
+    n = 0;
+  };
+  for (uint32_t c = 0; c < table.size(); ++c) {
+    if (skip(c)) continue;
+    codes[n++] = c;
+    if (n == codes.size()) flush();
   }
+  if (n > 0) flush();
+}
+
+// Fills lookup.table (a 16-bit source) as Lookup says: from legacy to another scheme, the codes
+// POV-Ray writes now and the others on first use (the 65,536 decodes and encodes were 6.7 of
+// the 12.8 million instructions of a convert to fs264 of a small map, callgrind).
+void buildLookup(const Lookup& l) {
+  const bool fromLegacy = l.from == DirectionScheme::legacy;
+  const bool deferUndefined = fromLegacy && l.to != DirectionScheme::legacy;
+  auto undefined = [](uint32_t c) { return isUndefinedLegacyCode(static_cast<uint16_t>(c)); };
+  if (deferUndefined)
+    translateAll(schemeCodec(l.from, l.legacyDecode, l.encoder),
+                 schemeCodec(l.to, l.legacyDecode, l.encoder), l.table, undefined);
+  else
+    buildTranslation(l.from, l.to, l.legacyDecode, l.encoder, l.table);
+  if (fromLegacy)
+    for (uint32_t c = 0; c < l.table.size(); ++c)
+      if (undefined(c)) l.table[c] = kUndefinedSource | (deferUndefined ? kNotYet : l.table[c]);
 }
 
 }  // namespace
@@ -200,7 +226,7 @@ void buildTranslation(DirectionScheme from, DirectionScheme to, LegacyDecode leg
     return;
   }
   translateAll(schemeCodec(from, legacyDecode, encoder), schemeCodec(to, legacyDecode, encoder),
-               table);
+               table, [](uint32_t) { return false; });
 }
 
 std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
@@ -230,33 +256,7 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   // 400 faults.
   WorkingArray<uint32_t> table(schemeCodeBits(report.from) > 16 ? 0 : 1 << 16);
   const Lookup lookup{table.span(), report.from, report.to, options.legacyDecode, options.encoder};
-  if (report.from == DirectionScheme::legacy && report.to != DirectionScheme::legacy) {
-    // The codes POV-Ray writes now, in blocks on the stack; the others on first use (Lookup):
-    // the 65,536 decodes and encodes were 6.7 of the 12.8 million instructions of a convert to
-    // fs264 of a small map (callgrind).
-    std::array<uint32_t, kTranslateBlock> codes, targets;
-    size_t n = 0;
-    auto flush = [&] {
-      translateCodes(report.from, report.to, options.legacyDecode, options.encoder,
-                     std::span(codes.data(), n), std::span(targets.data(), n));
-      for (size_t i = 0; i < n; ++i) table[codes[i]] = targets[i];
-      n = 0;
-    };
-    for (uint32_t c = 0; c < table.size(); ++c) {
-      if (isUndefinedLegacyCode(static_cast<uint16_t>(c))) {
-        table[c] = kNotYet | kUndefinedSource;
-        continue;
-      }
-      codes[n++] = c;
-      if (n == codes.size()) flush();
-    }
-    if (n > 0) flush();
-  } else {
-    buildTranslation(report.from, report.to, options.legacyDecode, options.encoder, table.span());
-    if (report.from == DirectionScheme::legacy)
-      for (uint32_t c = 0; c < table.size(); ++c)
-        table[c] |= isUndefinedLegacyCode(static_cast<uint16_t>(c)) ? kUndefinedSource : 0u;
-  }
+  if (!table.empty()) buildLookup(lookup);
   std::vector<uint32_t> sourceCodes, targetCodes;
   if (table.empty()) sourceCodes.resize(kChunkRecords), targetCodes.resize(kChunkRecords);
 
