@@ -1,5 +1,5 @@
 // tune_ring_table: the search that found the tuned16 ring table (tuned16.h), and the report
-// committed as docs/tuned16.txt:
+// committed as docs/tuned16.txt (and, with --equator-row, tuned16-v1's, docs/tuned16-v1.txt):
 //
 //   tune_ring_table > docs/tuned16.txt          (--cpp: also the initialisers for tuned16.cpp)
 //
@@ -46,9 +46,15 @@
 //     lowest score among those keeping its strip's worst case <= R (golden section below the
 //     highest such latitude) and ring_code.h's condition that the rounding encoder's worst case
 //     Eseed stays below the smallest row gap. Tables are mirror-symmetric (the hemisphere decode
-//     tables need it) with a row on the equator (an even row count puts two lined-up rows astride
-//     it). The equator row starts with 400 .. 470 codes (even: the total is then even). Beam
-//     width 4: the 4 best partial tables with distinct last rows go on at each step.
+//     tables need it) with an even number of rows: no row on the equator, so a direction keeps
+//     the side of the horizon it came from (a row at latitude 0 decodes every direction within
+//     half a row gap of the horizon to exactly horizontal, which POV-Ray's gather then drops
+//     from a floor: issue 28). The two rows astride the equator are mirror images, lined up
+//     (rectangular cells): the search starts from a pair (a, n0), n0 = 400 .. 560 codes, at the
+//     highest a keeping their strip's worst case <= R, and at 97% and 94% of it. With
+//     --equator-row it searches as it did for the first tuned16 table (tuned16-v1, kept for
+//     reading old maps): a row on the equator of 400 .. 470 codes (even: the total is then even).
+//     Beam width 4: the 4 best partial tables with distinct last rows go on at each step.
 //  2. Stage A: the smallest R at which the fewest-codes price (lambda = 1.3e-6 rad sr per code)
 //     finds a table of <= 65536 codes whose mean, scaled to 65536 codes by sqrt(codes / 65536),
 //     is <= FS264's (recomputed here, 0.3019 to 4 digits): bisection, 9 halvings between
@@ -303,18 +309,29 @@ double roundingCornerRad(const Row& r, double lo, double hi) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Whole tables: the north half, rows[0] on the equator, mirrored to the south.
+// Whole tables: the north half, mirrored to the south. rows[0] is either on the equator (the
+// equator row, its own mirror: an odd row count) or north of it (its mirror image is a row of
+// its own, lined up with it: an even row count, no code on the equator).
 
 using Half = std::vector<Row>;
 
+bool hasEquatorRow(const Half& h) {
+  return h[0].lat == 0;
+}
+
 int64_t codeCount(const Half& h) {
-  int64_t total = h[0].n;
+  int64_t total = hasEquatorRow(h) ? h[0].n : 2 * int64_t{h[0].n};
   for (size_t k = 1; k < h.size(); ++k) total += 2 * int64_t{h[k].n};
   return total;
 }
 
+Row mirrored(const Row& r) {
+  return {-r.lat, r.n, r.off};
+}
+
 double cellLow(const Half& h, size_t k) {
-  return k == 0 ? -h[1].lat / 2 : (h[k - 1].lat + h[k].lat) / 2;
+  if (k == 0) return hasEquatorRow(h) ? -h[1].lat / 2 : 0.0;
+  return (h[k - 1].lat + h[k].lat) / 2;
 }
 double cellHigh(const Half& h, size_t k) {
   return k + 1 == h.size() ? kHalfPi : (h[k].lat + h[k + 1].lat) / 2;
@@ -322,7 +339,8 @@ double cellHigh(const Half& h, size_t k) {
 
 RingTable fullTable(const Half& h) {
   RingTable t;
-  for (size_t k = h.size() - 1; k >= 1; --k) {
+  const size_t first = hasEquatorRow(h) ? 1 : 0;
+  for (size_t k = h.size(); k-- > first;) {
     t.latitude.push_back(-h[k].lat);
     t.lngCount.push_back(h[k].n);
     t.lngOffset.push_back(h[k].off);
@@ -353,6 +371,12 @@ TableFigures evaluateTable(const Half& h, const GaussLegendre& gl) {
   f.codes = codeCount(h);
   Integral sum;
   double maxRad = 0, eseed = 0, minGap = kPi;
+  if (!hasEquatorRow(h)) {  // the strip astride the equator, its own mirror image
+    const StripFigures st = evaluateStrip(mirrored(h[0]), h[0], &gl);
+    maxRad = st.maxRad;
+    sum = st.sum;
+    minGap = 2 * h[0].lat;
+  }
   for (size_t s = 0; s < stripCount(h); ++s) {
     const StripFigures st = evaluateHalfStrip(h, s, &gl);
     maxRad = std::max(maxRad, st.maxRad);
@@ -409,8 +433,10 @@ struct Partial {
 class BeamSearch {
  public:
   // exactCodes: only tables of exactly that many codes complete (the last row takes the rest).
-  BeamSearch(double maxRad, double lambda, std::optional<int64_t> exactCodes = std::nullopt)
-      : maxRad_(maxRad), lambda_(lambda), exact_(exactCodes) {
+  // equatorRow: tables with a row on the equator (odd row count), else without (even).
+  BeamSearch(double maxRad, double lambda, bool equatorRow,
+             std::optional<int64_t> exactCodes = std::nullopt)
+      : maxRad_(maxRad), lambda_(lambda), equatorRow_(equatorRow), exact_(exactCodes) {
     // The best rate (error + lambda * codes per steradian) for ideal cells of area A, whose mean
     // error is about 0.381 sqrt(A) (between the hexagon's 0.376 and the square's 0.383).
     rate_ = 1e300;
@@ -425,12 +451,17 @@ class BeamSearch {
 
   std::vector<Partial> run() {
     std::vector<Partial> beam, completed;
-    for (uint32_t n0 = kFirstEquatorCount; n0 <= kLastEquatorCount; n0 += 2) {
-      Partial p;
-      p.rows.push_back({0.0, n0, 0.0});
-      p.codes = n0;
-      p.score = score(p);
-      beam.push_back(std::move(p));
+    if (equatorRow_) {
+      for (uint32_t n0 = kFirstEquatorCount; n0 <= kLastEquatorCount; n0 += 2) {
+        Partial p;
+        p.rows.push_back({0.0, n0, 0.0});
+        p.codes = n0;
+        p.score = score(p);
+        beam.push_back(std::move(p));
+      }
+    } else {
+      for (uint32_t n0 = kFirstPairCount; n0 <= kLastPairCount; n0 += 2)
+        for (Partial& p : firstPair(n0)) beam.push_back(std::move(p));
     }
     while (!beam.empty()) {
       std::vector<Partial> next;
@@ -457,6 +488,9 @@ class BeamSearch {
 
  private:
   static constexpr uint32_t kFirstEquatorCount = 400, kLastEquatorCount = 470;
+  // Without an equator row: the two rows astride it are lined up (mirror images), so their strip
+  // needs rows closer to the equator, or more codes, than a staggered one.
+  static constexpr uint32_t kFirstPairCount = 400, kLastPairCount = 560;
   static constexpr int kBeamWidth = 4, kSpacingCandidates = 5;
   static constexpr uint32_t kMinSharedFactor = 8;
   static constexpr double kEseedMargin = 1e-7;  // rad, below the smallest gap
@@ -468,7 +502,34 @@ class BeamSearch {
 
   double lowerEdge(const Partial& p, double newLat) const {  // the last row's cell, below
     const size_t k = p.rows.size() - 1;
-    return k == 0 ? -newLat / 2 : (p.rows[k - 1].lat + p.rows[k].lat) / 2;
+    if (k == 0) return equatorRow_ ? -newLat / 2 : 0.0;
+    return (p.rows[k - 1].lat + p.rows[k].lat) / 2;
+  }
+
+  // The first row of a table without an equator row, (a, n0) and its mirror (-a, n0): the
+  // strip between them keeps its worst case <= R below a highest latitude a (bisection); the
+  // beam starts from that one and from a little below it, so the next strip has room.
+  std::vector<Partial> firstPair(uint32_t n0) const {
+    auto fits = [&](double a) {
+      const Row r{a, n0, 0.0};
+      return evaluateStrip(mirrored(r), r, nullptr).maxRad <= maxRad_;
+    };
+    double lo = 0, hi = maxRad_;
+    if (fits(hi)) return {};
+    for (int i = 0; i < 40; ++i) ((fits((lo + hi) / 2)) ? lo : hi) = (lo + hi) / 2;
+    std::vector<Partial> out;
+    for (double f : {1.0, 0.97, 0.94}) {
+      const Row r{lo * f, n0, 0.0};
+      if (!(r.lat > 0)) continue;
+      Partial p;
+      p.rows.push_back(r);
+      p.codes = 2 * int64_t{n0};
+      p.minGap = 2 * r.lat;
+      p.error = evaluateStrip(mirrored(r), r, &gl_).sum.error;  // its own mirror: once
+      p.score = score(p);
+      out.push_back(std::move(p));
+    }
+    return out;
   }
 
   bool feasible(const Partial& p, const Row& r) const {
@@ -632,6 +693,7 @@ class BeamSearch {
   }
 
   double maxRad_, lambda_, rate_ = 0, idealArea_ = 0;
+  bool equatorRow_;
   std::optional<int64_t> exact_;
   GaussLegendre gl_{4};
 };
@@ -647,12 +709,13 @@ struct Candidate {
   double scaledMeanDeg = 0;    // figures.meanDeg * sqrt(codes / 65536)
 };
 
-Candidate runCandidate(double targetDeg, double lambda, bool exact, const GaussLegendre& gl) {
+Candidate runCandidate(double targetDeg, double lambda, bool equatorRow, bool exact,
+                       const GaussLegendre& gl) {
   Candidate c;
   c.targetDeg = targetDeg;
   c.lambda = lambda;
   std::vector<Partial> done =
-      BeamSearch(targetDeg / kDegPerRad, lambda,
+      BeamSearch(targetDeg / kDegPerRad, lambda, equatorRow,
                  exact ? std::optional<int64_t>(kTargetCodes) : std::nullopt)
           .run();
   const Partial* best = nullptr;
@@ -693,7 +756,8 @@ void printFigures(const char* name, const TableFigures& f) {
 }
 
 void printCpp(const Half& h) {
-  std::printf("\n# C++ initialiser for tuned16.cpp: the north half, row 0 on the equator\n");
+  std::printf("\n# C++ initialiser for tuned16.cpp: the north half, row 0 %s\n",
+              hasEquatorRow(h) ? "on the equator" : "the first north of it");
   std::printf("constexpr std::array<NorthRow, %zu> kNorth = {{\n", h.size());
   for (const Row& r : h)
     std::printf("    {%.17g, %u, %s},\n", r.lat, r.n, r.off != 0 ? "true" : "false");
@@ -715,12 +779,16 @@ void printBounds(const GaussLegendre& gl) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool cpp = false;
+  bool cpp = false, equatorRow = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--cpp") == 0) {
       cpp = true;
+    } else if (std::strcmp(argv[i], "--equator-row") == 0) {
+      equatorRow = true;
     } else if (std::strcmp(argv[i], "--help") == 0) {
-      std::printf("usage: tune_ring_table [--cpp] > docs/tuned16.txt\n");
+      std::printf(
+          "usage: tune_ring_table [--cpp] > docs/tuned16.txt\n"
+          "       tune_ring_table --equator-row [--cpp] > docs/tuned16-v1.txt   (the old table)\n");
       return 0;
     } else {
       std::fprintf(stderr, "tune_ring_table: unknown option %s (try --help)\n", argv[i]);
@@ -733,10 +801,11 @@ int main(int argc, char** argv) {
   };
   const GaussLegendre glSearch(4), glReport(12);
 
-  std::printf(
-      "# tuned16: the 16-bit ring table of tuned16.h, found by tools/tune_ring_table.cpp\n");
-  std::printf(
-      "# (whose header explains the search). Reproduce: tune_ring_table > docs/tuned16.txt\n");
+  const char* name = equatorRow ? "tuned16-v1" : "tuned16";
+  std::printf("# %s: the 16-bit ring table of tuned16.h, found by tools/tune_ring_table.cpp\n",
+              name);
+  std::printf("# (whose header explains the search). Reproduce: tune_ring_table%s > docs/%s.txt\n",
+              equatorRow ? " --equator-row" : "", name);
   std::printf(
       "# Angles in degrees. max: the farthest Voronoi vertex from its code (nearest encoder,\n");
   std::printf(
@@ -775,7 +844,7 @@ int main(int argc, char** argv) {
   // Stage A (header, step 2).
   constexpr double kFewestCodesPrice = 13e-7;
   auto reachable = [&](double targetDeg) {
-    const Candidate c = runCandidate(targetDeg, kFewestCodesPrice, false, glSearch);
+    const Candidate c = runCandidate(targetDeg, kFewestCodesPrice, equatorRow, false, glSearch);
     const bool ok = c.fit && c.scaledMeanDeg <= meanLimit;
     report("A", c, ok);
     return ok;
@@ -792,7 +861,7 @@ int main(int argc, char** argv) {
   // Stage B (step 3).
   std::optional<Half> table;
   for (double lambda : {6e-7, 8e-7, 10e-7, 13e-7}) {
-    const Candidate c = runCandidate(hi, lambda, true, glSearch);
+    const Candidate c = runCandidate(hi, lambda, equatorRow, true, glSearch);
     const bool ok = c.fit && c.figures.meanDeg <= meanLimit;
     report("B", c, ok);
     if (ok && (!table || c.figures.meanDeg < evaluateTable(*table, glSearch).meanDeg))
@@ -811,18 +880,23 @@ int main(int argc, char** argv) {
   const double exactF32 =
       code.exactMaxError(povcodec::RingEncoder::nearest, povcodec::RingDecoder::tableF32).maxDeg;
   std::printf("\n# chosen: the stage B table with the lowest mean (R = %.6f)\n", hi);
-  printFigures("tuned16", figures);
+  printFigures(name, figures);
   std::printf("  against fs264: max %+.2f%%, mean %+.2f%%\n",
               100 * (figures.maxDeg / fs264.maxDeg - 1),
               100 * (figures.meanDeg / fs264.meanDeg - 1));
-  std::printf("  %d rows (north half %zu with row 0 on the equator; pole rows %s), symmetric %s\n",
-              code.rowCount(), table->size(), table->back().lat == kHalfPi ? "yes" : "no",
-              code.symmetric() ? "yes" : "no");
+  std::printf("  %d rows (north half %zu with row 0 %s; pole rows %s), symmetric %s\n",
+              code.rowCount(), table->size(),
+              hasEquatorRow(*table) ? "on the equator" : "the first north of it",
+              table->back().lat == kHalfPi ? "yes" : "no", code.symmetric() ? "yes" : "no");
   std::printf("  checks: cell areas sum to 4 pi within %.0e; the 4-node mean differs by %.0e;\n",
               std::fabs(figures.areaError) < 1e-14 ? 1e-14 : std::fabs(figures.areaError),
               std::fabs(evaluateTable(*table, glSearch).meanDeg - figures.meanDeg));
   std::printf("  RingCode::exactMaxError (nearest): trig decoder %.9f, float table %.9f;\n",
               exactTrig, exactF32);
+  if (!hasEquatorRow(*table))
+    std::printf("  no row on the equator: rows 0 and -0 at +-%.6f, lined up, strip max %.6f;\n",
+                (*table)[0].lat * kDegPerRad,
+                evaluateStrip(mirrored((*table)[0]), (*table)[0], nullptr).maxRad * kDegPerRad);
   std::printf("  mean over 2^22 spherical Fibonacci directions, encodeNearest: %.6f\n",
               sampledMeanDeg(code));
 
@@ -830,15 +904,17 @@ int main(int argc, char** argv) {
   std::printf(
       "#   row  lat(deg)    lat(rad, exact)         count  base   offset  gap(deg)  "
       "spacing   strip max\n");
-  const int equatorRow = static_cast<int>(table->size()) - 1;
+  const int northRow = static_cast<int>(table->size()) - (hasEquatorRow(*table) ? 1 : 0);
   for (size_t k = 0; k < table->size(); ++k) {
     const Row& r = (*table)[k];
-    const double gap = k ? (r.lat - (*table)[k - 1].lat) * kDegPerRad : 0;
+    // Row 0's gap: to its mirror image when there is no equator row.
+    const double below = k ? (*table)[k - 1].lat : hasEquatorRow(*table) ? r.lat : -r.lat;
+    const double gap = (r.lat - below) * kDegPerRad;
     const double spacing = r.lat == kHalfPi ? 0 : 360 * std::cos(r.lat) / r.n;
     const double stripMax =
         k < stripCount(*table) ? evaluateHalfStrip(*table, k, nullptr).maxRad * kDegPerRad : 0;
     std::printf("    %3zu  %10.6f  %-22.17g  %5u  %5u  %.1f     %.6f  %.6f  %.6f\n", k,
-                r.lat * kDegPerRad, r.lat, r.n, code.latBase()[equatorRow + k], r.off, gap, spacing,
+                r.lat * kDegPerRad, r.lat, r.n, code.latBase()[northRow + k], r.off, gap, spacing,
                 stripMax);
   }
   if (cpp) printCpp(*table);

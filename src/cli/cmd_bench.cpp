@@ -77,6 +77,10 @@ void printBench(std::ostream& out, const BenchReport& r, const std::string& form
       o["bound_deg"] = row.bound.maxDeg;
       o["bound_exact"] = row.bound.exact;
       o["bound_how"] = row.bound.how;
+      o["horizon_share"] = row.horizon.share();
+      o["horizon_directions"] = row.horizon.directions;
+      o["horizon_zero_y"] = row.horizon.zeroY;
+      o["horizon_wrong_side"] = row.horizon.wrongSide;
       o["encode_ns"] = num(row.encodeNs);
       o["decode_ns"] = num(row.decodeNs);
       o["encode_vs_oct8"] = num(row.encodeVsBaseline);
@@ -87,29 +91,33 @@ void printBench(std::ostream& out, const BenchReport& r, const std::string& form
     return;
   }
   if (format == "csv") {
-    out << "codec,bits,set,mean_deg,rms_deg,max_deg,max_kind,sampled_max_deg,bound_deg,encode_ns,"
-           "decode_ns,encode_vs_oct8,decode_vs_oct8\n";
+    out << "codec,bits,set,mean_deg,rms_deg,max_deg,max_kind,sampled_max_deg,bound_deg,"
+           "horizon_share,encode_ns,decode_ns,encode_vs_oct8,decode_vs_oct8\n";
     for (const BenchRow& row : r.rows)
       out << row.codec << "," << row.bits << "," << directionSetName(row.set) << ","
           << fmt("%.6g", row.meanDeg) << "," << fmt("%.6g", row.rmsDeg) << ","
           << fmt("%.6g", row.maxDeg()) << "," << row.maxKind() << ","
           << fmt("%.6g", row.sampledMaxDeg) << "," << fmt("%.6g", row.bound.maxDeg) << ","
-          << fmt("%.3f", row.encodeNs) << "," << fmt("%.3f", row.decodeNs) << ","
-          << fmt("%.4f", row.encodeVsBaseline) << "," << fmt("%.4f", row.decodeVsBaseline) << "\n";
+          << fmt("%.6g", row.horizon.share()) << "," << fmt("%.3f", row.encodeNs) << ","
+          << fmt("%.3f", row.decodeNs) << "," << fmt("%.4f", row.encodeVsBaseline) << ","
+          << fmt("%.4f", row.decodeVsBaseline) << "\n";
     return;
   }
   out << "Angular error in degrees over " << r.count
       << " directions per set; max is the codec's exact bound when it has one, else the\n"
          "largest error sampled. Speed: ns per direction through encodeMany/decodeMany, best of "
       << r.timingRounds << " rounds of " << r.timingBatch
-      << ";\nx oct8 = oct8-rtn's ns / this codec's ns in the same run (above 1: faster).\n\n";
+      << ";\nx oct8 = oct8-rtn's ns / this codec's ns in the same run (above 1: faster).\n"
+      << "horizon: of " << kHorizonDirections << " directions within " << kHorizonBandDeg
+      << " deg of the horizon, the share decoded onto it (y = 0) or across it.\n\n";
   std::vector<std::vector<std::string>> rows = {{"codec", "bits", "set", "mean", "rms", "max",
-                                                 "max is", "sampled max", "enc ns", "dec ns",
-                                                 "enc x oct8", "dec x oct8"}};
+                                                 "max is", "sampled max", "horizon", "enc ns",
+                                                 "dec ns", "enc x oct8", "dec x oct8"}};
   for (const BenchRow& row : r.rows)
     rows.push_back({row.codec, std::to_string(row.bits), std::string(directionSetName(row.set)),
                     fmt("%.4g", row.meanDeg), fmt("%.4g", row.rmsDeg), fmt("%.4g", row.maxDeg()),
                     std::string(row.maxKind()), fmt("%.4g", row.sampledMaxDeg),
+                    row.horizon.failures() ? fmt("%.3g%%", 100 * row.horizon.share()) : "0",
                     fmt("%.1f", row.encodeNs), fmt("%.1f", row.decodeNs),
                     fmt("%.2f", row.encodeVsBaseline), fmt("%.2f", row.decodeVsBaseline)});
   printTable(out, rows, 1);

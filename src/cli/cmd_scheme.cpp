@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "exr_image.h"
 #include "options.h"
+#include "povcodec/analysis/horizon.h"
 #include "povcodec/analysis/scheme_geometry.h"
 #include "povcodec/analysis/stats.h"
 #include "povcodec/codec.h"
@@ -64,6 +65,12 @@ void printTable(const std::vector<const CoderGeometry*>& g, const SchemeFlags& f
           << (bound.exact ? "exact: " : "estimate: ") << bound.how << "), mean "
           << fmt("%.6f", c->meanErrorDeg) << " deg over the sphere";
       if (!c->meanHow.empty()) out << " (" << c->meanHow << ")";
+      out << "\n";
+      const HorizonSafety h = horizonSafety(*codec);
+      out << "    horizon: " << h.failures() << " of " << h.directions << " directions within "
+          << kHorizonBandDeg << " deg of it lost (" << h.zeroY << " decoded onto it, "
+          << h.wrongSide << " across it)";
+      if (h.failures()) out << ", all within " << fmt("%.4f", h.reachDeg) << " deg of it";
       out << "\n";
     }
     if (first.rowsAreLatitudeStrips)

@@ -180,12 +180,18 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
     auto figure = [&](double v) { return c.overall.photons ? fmt("%.4f", v) : std::string("-"); };
     out << "  " << label << "  mean " << figure(c.overall.meanDeg()) << "  rms "
         << figure(c.overall.rmsDeg()) << "  max " << figure(c.overall.maxDeg)
-        << " deg   codes used " << c.codesUsed << " of " << c.codesAvailable;
+        << " deg   codes used " << c.codesUsed << " of " << c.codesAvailable << "   horizon lost "
+        << c.horizon.failures() << " of " << c.horizon.directions;
     if (c.intrinsicKnown)
       out << "   intrinsic mean " << fmt("%.4f", c.intrinsic.meanDeg) << " max "
           << fmt("%.4f", c.intrinsic.maxDeg);
     out << "\n";
   }
+  out << "  horizon lost: of the photons within " << fmt("%g", kHorizonBandDeg)
+      << " deg of the horizon (by the reference), those put on it (y = 0) or across it\n";
+  if (r.referenceOnHorizon)
+    out << "  " << r.referenceOnHorizon
+        << " photons' reference direction is exactly horizontal (no side of it to keep)\n";
   const uint64_t defined = codesDefined(l.scheme);
   // Codes the scheme never writes are counted apart, so the share of defined codes stays a share.
   const uint64_t distinctDefined = r.distinctCodes - r.distinctUndefinedCodes;
@@ -307,6 +313,7 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   summary["photons_surface"] = r.surface;
   summary["photons_media"] = r.media;
   summary["photons_measured"] = r.measured;
+  summary["photons_reference_on_horizon"] = r.referenceOnHorizon;
   json excluded = json::object();
   for (const auto& [why, n] : r.excluded) excluded[std::string(unexplainedName(why))] = n;
   summary["photons_excluded"] = excluded;
@@ -318,6 +325,8 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
     x.update(figures(c.overall));
     x["codes_defined"] = c.codesAvailable;
     x["codes_used"] = c.codesUsed;
+    x["horizon_photons"] = c.horizon.directions;
+    x["horizon_lost"] = c.horizon.failures();
     x.update(intrinsicJson(c.intrinsicKnown, c.intrinsic));
     x["section"] = sectionOf(c.comparison, f);
     comparisons.push_back(x);

@@ -9,20 +9,25 @@ codecs=$(wc -l <"$TMP/names")
 grep -qx "oct8-rtn" "$TMP/names" || fail "oct8-rtn is not in bench --list"
 [[ $(tail -n 1 "$TMP/names") == float3 ]] || fail "float3 is not the last row"
 
-# CSV: the header, one row per codec and set, registry order, 13 fields, nothing on stderr.
+# CSV: the header, one row per codec and set, registry order, 14 fields, nothing on stderr.
 expect 0 "$POVCODEC" bench --count 500 --format csv
-header="codec,bits,set,mean_deg,rms_deg,max_deg,max_kind,sampled_max_deg,bound_deg,encode_ns,decode_ns,encode_vs_oct8,decode_vs_oct8"
+header="codec,bits,set,mean_deg,rms_deg,max_deg,max_kind,sampled_max_deg,bound_deg,horizon_share,encode_ns,decode_ns,encode_vs_oct8,decode_vs_oct8"
 [[ $(head -n 1 "$TMP/out") == "$header" ]] || fail "csv header: $(head -n 1 "$TMP/out")"
 rows=$(($(wc -l <"$TMP/out") - 1))
 [[ $rows -eq $((codecs * 3)) ]] || fail "csv has $rows rows, expected $((codecs * 3))"
 [[ -s "$TMP/err" ]] && fail "bench wrote to stderr without a terminal: $(head -c 300 "$TMP/err")"
-awk -F, 'NR > 1 && NF != 13 { bad = 1 } END { exit bad }' "$TMP/out" || fail "a csv row without 13 fields"
+awk -F, 'NR > 1 && NF != 14 { bad = 1 } END { exit bad }' "$TMP/out" || fail "a csv row without 14 fields"
 tail -n +2 "$TMP/out" | cut -d, -f1 | awk 'NR % 3 == 1' >"$TMP/order"
 cmp -s "$TMP/order" "$TMP/names" || fail "csv rows are not in registry order"
 tail -n +2 "$TMP/out" | cut -d, -f3 | head -n 3 | tr '\n' ' ' | grep -q "^uniform poles equator $" ||
   fail "sets are not uniform, poles, equator"
 contains "^oct8-rtn,16,uniform,.*,exact,.*,1\.0000,1\.0000$" "$TMP/out"
 contains "^float3,96,uniform,.*,sampled," "$TMP/out"
+# Horizon safety (horizon.h): FS264 keeps every direction on its side; legacy's theta byte 0
+# flattens the whole 1-degree band.
+checks=$((checks + 1))
+awk -F, '$1 == "fs264-nearest" && $10 != 0 { bad = 1 } $1 == "legacy-edge" && $10 != 1 { bad = 1 }
+         END { exit bad }' "$TMP/out" || fail "horizon_share: $(grep -E '^(fs264-nearest|legacy-edge),' "$TMP/out")"
 
 # One set, some codecs, in the order asked.
 expect 0 "$POVCODEC" bench --count 300 --set poles --codecs sf16,oct8-precise --format csv

@@ -1,5 +1,5 @@
-# povcodec scheme: the row tables of legacy, FS264 and tuned16, their code-space use and exact
-# errors.
+# povcodec scheme: the row tables of legacy, FS264 and tuned16, their code-space use, exact
+# errors and horizon safety.
 source "$SRC/tests/lib.sh"
 
 expect 0 "$POVCODEC" scheme fs264
@@ -9,19 +9,28 @@ contains "^  fs264-seed: max 0.6459[0-9]+ deg \(exact: " "$TMP/out"
 # Row 113, the first north of the equator: 458 codes from code 32768.
 contains "^  113   113    0.4000    0.0000    0.8000        458     32768" "$TMP/out"
 
-# tuned16 (tuned16.h): 243 rows, one coder (nearest, float table). Its exact max with that
-# table is 0.498411 (0.498409 with the trig centres, tuned16.h), mean 0.300243.
+# tuned16 (tuned16.h): 238 rows, none on the equator, one coder (nearest, float table). Its
+# exact max with that table is 0.500614 (0.500612 with the trig centres, tuned16.h), mean
+# 0.300764.
 expect 0 "$POVCODEC" scheme tuned16
-contains "^tuned16: 243 rows, 65536 of 65536 codes defined \(100.0% of the 16-bit code space\)$" "$TMP/out"
-contains "^  tuned16: max 0.498411 deg \(exact: .*mean 0.30024[0-9]+ deg over the sphere$" "$TMP/out"
-# Row 121, on the equator: 400 codes from code 32568, its worst case the sphere's (as in 111
-# of the 243 rows, to 6 decimals).
-contains "^  121   121    0.0000   -0.3563    0.3563        400     32568    0.6414[0-9]   0.4984[0-9]   0.3023[0-9]$" "$TMP/out"
+contains "^tuned16: 238 rows, 65536 of 65536 codes defined \(100.0% of the 16-bit code space\)$" "$TMP/out"
+contains "^  tuned16: max 0.500614 deg \(exact: .*mean 0.30076[0-9]+ deg over the sphere$" "$TMP/out"
+# Row 119, the first north of the equator (its mirror, row 118, the last south of it): 440
+# codes from code 32768, its cell from the equator up, its worst case the sphere's.
+contains "^  119   119    0.2885    0.0000    0.6831        440     32768    0.5589[0-9]   0.5006[0-9]   0.2890[0-9]$" "$TMP/out"
+# Horizon safety (horizon.h): no direction within 1 degree of the horizon decoded onto it or
+# across it, for tuned16 and both FS264 coders; legacy's theta byte 0 flattens them all.
+contains "^    horizon: 0 of 262144 directions within 1 deg of it lost \(0 decoded onto it, 0 across it\)$" "$TMP/out"
+expect 0 "$POVCODEC" scheme fs264
+checks=$((checks + 1))
+[[ $(grep -c "^    horizon: 0 of 262144 directions" "$TMP/out") -eq 2 ]] ||
+  fail "fs264: not both coders horizon-safe: $(grep horizon "$TMP/out")"
 
 expect 0 "$POVCODEC" scheme legacy
 contains "^legacy: 127 rows, 32131 of 65536 codes defined \(49.0% of the 16-bit code space\)$" "$TMP/out"
 contains "^  legacy-edge: max 2.0042[0-9]+ deg .*mean 0.978[0-9]+ deg" "$TMP/out"
 contains "^  legacy-centre: .*mean 0.498[0-9]+ deg" "$TMP/out"
+contains "^    horizon: 262144 of 262144 directions within 1 deg of it lost \(262144 decoded onto it, 0 across it\), all within 1.0000 deg of it$" "$TMP/out"
 
 # CSV: one line per row, LngCount adding up to the codes defined, LatBase the running sum.
 expect 0 "$POVCODEC" scheme fs264 --csv
@@ -36,7 +45,7 @@ base_columns = ["row", "row_code", "lat_deg", "lat_lo_deg", "lat_hi_deg", "lng_c
                 "cell_area_deg2"]
 for path, rows_, codes, coders in ((sys.argv[1], 226, 65536, ("fs264-nearest", "fs264-seed")),
                                    (sys.argv[2], 127, 32131, ("legacy-edge", "legacy-centre")),
-                                   (sys.argv[3], 243, 65536, ("tuned16",))):
+                                   (sys.argv[3], 238, 65536, ("tuned16",))):
     header = open(path).readline().strip().split(",")
     assert header == base_columns + [c + s for c in coders for s in ("_max_deg", "_mean_deg")], header
     rows = list(csv.DictReader(open(path)))

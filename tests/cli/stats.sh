@@ -71,7 +71,7 @@ for r in rows:
 PYEOF
 
 # A tuned16 map (converted here from the real mirror map): stats knows tuned16's own floor per
-# band: every band's worst case within 3e-6 of the scheme's 0.498411 (float table) and none
+# band: every band's worst case within 3e-6 of the scheme's 0.500614 (float table) and none
 # above it, band means 0.28 to 0.31 (the polar bands lowest).
 expect 0 "$POVCODEC" convert --to tuned16 "$MIRROR" "$TMP/mirror16.ph"
 expect 0 "$POVCODEC" stats "$TMP/mirror16.ph" --truth "$TRUTH" --format csv
@@ -81,8 +81,25 @@ rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["measure"] == "stored"
 assert len(rows) == 18 and all(r["scheme"] == "tuned16" for r in rows), rows
 for r in rows:
     assert r["intrinsic_max_deg"] and r["intrinsic_mean_deg"], r
-    assert 0.498408 <= float(r["intrinsic_max_deg"]) <= 0.4984115, r
+    assert 0.500611 <= float(r["intrinsic_max_deg"]) <= 0.5006145, r
     assert 0.28 < float(r["intrinsic_mean_deg"]) < 0.31, r
+PYEOF
+
+# Horizon safety (horizon.h) on grazing.pov, whose light reaches the floor from just above the
+# horizon: every stored legacy photon within 1 degree of it is decoded onto it (theta byte 0),
+# and converting that map to fs264 cannot bring the side back; fs264 encoding the truth keeps
+# every one.
+expect 0 "$POVCODEC" stats "$SCENE_MAPS/grazing.ph" --truth "$SRC/scenes/grazing.truth.json"
+contains "^  stored legacy-edge .* horizon lost ([1-9][0-9]*) of \1 " "$TMP/out"
+contains "^  transcoded fs264-nearest from legacy-edge .* horizon lost ([1-9][0-9]*) of \1 " "$TMP/out"
+contains "^  fresh fs264-nearest .* horizon lost 0 of [1-9][0-9]* " "$TMP/out"
+expect 0 "$POVCODEC" stats "$SCENE_MAPS/grazing.ph" --truth "$SRC/scenes/grazing.truth.json" --format json
+"$PY" - "$TMP/out" <<'PYEOF' || fail "stats json: horizon figures"
+import json, sys
+j = json.load(open(sys.argv[1]))
+c = {x["label"]: x for x in j["summary"]["comparisons"]}
+assert c["stored legacy-edge"]["horizon_lost"] == c["stored legacy-edge"]["horizon_photons"] > 0, c
+assert c["fresh fs264-nearest"]["horizon_lost"] == 0, c
 PYEOF
 
 # Bands of 5 degrees and one per FS264 row.

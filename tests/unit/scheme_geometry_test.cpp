@@ -45,7 +45,7 @@ TEST(Utilisation, CodesDefined) {
   EXPECT_EQ(coderGeometry("fs264-nearest")->rows.size(), 226u);
   EXPECT_EQ(coderGeometry("fs264-nearest")->utilisation(), 1.0);
   ASSERT_NE(coderGeometry("tuned16"), nullptr);
-  EXPECT_EQ(coderGeometry("tuned16")->rows.size(), 243u);
+  EXPECT_EQ(coderGeometry("tuned16")->rows.size(), 238u);
   EXPECT_EQ(coderGeometry("tuned16")->codesDefined, 65536u);
   EXPECT_EQ(coderGeometry("tuned16")->utilisation(), 1.0);
   EXPECT_EQ(coderGeometry("tuned16")->scheme, DirectionScheme::tuned16);
@@ -221,7 +221,8 @@ TEST(Utilisation, CellIntegralAgreesWithAFineGrid) {
 // (scheme_geometry_tables.h) from the exact computation: recompute them. On a mismatch the fresh
 // table is printed, ready to paste.
 TEST(Utilisation, TabulatedRowsAreTheExactOnes) {
-  for (const char* name : {"legacy-edge", "legacy-centre", "fs264-nearest", "tuned16"}) {
+  for (const char* name :
+       {"legacy-edge", "legacy-centre", "fs264-nearest", "tuned16", "tuned16-v1"}) {
     SCOPED_TRACE(name);
     const auto fresh = computeCoderGeometry(name);
     ASSERT_TRUE(fresh);
@@ -379,7 +380,7 @@ ClippedCells clipCells(const RingCode& ring, const DirectionCodec& codec) {
 
 // Every row of the nearest coders' geometry against the clipped cells: worst case, mean, mean
 // cell area; over the sphere, the max against the codec's own exact bound and the figures
-// tuned16.h states (0.498409 with the trig centres, which its float table moves to 0.498411).
+// tuned16.h states (0.500612 with the trig centres, which its float table moves to 0.500614).
 // With 1024 Simpson intervals the clipped row means agreed with scheme_geometry.cpp's to 2e-12
 // (measured once); the 128 used here pass at 1e-9, a real check: it caught scheme_geometry.cpp's
 // former one Gauss block per edge, 4.6e-7 deg off in tuned16's rows 1 and 241.
@@ -415,7 +416,7 @@ TEST(Utilisation, NearestRowsAgreeWithClippedCells) {
       EXPECT_NEAR(c.maxTrigDeg, kTuned16MaxDeg, 5e-7);
       EXPECT_NEAR(g.meanErrorDeg, kTuned16MeanDeg, 5e-7);
       EXPECT_NEAR(c.meanDeg, kTuned16MeanDeg, 5e-7);
-      EXPECT_NEAR(g.maxErrorDeg, 0.498411, 5e-7);  // the float table's, tuned16.h
+      EXPECT_NEAR(g.maxErrorDeg, 0.500614, 5e-7);  // the float table's, tuned16.h
     }
   }
 }
@@ -455,9 +456,11 @@ TEST(Utilisation, RowMaxReachedByDenseSampling) {
   const RingCode& ring = tuned16RingCode();
   const CoderGeometry& g = *coderGeometry("tuned16");
   const ClippedCells c = clipCells(ring, codec);
-  ASSERT_EQ(ring.lngCount()[163], 400u);  // the 400-code band's last row, then 350 (tuned16.h)
-  ASSERT_EQ(ring.lngCount()[164], 350u);
-  for (int r : {1, 2, 121, 163, 164, 241}) {
+  // Rows 118 and 119 astride the equator; 139, the 440-code band's last row, then 396
+  // (tuned16.h).
+  ASSERT_EQ(ring.lngCount()[139], 440u);
+  ASSERT_EQ(ring.lngCount()[140], 396u);
+  for (int r : {1, 2, 118, 119, 139, 140, 236}) {
     SCOPED_TRACE(r);
     const RowGeometry& row = g.rows[r];
     const Vec3 at = c.rowWorstAt[r];

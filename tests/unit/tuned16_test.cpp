@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
@@ -22,112 +23,150 @@ namespace {
 
 using test::Rng;
 
-constexpr int kEquatorRow = kTuned16RowCount / 2;
-
-TEST(Tuned16, TableFillsTheCodeSpaceAndIsSymmetric) {
-  const Tuned16Table& t = tuned16Table();
-  ASSERT_EQ(t.rowCount, 243);
-  uint32_t base = 0;
-  for (int r = 0; r < t.rowCount; ++r) {
-    EXPECT_EQ(t.latBase[r], base) << r;
-    base += t.lngCount[r];
-    const int m = t.rowCount - 1 - r;
-    EXPECT_EQ(t.lngCount[r], t.lngCount[m]) << r;
-    EXPECT_EQ(t.latitude[r], -t.latitude[m]) << r;
-    EXPECT_EQ(t.lngOffset[r], t.lngOffset[m]) << r;
-    EXPECT_TRUE(t.lngOffset[r] == 0.0 || t.lngOffset[r] == 0.5) << r;
-    if (r > 0) {
-      EXPECT_GT(t.latitude[r], t.latitude[r - 1]) << r;
-    }
-  }
-  EXPECT_EQ(base, 65536u);
-  EXPECT_EQ(t.latitude[kEquatorRow], 0.0);
-  EXPECT_EQ(t.latitude[t.rowCount - 1], kPi / 2);
-  EXPECT_EQ(t.lngCount[0], 1u);
-  EXPECT_EQ(t.lngCount[kEquatorRow], 400u);
-
-  const RingCode& c = tuned16RingCode();
-  EXPECT_EQ(c.codeCount(), 65536u);
-  EXPECT_EQ(c.rowCount(), 243);
-  EXPECT_TRUE(c.symmetric());
-  EXPECT_FALSE(c.uniform());
-  // ring_code.h's condition for the two-row nearest search (the constructor enforces it).
-  EXPECT_LT(c.roundingMaxErrorRad(), c.minRowGapRad());
+// The two tables: tuned16 (no row on the equator, horizon-safe) and tuned16-v1 (kept to read
+// old maps), each with its tool report.
+struct TableCase {
+  const char* name;
+  const Tuned16Table& table;
+  const RingCode& ring;
+  int rowCount;
+  bool equatorRow;
+  uint32_t firstNorthCount;  // codes of the first row at or north of the equator
+  const char* report;        // docs/...
+  double maxDeg, meanDeg;
+};
+std::vector<TableCase> tables() {
+  return {{"tuned16", tuned16Table(), tuned16RingCode(), kTuned16RowCount, false, 440,
+           "/docs/tuned16.txt", kTuned16MaxDeg, kTuned16MeanDeg},
+          {"tuned16-v1", tuned16V1Table(), tuned16V1RingCode(), kTuned16V1RowCount, true, 400,
+           "/docs/tuned16-v1.txt", kTuned16V1MaxDeg, kTuned16V1MeanDeg}};
 }
 
-// The table in docs/tuned16.txt (the tool's output) is the committed one, to the last bit.
-TEST(Tuned16, MatchesTheToolsReport) {
-  std::ifstream in(std::string(POVCODEC_SOURCE_DIR) + "/docs/tuned16.txt");
-  ASSERT_TRUE(in) << "docs/tuned16.txt";
-  const Tuned16Table& t = tuned16Table();
-  std::string line;
-  bool inTable = false, sawFigures = false;
-  int rows = 0;
-  while (std::getline(in, line)) {
-    if (line.rfind("  tuned16 ", 0) == 0) {
-      // "  tuned16   65536 codes  max 0.498409  mean 0.300243  ..."
-      std::istringstream f(line);
-      std::string name, codes, maxWord, meanWord;
-      double maxDeg = 0, meanDeg = 0;
-      f >> name >> codes >> codes >> maxWord >> maxDeg >> meanWord >> meanDeg;
-      EXPECT_EQ(maxDeg, kTuned16MaxDeg);
-      EXPECT_EQ(meanDeg, kTuned16MeanDeg);
-      sawFigures = true;
+TEST(Tuned16, TableFillsTheCodeSpaceAndIsSymmetric) {
+  EXPECT_EQ(kTuned16RowCount, 238);
+  EXPECT_EQ(kTuned16V1RowCount, 243);
+  for (const TableCase& tc : tables()) {
+    SCOPED_TRACE(tc.name);
+    const Tuned16Table& t = tc.table;
+    ASSERT_EQ(t.rowCount, tc.rowCount);
+    ASSERT_EQ(t.lngCount.size(), size_t(tc.rowCount));
+    uint32_t base = 0;
+    for (int r = 0; r < t.rowCount; ++r) {
+      EXPECT_EQ(t.latBase[r], base) << r;
+      base += t.lngCount[r];
+      const int m = t.rowCount - 1 - r;
+      EXPECT_EQ(t.lngCount[r], t.lngCount[m]) << r;
+      EXPECT_EQ(t.latitude[r], -t.latitude[m]) << r;
+      EXPECT_EQ(t.lngOffset[r], t.lngOffset[m]) << r;
+      EXPECT_TRUE(t.lngOffset[r] == 0.0 || t.lngOffset[r] == 0.5) << r;
+      if (r > 0) {
+        EXPECT_GT(t.latitude[r], t.latitude[r - 1]) << r;
+      }
     }
-    if (line.rfind("# the table", 0) == 0) {
-      inTable = true;
-      continue;
+    EXPECT_EQ(base, 65536u);
+    const int north = t.rowCount / 2;  // the equator row, or the first row north of it
+    EXPECT_EQ(t.latitude[north] == 0.0, tc.equatorRow);
+    if (!tc.equatorRow) {
+      EXPECT_GT(t.latitude[north], 0.0);
+      EXPECT_EQ(t.latBase[north], 32768u);  // each hemisphere holds half the codes
     }
-    if (!inTable || line.empty() || line[0] == '#') {
-      if (inTable && line.empty()) break;
-      continue;
-    }
-    std::istringstream f(line);
-    int k = -1;
-    double latDeg = 0, offset = -1;
-    std::string latRad;
-    unsigned count = 0, base = 0;
-    f >> k >> latDeg >> latRad >> count >> base >> offset;
-    ASSERT_EQ(k, rows);
-    ASSERT_LT(kEquatorRow + k, t.rowCount);
-    const int r = kEquatorRow + k;
-    EXPECT_EQ(std::strtod(latRad.c_str(), nullptr), t.latitude[r]) << k;
-    EXPECT_EQ(count, t.lngCount[r]) << k;
-    EXPECT_EQ(base, t.latBase[r]) << k;
-    EXPECT_EQ(offset, t.lngOffset[r]) << k;
-    ++rows;
+    EXPECT_EQ(t.latitude[t.rowCount - 1], kPi / 2);
+    EXPECT_EQ(t.lngCount[0], 1u);
+    EXPECT_EQ(t.lngCount[north], tc.firstNorthCount);
+
+    const RingCode& c = tc.ring;
+    EXPECT_EQ(c.codeCount(), 65536u);
+    EXPECT_EQ(c.rowCount(), tc.rowCount);
+    EXPECT_TRUE(c.symmetric());
+    EXPECT_FALSE(c.uniform());
+    // ring_code.h's condition for the two-row nearest search (the constructor enforces it).
+    EXPECT_LT(c.roundingMaxErrorRad(), c.minRowGapRad());
   }
-  EXPECT_EQ(rows, kEquatorRow + 1);
-  EXPECT_TRUE(sawFigures);
+}
+
+// The table in docs/tuned16.txt (the tool's output) is the committed one, to the last bit; so is
+// tuned16-v1's in docs/tuned16-v1.txt.
+TEST(Tuned16, MatchesTheToolsReport) {
+  for (const TableCase& tc : tables()) {
+    SCOPED_TRACE(tc.name);
+    std::ifstream in(std::string(POVCODEC_SOURCE_DIR) + tc.report);
+    ASSERT_TRUE(in) << tc.report;
+    const Tuned16Table& t = tc.table;
+    const int north = t.rowCount / 2;
+    const std::string figuresLine = "  " + std::string(tc.name) + " ";
+    std::string line;
+    bool inTable = false, sawFigures = false;
+    int rows = 0;
+    while (std::getline(in, line)) {
+      if (line.rfind(figuresLine, 0) == 0) {
+        // "  tuned16   65536 codes  max 0.500612  mean 0.300764  ..."
+        std::istringstream f(line);
+        std::string name, codes, maxWord, meanWord;
+        double maxDeg = 0, meanDeg = 0;
+        f >> name >> codes >> codes >> maxWord >> maxDeg >> meanWord >> meanDeg;
+        EXPECT_EQ(maxDeg, tc.maxDeg);
+        EXPECT_EQ(meanDeg, tc.meanDeg);
+        sawFigures = true;
+      }
+      if (line.rfind("# the table", 0) == 0) {
+        inTable = true;
+        continue;
+      }
+      if (!inTable || line.empty() || line[0] == '#') {
+        if (inTable && line.empty()) break;
+        continue;
+      }
+      std::istringstream f(line);
+      int k = -1;
+      double latDeg = 0, offset = -1;
+      std::string latRad;
+      unsigned count = 0, base = 0;
+      f >> k >> latDeg >> latRad >> count >> base >> offset;
+      ASSERT_EQ(k, rows);
+      ASSERT_LT(north + k, t.rowCount);
+      const int r = north + k;
+      EXPECT_EQ(std::strtod(latRad.c_str(), nullptr), t.latitude[r]) << k;
+      EXPECT_EQ(count, t.lngCount[r]) << k;
+      EXPECT_EQ(base, t.latBase[r]) << k;
+      EXPECT_EQ(offset, t.lngOffset[r]) << k;
+      ++rows;
+    }
+    EXPECT_EQ(rows, t.rowCount - north);
+    EXPECT_TRUE(sawFigures);
+  }
 }
 
 TEST(Tuned16, ExactWorstCaseAndMean) {
-  const RingCode& c = tuned16RingCode();
-  const RingWorstCase trig = c.exactMaxError(RingEncoder::nearest, RingDecoder::trig);
-  const RingWorstCase f32 = c.exactMaxError(RingEncoder::nearest, RingDecoder::tableF32);
-  EXPECT_NEAR(trig.maxDeg, kTuned16MaxDeg, 5e-7);
-  EXPECT_NEAR(f32.maxDeg, trig.maxDeg, 1e-5);  // the float table moves codes by < 5e-8 rad
-  EXPECT_NEAR(c.exactMaxError(RingEncoder::nearestReference, RingDecoder::trig).maxDeg, trig.maxDeg,
-              1e-12);
-  EXPECT_NEAR(findCodec("tuned16")->maxError().maxDeg, f32.maxDeg, 1e-12);
-  // The target, and better than FS264 on both counts.
-  EXPECT_LE(trig.maxDeg, 0.55);
-  EXPECT_LT(trig.maxDeg,
-            fs264RingCode().exactMaxError(RingEncoder::nearest, RingDecoder::trig).maxDeg - 0.07);
+  for (const TableCase& tc : tables()) {
+    SCOPED_TRACE(tc.name);
+    const RingCode& c = tc.ring;
+    const RingWorstCase trig = c.exactMaxError(RingEncoder::nearest, RingDecoder::trig);
+    const RingWorstCase f32 = c.exactMaxError(RingEncoder::nearest, RingDecoder::tableF32);
+    EXPECT_NEAR(trig.maxDeg, tc.maxDeg, 5e-7);
+    EXPECT_NEAR(f32.maxDeg, trig.maxDeg, 1e-5);  // the float table moves codes by < 5e-8 rad
+    EXPECT_NEAR(c.exactMaxError(RingEncoder::nearestReference, RingDecoder::trig).maxDeg,
+                trig.maxDeg, 1e-12);
+    EXPECT_NEAR(findCodec(tc.name)->maxError().maxDeg, f32.maxDeg, 1e-12);
+    // The target, and better than FS264 on both counts.
+    EXPECT_LE(trig.maxDeg, 0.55);
+    EXPECT_LT(
+        trig.maxDeg,
+        fs264RingCode().exactMaxError(RingEncoder::nearest, RingDecoder::trig).maxDeg - 0.065);
 
-  // The mean over 2^20 spherical Fibonacci directions (a fixed, evenly spread sample) matches
-  // the exact integral the tool reports; FS264's mean is 0.301947.
-  constexpr int kCount = 1 << 20;
-  const double golden = (std::sqrt(5.0) - 1) / 2;
-  double sum = 0;
-  for (int i = 0; i < kCount; ++i) {
-    const double y = 1 - (2.0 * i + 1) / kCount, r = std::sqrt(1 - y * y);
-    const double f = i * golden, lng = 2 * kPi * (f - std::floor(f));
-    const Vec3 v{r * std::cos(lng), y, r * std::sin(lng)};
-    sum += angleDeg(v, c.decodeTrig(c.encodeNearest(v)));
+    // The mean over 2^20 spherical Fibonacci directions (a fixed, evenly spread sample) matches
+    // the exact integral the tool reports; FS264's mean is 0.301947.
+    constexpr int kCount = 1 << 20;
+    const double golden = (std::sqrt(5.0) - 1) / 2;
+    double sum = 0;
+    for (int i = 0; i < kCount; ++i) {
+      const double y = 1 - (2.0 * i + 1) / kCount, r = std::sqrt(1 - y * y);
+      const double f = i * golden, lng = 2 * kPi * (f - std::floor(f));
+      const Vec3 v{r * std::cos(lng), y, r * std::sin(lng)};
+      sum += angleDeg(v, c.decodeTrig(c.encodeNearest(v)));
+    }
+    EXPECT_NEAR(sum / kCount, tc.meanDeg, 2e-5);
+    EXPECT_LE(tc.meanDeg, 0.3019);
   }
-  EXPECT_NEAR(sum / kCount, kTuned16MeanDeg, 2e-5);
-  EXPECT_LE(kTuned16MeanDeg, 0.3019);
 }
 
 TEST(Tuned16, EveryCodeDecodesAndEncodesBack) {

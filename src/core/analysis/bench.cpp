@@ -115,6 +115,19 @@ ErrorStats measureErrors(BenchCodec& codec, std::span<const Vec3> directions) {
   return {sum / n, std::sqrt(sum2 / n), worst};
 }
 
+HorizonSafety measureHorizon(BenchCodec& codec, std::span<const Vec3> directions) {
+  constexpr size_t kChunk = 1 << 16;
+  std::vector<Vec3> decoded(std::min(kChunk, directions.size()));
+  HorizonSafety s;
+  for (size_t first = 0; first < directions.size(); first += kChunk) {
+    const auto in = directions.subspan(first, std::min(kChunk, directions.size() - first));
+    codec.encodeMany(in);
+    codec.decodeMany(std::span(decoded.data(), in.size()));
+    for (size_t i = 0; i < in.size(); ++i) s.add(in[i], decoded[i]);
+  }
+  return s;
+}
+
 Result<BenchReport> runBench(const BenchOptions& o) {
   auto made = makeBenchCodecs(o.codecs);
   if (!made) return povcodec::unexpected(made.error());
@@ -143,8 +156,11 @@ Result<BenchReport> runBench(const BenchOptions& o) {
   for (DirectionSet s : o.sets) directions.push_back(makeDirections(s, o.count, o.seed));
 
   // Accuracy.
+  const std::vector<Vec3> nearHorizon = horizonDirections();
   for (size_t c = 0; c < reported; ++c) {
     const ErrorBound bound = codecs[c]->maxError();
+    say("horizon: " + codecs[c]->name());
+    const HorizonSafety horizon = measureHorizon(*codecs[c], nearHorizon);
     for (size_t s = 0; s < nSets; ++s) {
       say("accuracy: " + codecs[c]->name() + ", " + std::string(directionSetName(o.sets[s])));
       const ErrorStats e = measureErrors(*codecs[c], directions[s]);
@@ -154,6 +170,7 @@ Result<BenchReport> runBench(const BenchOptions& o) {
       row.set = o.sets[s];
       row.meanDeg = e.meanDeg, row.rmsDeg = e.rmsDeg, row.sampledMaxDeg = e.maxDeg;
       row.bound = bound;
+      row.horizon = horizon;
       report.rows.push_back(row);
     }
   }

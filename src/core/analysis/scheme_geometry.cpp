@@ -282,7 +282,10 @@ struct VertexSlot {
   double x, y, z;
   Vec3 vec() const { return {x, y, z}; }
 };
-constexpr uint8_t kMaxVertices = 16;  // slots per Voronoi cell; FS264's have at most 8
+constexpr uint32_t kMaxVertices = 16;  // slots per Voronoi cell; FS264's have at most 8
+// A pole's cell has a vertex per code of the row next to it (tuned16: 56), some found twice: it
+// gets 4 slots per code of that row. No cell may have more than this.
+constexpr uint32_t kMaxCellVertices = 1024;
 
 // atan(t) for t >= 0: its series where t is small (every Voronoi edge of a 16-bit code is within
 // 0.6 degrees of its site, t < 0.011, where 8 terms leave < 1e-19), std::atan beyond.
@@ -307,18 +310,18 @@ std::pair<double, double> voronoiIntegrals(Vec3 site, std::span<const VertexSlot
   const Vec3 e1 = normalized(cross(site, helper));
   const Vec3 e2 = cross(site, e1);
   // The vertices in fan order (indices and angles only: this runs once per code).
-  std::array<Vec3, kMaxVertices> vertices;
+  std::array<Vec3, kMaxCellVertices> vertices;
   for (size_t i = 0; i < slots.size(); ++i) vertices[i] = slots[i].vec();
-  std::array<double, kMaxVertices> angle;
-  std::array<uint8_t, kMaxVertices> order;
+  std::array<double, kMaxCellVertices> angle;
+  std::array<uint16_t, kMaxCellVertices> order;
   size_t m = slots.size();
   for (size_t i = 0; i < m; ++i) {
     angle[i] = std::atan2(dot(vertices[i], e2), dot(vertices[i], e1));
-    order[i] = static_cast<uint8_t>(i);
+    order[i] = static_cast<uint16_t>(i);
   }
   std::sort(order.begin(), order.begin() + m,
-            [&](uint8_t a, uint8_t b) { return angle[a] < angle[b]; });
-  auto same = [&](uint8_t a, uint8_t b) { return length(vertices[a] - vertices[b]) < 1e-12; };
+            [&](uint16_t a, uint16_t b) { return angle[a] < angle[b]; });
+  auto same = [&](uint16_t a, uint16_t b) { return length(vertices[a] - vertices[b]) < 1e-12; };
   // The same vertex found from more than one triple (co-circular codes).
   m = std::unique(order.begin(), order.begin() + m, same) - order.begin();
   while (m > 1 && same(order[0], order[m - 1])) --m;
@@ -353,14 +356,26 @@ std::pair<double, double> voronoiIntegrals(Vec3 site, std::span<const VertexSlot
 CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring,
                               DirectionScheme scheme) {
   CoderGeometry g = ringRows(codec, ring, scheme);
-  // Each cell's vertices, a fixed number of slots per cell (one allocation, not 65536).
-  const auto vertices =
-      std::make_unique_for_overwrite<VertexSlot[]>(size_t{ring.codeCount()} * kMaxVertices);
-  std::vector<uint8_t> vertexCount(ring.codeCount(), 0);
+  // Each cell's vertices, kMaxVertices slots per cell, more for a pole's (one allocation, not
+  // 65536): cell k's slots start at first[k].
+  const uint32_t codes = ring.codeCount();
+  std::vector<size_t> first(size_t{codes} + 1, 0);
+  for (uint32_t k = 0; k < codes; ++k) {
+    const int r = ring.rowOf(k);
+    uint32_t slots = kMaxVertices;
+    if (ring.lngCount()[r] == 1) {
+      const int next = r == 0 ? 1 : r - 1;
+      slots = std::max(slots, 4 * ring.lngCount()[next]);
+    }
+    if (slots > kMaxCellVertices) throw std::logic_error("Voronoi cell with too many vertices");
+    first[k + 1] = first[k] + slots;
+  }
+  const auto vertices = std::make_unique_for_overwrite<VertexSlot[]>(first[codes]);
+  std::vector<uint32_t> vertexCount(codes, 0);
   ring.forEachVoronoiVertex([&](Vec3 v, uint32_t k) {
-    if (vertexCount[k] == kMaxVertices)
+    if (first[k] + vertexCount[k] == first[k + 1])
       throw std::logic_error("Voronoi cell with too many vertices");
-    vertices[size_t{k} * kMaxVertices + vertexCount[k]++] = {v.x, v.y, v.z};
+    vertices[first[k] + vertexCount[k]++] = {v.x, v.y, v.z};
     RowGeometry& row = g.rows[ring.rowOf(k)];
     row.maxErrorDeg = std::max(row.maxErrorDeg, angleDeg(v, codec.decode(k)));
   });
@@ -371,8 +386,8 @@ CoderGeometry nearestGeometry(const DirectionCodec& codec, const RingCode& ring,
     double error = 0, area = 0;
     for (uint32_t j = 0; j < row.lngCount; ++j) {
       const uint32_t k = row.latBase + j;
-      const auto [e, a] = voronoiIntegrals(
-          ring.decodeTrig(k), std::span(vertices.get() + size_t{k} * kMaxVertices, vertexCount[k]));
+      const auto [e, a] = voronoiIntegrals(ring.decodeTrig(k),
+                                           std::span(vertices.get() + first[k], vertexCount[k]));
       error += e;
       area += a;
     }
@@ -489,7 +504,7 @@ std::optional<CoderGeometry> computeCoderGeometry(std::string_view codecName) {
   if (codecName == "legacy-edge") return legacyGeometry(LegacyDecode::edge);
   if (codecName == "legacy-centre") return legacyGeometry(LegacyDecode::centre);
   if (codecName != "fs264-seed" && codecName != "fs264-nearest" && codecName != "tuned16" &&
-      codecName != "oct12-rtn")
+      codecName != "tuned16-v1" && codecName != "oct12-rtn")
     return std::nullopt;
   const DirectionCodec* codec = findCodec(codecName);
   if (!codec) return std::nullopt;
@@ -498,6 +513,8 @@ std::optional<CoderGeometry> computeCoderGeometry(std::string_view codecName) {
   if (codecName == "fs264-seed") return roundingGeometry(*codec, fs264RingCode());
   if (codecName == "tuned16")
     return nearestGeometry(*codec, tuned16RingCode(), DirectionScheme::tuned16);
+  if (codecName == "tuned16-v1")
+    return nearestGeometry(*codec, tuned16V1RingCode(), DirectionScheme::tuned16);
   return nearestGeometry(*codec, fs264RingCode(), DirectionScheme::fs264);
 }
 
@@ -516,6 +533,10 @@ const CoderGeometry* coderGeometry(std::string_view codecName) {
   if (codecName == "tuned16")
     if (const DirectionCodec* codec = findCodec(codecName))
       g = tabulatedRing(*codec, tuned16RingCode(), DirectionScheme::tuned16, tables::kTuned16,
+                        false);
+  if (codecName == "tuned16-v1")
+    if (const DirectionCodec* codec = findCodec(codecName))
+      g = tabulatedRing(*codec, tuned16V1RingCode(), DirectionScheme::tuned16, tables::kTuned16V1,
                         false);
   if (!g) g = computeCoderGeometry(codecName);
   if (!g) return nullptr;

@@ -86,6 +86,7 @@ struct Plan {
   std::vector<CodeSet> usedInBand;
   std::optional<CodeSet> used;
   ErrorFigures overall;
+  HorizonSafety horizon;
   std::vector<double> imageSum;  // per pixel: sum of errors
 
   uint32_t translate(uint32_t code) const {
@@ -414,6 +415,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
         continue;
       }
       ++report.measured;
+      if (truth->y == 0) ++report.referenceOnHorizon;
       const size_t band = o.bands.bandOf(latitudeDeg(*truth));
       const size_t pixel = pixels ? imagePixel(*truth, o.imageHeight) : 0;
       if (pixels) imageCount[pixel] += 1;
@@ -424,6 +426,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
         if (p.comparison.measure == Measure::fresh) c = p.measured->encode(*truth);
         const double err = angleDeg(*truth, (*p.decoded)[c]);
         p.bands[band].add(err);
+        p.horizon.add(*truth, (*p.decoded)[c]);
         p.usedInBand[band].insert(c);
         p.used->insert(c);
         if (pixels) p.imageSum[pixel] += err;
@@ -451,6 +454,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     }
     if (withTruth) continue;
     const Vec3 ref = reference[c];
+    if (ref.y == 0) report.referenceOnHorizon += n;
     const size_t band = o.bands.bandOf(latitudeDeg(ref));
     const size_t pixel = pixels ? imagePixel(ref, o.imageHeight) : 0;
     if (pixels) imageCount[pixel] += n;
@@ -458,6 +462,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
       const uint32_t t = p.translate(c);
       const double err = angleDeg(ref, (*p.decoded)[t]);
       p.bands[band].add(err, n);
+      p.horizon.add(ref, (*p.decoded)[t], n);
       p.usedInBand[band].insert(t);
       p.used->insert(t);
       if (pixels) p.imageSum[pixel] += err * n;
@@ -483,6 +488,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     if (g) s.intrinsic = {g->meanErrorDeg, g->maxErrorDeg};
     s.codesAvailable = codesDefined(p.measuredScheme);
     s.codesUsed = p.used->size();
+    s.horizon = p.horizon;
     for (size_t b = 0; b < nBands; ++b) {
       BandStats bs;
       bs.error = p.bands[b];

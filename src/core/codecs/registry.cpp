@@ -37,8 +37,9 @@ Codecs legacyCodecs() {
 
 Codecs smithCodecs() {
   Codecs r;
-  r.push_back(makeSmith16Codec());  // Smith, Petrova & Schaefer 2012 (smith.h)
-  r.push_back(makeTuned16Codec());  // the ring table searched for its worst case (tuned16.h)
+  r.push_back(makeSmith16Codec());    // Smith, Petrova & Schaefer 2012 (smith.h)
+  r.push_back(makeTuned16Codec());    // the ring table searched for its worst case (tuned16.h)
+  r.push_back(makeTuned16V1Codec());  // its first table, kept to read maps written with it
   return r;
 }
 
@@ -66,7 +67,7 @@ std::vector<Group>& groups() {
     v[1].make = makeFs264Codecs;
     v[2].names = {"fs12", "fs14", "fs18", "fs20", "fs22", "fs24"};
     v[2].make = makeFsFamilyCodecs;
-    v[3].names = {"smith16", "tuned16"};
+    v[3].names = {"smith16", "tuned16", "tuned16-v1"};
     v[3].make = smithCodecs;
     v[4].names = {"oct8-rtn",      "oct8-precise", "oct10-rtn",  "oct10-precise", "oct12-rtn",
                   "oct12-precise", "sf16",         "sf16-table", "snorm8x3"};

@@ -9,6 +9,8 @@
 //    a load that comes and goes reaches all codecs alike. (This machine also changes speed by
 //    up to 1.5x for stretches of milliseconds to seconds with no load to show for it: short
 //    batches and many rounds give every codec many chances at the fast phase.)
+//  - horizon safety (horizon.h): the share of directions within 1 degree of the horizon that
+//    decode to y = 0 or across it, on horizonDirections() (the same for every set);
 //  - the speeds as ratios to oct8-rtn timed in the same run: oct8-rtn's ns / this codec's ns,
 //    so above 1 is faster than oct8-rtn. Compare ratios between runs, not raw nanoseconds.
 // Everything runs on the calling thread: the figures do not depend on the thread count.
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "povcodec/analysis/direction_sets.h"
+#include "povcodec/analysis/horizon.h"
 #include "povcodec/codec.h"
 #include "povcodec/error.h"
 
@@ -84,6 +87,7 @@ struct BenchRow {
   double meanDeg = 0, rmsDeg = 0;
   double sampledMaxDeg = 0;  // largest error seen on this set
   ErrorBound bound;          // the codec's stated bound (all inputs)
+  HorizonSafety horizon;     // the codec's, on horizonDirections() (not per set)
   double encodeNs = 0, decodeNs = 0;
   double encodeVsBaseline = 0, decodeVsBaseline = 0;  // baseline ns / this ns; NaN if untimed
 
@@ -108,5 +112,8 @@ struct ErrorStats {
   double meanDeg = 0, rmsDeg = 0, maxDeg = 0;
 };
 ErrorStats measureErrors(BenchCodec& codec, std::span<const Vec3> directions);
+
+// Horizon safety (horizon.h) of d -> decode(encode(d)) over directions (horizonDirections()).
+HorizonSafety measureHorizon(BenchCodec& codec, std::span<const Vec3> directions);
 
 }  // namespace povcodec

@@ -32,6 +32,7 @@
 #include <string_view>
 #include <vector>
 
+#include "povcodec/analysis/horizon.h"
 #include "povcodec/analysis/latitude_bands.h"
 #include "povcodec/analysis/scheme_geometry.h"
 #include "povcodec/codec.h"
@@ -93,6 +94,9 @@ struct ComparisonStats {
   uint64_t codesUsed = 0;
   IntrinsicError intrinsic;     // over the sphere
   bool intrinsicKnown = false;  // scheme_geometry.h knows the scheme's cells
+  // Of the photons whose reference direction is within 1 degree of the horizon (horizon.h),
+  // those this comparison's direction puts on it (y = 0) or across it.
+  HorizonSafety horizon;
 };
 
 // An equirectangular picture over the sphere: width = 2 x height, row 0 at the +Y pole
@@ -141,7 +145,10 @@ struct StatsReport {
   std::string reference;  // "truth", "exact", or the coder that decoded the map's codes
   uint64_t surface = 0;   // photons read per included section
   uint64_t media = 0;
-  uint64_t measured = 0;       // photons in every figure (all read, less those excluded)
+  uint64_t measured = 0;  // photons in every figure (all read, less those excluded)
+  // Of those, photons whose reference direction is exactly horizontal (y = 0): without a truth,
+  // stored codes that decode so (legacy's theta byte 0), whose side of the horizon is lost.
+  uint64_t referenceOnHorizon = 0;
   uint64_t distinctCodes = 0;  // distinct stored codes
   // Codes the scheme never writes (legacy's outside POV-Ray's range, oct24's from 4095^2 up),
   // decoded as legacy.h and octahedral.h say.

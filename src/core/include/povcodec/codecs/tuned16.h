@@ -3,61 +3,85 @@
 // (issue 8, item 3). Found by tools/tune_ring_table.cpp, whose header explains the search;
 // docs/tuned16.txt is its output: every candidate it evaluated and this table.
 //
+// The table has an even number of rows and none on the equator (issue 28): every direction
+// keeps the side of the horizon it came from (horizon.h; tests/unit/horizon_test.cpp proves it
+// over every cell), where a row at latitude 0 decodes every direction within half a row gap of
+// the horizon to exactly horizontal, and POV-Ray's gather then drops those photons from a floor.
+// The first tuned16 table had such a row; it is kept as tuned16-v1 (below) to read maps written
+// with it.
+//
 // Exact figures (nearest encoder; degrees; the mean over uniform directions):
-//   tuned16           max 0.498409 (0.498411 with the float table)   mean 0.300243
+//   tuned16           max 0.500612 (0.500614 with the float table)   mean 0.300764
+//   tuned16-v1        max 0.498409 (0.498411)                        mean 0.300243
 //   fs264-nearest     max 0.568874                                   mean 0.301947
 //   smith16 (nearest) max 0.562227                                   mean 0.301910
 //   any 2^16 codes    max >= 0.492223 (hexagonal covering)           mean >= 0.2984
-// so 12.4% below FS264's worst case and 1.3% above the hexagonal covering, which no code can
-// beat. The published 16-bit schemes: spherical Fibonacci 0.611 / 0.3029, octahedral (precise)
-// 0.635 / 0.3136, Smith et al. 2012 0.5624 / 0.3036 (its own rounding encoder).
+// so 12.0% below FS264's worst case and 1.7% above the hexagonal covering, which no code can
+// beat; giving up the equator row cost 0.44% of the worst case and 0.17% of the mean. The
+// published 16-bit schemes: spherical Fibonacci 0.611 / 0.3029, octahedral (precise) 0.635 /
+// 0.3136, Smith et al. 2012 0.5624 / 0.3036 (its own rounding encoder).
 //
-// The structure (243 rows, mirror-symmetric, row 121 on the equator, one code at each pole):
-// bands of rows with equal counts, each row half a cell from its neighbours (offset 0 or 1/2),
-// so that the codes sit on a staggered, nearly hexagonal lattice; the rows of a band spread
-// apart as their spacing shrinks with cos(lat). Between bands the count drops by a ratio that
-// keeps a large common factor, 400 -> 350 -> 300 -> 250 -> 200 -> 160 -> 128 -> ..., which
-// makes the transition strip a short repeating pattern that avoids the worst phase (lined-up
-// codes) a coprime pair of counts meets somewhere. North half, counts and first rows:
-//   400 (the equator and 42 rows up, to 31.5 deg), 350 (32.1), 300 (42.0), 250 (51.9),
-//   200 (59.5), 160 (66.2), 128 (71.5), 112, 96, 80, 70, 56, 48, 40, 32, 28, 22, 17, 13, pole.
+// The structure (238 rows, mirror-symmetric, rows 118 and 119 at -+0.2885 degrees, one code at
+// each pole): bands of rows with equal counts, each row half a cell from its neighbours (offset
+// 0 or 1/2), so that the codes sit on a staggered, nearly hexagonal lattice; the rows of a band
+// spread apart as their spacing shrinks with cos(lat). The two rows astride the equator are
+// mirror images, so lined up (rectangular cells): they sit closer to it than a staggered pair
+// would. Between bands the count drops by a ratio that keeps a large common factor,
+// 440 -> 396 -> 352 -> 308 -> 264 -> 220 -> 176 -> 154 -> ..., which makes the transition strip a
+// short repeating pattern that avoids the worst phase (lined-up codes) a coprime pair of counts
+// meets somewhere. North half, counts and first rows:
+//   440 (from 0.29 deg, 21 rows), 396 (16.8), 352 (30.6), 308 (40.5), 264 (49.7), 220 (56.5),
+//   176 (63.3), 154 (68.5), 132, 110, 90, 72, 60, 48, 43, 36, 31, 27, 22, 16, 56 (89.0: the
+//   codes left over, the search's last row), pole.
 // The latitudes are the search's, fixed in tuned16.cpp as exact doubles (docs/tuned16.txt
-// lists them); ring_code.h's condition for the nearest encoders holds: Eseed 0.5740 < the
-// smallest row gap 0.5763 degrees.
+// lists them); ring_code.h's condition for the nearest encoders holds: Eseed 0.5763 < the
+// smallest row gap 0.5771 degrees.
 //
 // Codes run row by row from the south pole (ring_code.h): code 0 is the south pole, which is
 // also what NaN, infinite or zero input encodes to. Decoding: the float table of one hemisphere
-// (2^15 + 200 entries), the other hemisphere by mirroring y, like fs264Decode.
+// (2^15 entries), the other hemisphere by mirroring y, like fs264Decode.
+//
+// tuned16-v1: the first table (243 rows, row 121 on the equator, covering +-0.356 degrees),
+// docs/tuned16-v1.txt (tune_ring_table --equator-row). A map's trailer names its scheme by id and
+// checksums its table (format/trailer.h): tuned16-v1 maps keep their id and checksum and are read
+// (info, stats, compare, convert from it, POV-Ray's load_file) with this table; new maps are
+// written with tuned16.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "povcodec/codecs/ring_code.h"
 #include "povcodec/vec3.h"
 
 namespace povcodec {
 
-inline constexpr int kTuned16RowCount = 243;
+inline constexpr int kTuned16RowCount = 238;
+inline constexpr int kTuned16V1RowCount = 243;
 inline constexpr uint32_t kTuned16CodeCount = 65536;
 inline constexpr uint16_t kTuned16InvalidInputCode = 0;
-// RingCode::exactMaxError(nearest, trig) and the exact mean (docs/tuned16.txt), degrees.
-inline constexpr double kTuned16MaxDeg = 0.498409;
-inline constexpr double kTuned16MeanDeg = 0.300243;
+// RingCode::exactMaxError(nearest, trig) and the exact mean (docs/tuned16.txt,
+// docs/tuned16-v1.txt), degrees.
+inline constexpr double kTuned16MaxDeg = 0.500612;
+inline constexpr double kTuned16MeanDeg = 0.300764;
+inline constexpr double kTuned16V1MaxDeg = 0.498409;
+inline constexpr double kTuned16V1MeanDeg = 0.300243;
 
 struct Tuned16Table {
-  int rowCount = kTuned16RowCount;
-  std::array<uint16_t, kTuned16RowCount> lngCount{};  // codes per row, row 0 = south pole
-  std::array<uint16_t, kTuned16RowCount> latBase{};   // sum of the earlier rows' counts
-  std::array<double, kTuned16RowCount> latitude{};    // radians, south to north
-  std::array<double, kTuned16RowCount> lngOffset{};   // cells: 0 or 0.5 (ring_code.h)
+  int rowCount = 0;
+  std::vector<uint16_t> lngCount;  // codes per row, row 0 = south pole
+  std::vector<uint16_t> latBase;   // sum of the earlier rows' counts
+  std::vector<double> latitude;    // radians, south to north
+  std::vector<double> lngOffset;   // cells: 0 or 0.5 (ring_code.h)
 };
 const Tuned16Table& tuned16Table();
+const Tuned16Table& tuned16V1Table();
 
-// The same table for RingCode, and the ring code itself (decoders, exact bounds).
+// The same table for RingCode, and the ring codes themselves (decoders, exact bounds).
 RingTable tuned16RingTable();
 const RingCode& tuned16RingCode();
+const RingCode& tuned16V1RingCode();
 
 // The nearest code (ring_code.h's fast encoder); NaN, infinite or zero gives code 0.
 uint16_t tuned16Encode(Vec3 d);
@@ -66,7 +90,8 @@ Vec3 tuned16Decode(uint16_t code);
 // cos and sin in double: the reference.
 Vec3 tuned16DecodeTrig(uint16_t code);
 
-// Registry entry "tuned16": nearest encoder, float hemisphere table.
+// Registry entries "tuned16" and "tuned16-v1": nearest encoder, float hemisphere table.
 std::unique_ptr<DirectionCodec> makeTuned16Codec();
+std::unique_ptr<DirectionCodec> makeTuned16V1Codec();
 
 }  // namespace povcodec
