@@ -59,9 +59,9 @@
 //
 // Exactness: the worst case of a strip is its farthest Voronoi vertex: each edge between two
 // neighbours in a row, with the code of the other row whose circumcircle through the edge is
-// empty (the candidate whose circumcentre is farthest toward the edge's row). ring_code.h shows
-// these triangles are all of the Delaunay triangulation once Eseed < the row gap (checked). The
-// mean integrates the distance exactly over the Voronoi cells: each cell splits at its edges'
+// empty (the candidate whose circumcentre is farthest toward the edge's row). docs/ring-code.md
+// shows these triangles are all of the Delaunay triangulation once Eseed < the row gap (checked).
+// The mean integrates the distance exactly over the Voronoi cells: each cell splits at its edges'
 // midpoints into right spherical triangles (code P, edge midpoint M, vertex V); in polar
 // coordinates about P the distance integrates to the integral over the angle of
 // sin R - R cos R, R(theta) = atan(tan|PM| / cos theta), analytic in theta, so Gauss-Legendre
@@ -79,6 +79,7 @@
 #include <optional>
 #include <vector>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/ring_code.h"
 #include "povcodec/codecs/smith.h"

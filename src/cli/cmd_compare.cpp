@@ -171,7 +171,7 @@ Command setupCompare(CLI::App& root) {
       ->capture_default_str();
   addLegacyDecode(app, f->legacyDecode);
   f->read.add(app);
-  const auto schemes = CLI::IsMember({"auto", "legacy", "fs264", "tuned16"});
+  const auto schemes = CLI::IsMember(schemeNames({"auto"}));
   const auto orders = CLI::IsMember({"auto", "little", "big"});
   app->add_option("--from-a", f->fromA, "Direction scheme of A alone, over --from")->check(schemes);
   app->add_option("--from-b", f->fromB, "Direction scheme of B alone, over --from")->check(schemes);

@@ -204,7 +204,7 @@ Command setupConvert(CLI::App& root) {
   app->add_flag("-n,--no-clobber", f->noClobber, "Refuse an existing OUT (exit 3, OUT untouched)");
   app->add_option("--to", f->to, "Direction scheme to write")
       ->required()
-      ->check(CLI::IsMember({"legacy", "fs264", "tuned16", "oct24"}));
+      ->check(CLI::IsMember(schemeNames()));
   app->add_option("--exact", f->exact,
                   "Exact-direction file of IN (POV-Ray's save_exact; format in the README): "
                   "write the map a POV-Ray with --to would have stored, every direction a fresh "

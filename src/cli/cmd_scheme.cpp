@@ -23,14 +23,13 @@ struct SchemeFlags {
   OutputFlags output;
 };
 
-// The scheme's coders, in column order: legacy's two decoders (POV-Ray's edge first), FS264's
-// two encoders (the default, nearest, first), tuned16's one (nearest: the only tuned16 coder in
-// the registry and the one convert writes, scheme_geometry.h).
+// The scheme's coders, in column order (scheme.h): legacy's two decoders (POV-Ray's edge
+// first), FS264's two encoders (the default, nearest, first), one for the others.
 std::vector<std::string> codersOf(const std::string& scheme) {
-  if (scheme == "legacy") return {"legacy-edge", "legacy-centre"};
-  if (scheme == "tuned16") return {"tuned16"};
-  if (scheme == "oct24") return {"oct12-rtn"};  // its one coder (octahedral.h)
-  return {"fs264-nearest", "fs264-seed"};
+  std::vector<std::string> v;
+  for (std::string_view c : findScheme(scheme)->coders)
+    if (!c.empty()) v.emplace_back(c);
+  return v;
 }
 
 std::string fmt(const char* f, double v) {
@@ -149,7 +148,7 @@ Command setupScheme(CLI::App& root) {
       "1-degree latitude strips, exact max, sampled mean)");
   app->add_option("scheme", f->scheme, "legacy, fs264, tuned16 or oct24")
       ->required()
-      ->check(CLI::IsMember({"legacy", "fs264", "tuned16", "oct24"}));
+      ->check(CLI::IsMember(schemeNames()));
   app->add_flag("--csv", f->csv, "CSV on stdout (one line per row) instead of the table");
   app->add_option("--exr", f->exr,
                   std::string("Also write the intrinsic error over the sphere as an OpenEXR "

@@ -424,7 +424,7 @@ Command setupStats(CLI::App& root) {
       "(stored, transcoded, and a fresh encode of the truth)");
   app->add_option("map", f->map, "Photon map ('-' for standard input)")->required();
   app->add_option("--against", f->against, "Schemes to compare (default: fs264 legacy)")
-      ->check(CLI::IsMember({"legacy", "fs264", "tuned16", "oct24"}))
+      ->check(CLI::IsMember(schemeNames()))
       ->expected(1, 2);
   app->add_option("--bands", f->bands,
                   "Latitude bands: 10 or 5 degrees, or rows (one per FS264 row)")

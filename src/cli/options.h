@@ -13,15 +13,16 @@
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/format/convert.h"
 #include "povcodec/format/map_reader.h"
+#include "povcodec/format/scheme.h"
 #include "povcodec/io/output_file.h"
 
 namespace povcodec::cli {
 
-inline const std::map<std::string, DirectionScheme> kSchemeNames = {
-    {"legacy", DirectionScheme::legacy},
-    {"fs264", DirectionScheme::fs264},
-    {"tuned16", DirectionScheme::tuned16},
-    {"oct24", DirectionScheme::oct24}};
+inline const std::map<std::string, DirectionScheme> kSchemeNames = [] {
+  std::map<std::string, DirectionScheme> m;
+  for (const SchemeInfo& s : kSchemes) m.emplace(s.name, s.id);
+  return m;
+}();
 
 // A --codecs entry of bench or render: a codec registry name, or a map scheme's name standing for
 // the coder that reads and writes it (oct24 is oct12-rtn, fs264 fs264-nearest, legacy
@@ -45,7 +46,7 @@ struct ReadFlags {
     app->add_option("--from", from,
                     "Direction scheme of the input: auto reads povcodec's trailer (a map without "
                     "one is legacy); a scheme named here overrides it")
-        ->check(CLI::IsMember({"auto", "legacy", "fs264", "tuned16", "oct24"}))
+        ->check(CLI::IsMember(schemeNames({"auto"})))
         ->capture_default_str();
     app->add_option("--endian", endian,
                     "Byte order of the input: auto recognises a big-endian map by its counts")

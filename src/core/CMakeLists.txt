@@ -4,7 +4,8 @@ file(GLOB_RECURSE POVCODEC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_library(povcodec_core STATIC ${POVCODEC_CORE_SOURCES})
 add_library(povcodec::core ALIAS povcodec_core)
 target_include_directories(povcodec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                                $<INSTALL_INTERFACE:include>)
+                                                $<INSTALL_INTERFACE:include>
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(povcodec_core PRIVATE ZLIB::ZLIB PkgConfig::ISAL PUBLIC Threads::Threads)
 set_target_properties(povcodec_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # What the public headers need (std::span, a defaulted operator==): C++20,
@@ -17,12 +18,28 @@ if(POVCODEC_FUZZ)
   target_compile_options(povcodec_core PRIVATE -fsanitize=fuzzer-no-link)
 endif()
 
+# The library's private headers (codecs/ring_code_private.h: the ring code's layout, kernel,
+# caches and test hooks), for its tests and tools only: never installed.
+add_library(povcodec_core_private INTERFACE)
+add_library(povcodec::core_private ALIAS povcodec_core_private)
+target_include_directories(povcodec_core_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(povcodec_core_private INTERFACE povcodec_core)
+
 # Installable for renderers: `find_package(povcodec)` then link `povcodec::core`.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set_target_properties(povcodec_core PROPERTIES EXPORT_NAME core)
 install(TARGETS povcodec_core EXPORT povcodecTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/povcodec DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The installed API: the C interface, the codec interface and every codec, and what they include.
+# The rest of include/povcodec (format/, analysis/, render/, io/) is the tool's, not a consumer's.
+set(POVCODEC_PUBLIC_HEADERS
+    c_api.h c_api_exact.h codec.h error.h expected.h vec3.h
+    codecs/fibonacci.h codecs/float3.h codecs/fs264.h codecs/legacy.h codecs/octahedral.h
+    codecs/ring_code.h codecs/smith.h codecs/snorm.h codecs/tuned16.h)
+foreach(header ${POVCODEC_PUBLIC_HEADERS})
+  get_filename_component(dir ${header} DIRECTORY)
+  install(FILES include/povcodec/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/povcodec/${dir})
+endforeach()
 install(EXPORT povcodecTargets NAMESPACE povcodec:: FILE povcodecTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/povcodec)
 configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/povcodecConfig.cmake.in

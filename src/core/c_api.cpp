@@ -3,59 +3,60 @@
 #include "povcodec/c_api.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <mutex>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/c_api_exact.h"
-#include "povcodec/codecs/fs264.h"
-#include "povcodec/codecs/legacy.h"
-#include "povcodec/codecs/octahedral.h"
+#include "povcodec/codec.h"
 #include "povcodec/codecs/ring_code.h"
-#include "povcodec/codecs/tuned16.h"
+#include "povcodec/format/crc32.h"
 #include "povcodec/format/exact_file.h"
 #include "povcodec/format/map_reader.h"
 #include "povcodec/format/photon_map.h"
+#include "povcodec/format/scheme.h"
 #include "povcodec/format/trailer.h"
 
 namespace {
 
 using povcodec::DirectionScheme;
+using povcodec::SchemeInfo;
 
-// Scheme ids are the trailer's; whatever photon_map.h names is a scheme. 256 is far above any
-// id povcodec will define.
-constexpr uint32_t kSchemeIdLimit = 256;
-
-bool knownScheme(int scheme) {
-  return scheme >= 0 && static_cast<uint32_t>(scheme) < kSchemeIdLimit &&
-         povcodec::schemeName(static_cast<DirectionScheme>(scheme)) != "unknown";
+// The scheme's row (scheme.h), or nullptr for any other int.
+const SchemeInfo* schemeOf(int scheme) {
+  return scheme < 0 ? nullptr : povcodec::findScheme(static_cast<uint32_t>(scheme));
 }
 
-// The names, NUL-terminated, built once.
-struct SchemeNames {
-  std::vector<std::string> names;  // by id, "" when unknown
-  std::string choices;             // "legacy", "fs264" or "tuned16"
-  SchemeNames() {
-    std::vector<std::string> quoted;
-    for (uint32_t id = 0; id < kSchemeIdLimit; ++id) {
-      const bool known = knownScheme(static_cast<int>(id));
-      names.emplace_back(known ? povcodec::schemeName(static_cast<DirectionScheme>(id)) : "");
-      if (known) quoted.push_back('"' + names.back() + '"');
-    }
-    for (size_t i = 0; i < quoted.size(); ++i) {
-      if (i > 0) choices += i + 1 == quoted.size() ? " or " : ", ";
-      choices += quoted[i];
-    }
-  }
-};
+// The codec a renderer's scheme id encodes and decodes with: the scheme's coder with POV-Ray's
+// own legacy decode (edge) and the nearest ring encoder. Each found on its first use, so that a
+// renderer of one scheme builds only that codec's registry group (two threads may both look one
+// up: they store the same pointer).
+const povcodec::DirectionCodec* codecOf(const SchemeInfo& s) {
+  static std::array<std::atomic<const povcodec::DirectionCodec*>, povcodec::kSchemes.size()>
+      found{};
+  std::atomic<const povcodec::DirectionCodec*>& slot = found[static_cast<size_t>(s.id)];
+  if (const povcodec::DirectionCodec* c = slot.load(std::memory_order_acquire)) return c;
+  const povcodec::DirectionCodec* c =
+      povcodec::findCodec(povcodec::schemeCoder(s.id, povcodec::LegacyDecode::edge));
+  slot.store(c, std::memory_order_release);
+  return c;
+}
 
-const SchemeNames& schemeNames() {
-  static const SchemeNames names;
-  return names;
+// The names, quoted, for an error message: "legacy", "fs264", ... or "oct24".
+std::string quotedChoices() {
+  std::string choices;
+  for (size_t i = 0; i < povcodec::kSchemes.size(); ++i) {
+    if (i > 0) choices += i + 1 == povcodec::kSchemes.size() ? " or " : ", ";
+    choices += '"' + std::string(povcodec::kSchemes[i].name) + '"';
+  }
+  return choices;
 }
 
 void setPlusX(double out[3]) {
@@ -93,64 +94,46 @@ povcodec::Result<void> readWholeMap(povcodec::MapReader& reader, Visit visit) {
 
 extern "C" {
 
+int povcodec_abi_version(void) {
+  return POVCODEC_ABI_VERSION;
+}
+
 int povcodec_scheme_id(const char* name) {
   if (name == nullptr) return -1;
-  DirectionScheme s;
-  if (!povcodec::parseScheme(name, &s)) return -1;
-  return static_cast<int>(s);
+  const SchemeInfo* s = povcodec::findScheme(std::string_view(name));
+  return s ? static_cast<int>(s->id) : -1;
 }
 
 const char* povcodec_scheme_name(int scheme) {
-  if (!knownScheme(scheme)) return nullptr;
-  return schemeNames().names[static_cast<size_t>(scheme)].c_str();
+  const SchemeInfo* s = schemeOf(scheme);
+  return s ? s->name.data() : nullptr;  // the table's names are string literals: NUL-terminated
 }
 
 const char* povcodec_scheme_choices(void) {
-  return schemeNames().choices.c_str();
+  static const std::string choices = quotedChoices();
+  return choices.c_str();
 }
 
 uint32_t povcodec_encode(int scheme, double x, double y, double z) {
-  const povcodec::Vec3 d{x, y, z};
-  switch (scheme) {
-    case POVCODEC_LEGACY:
-      return povcodec::legacyCode(povcodec::legacyEncodeAngles(d));
-    case POVCODEC_FS264:
-      return povcodec::fs264Encode(d);
-    case POVCODEC_TUNED16:
-      return povcodec::tuned16Encode(d);
-    case POVCODEC_OCT24:
-      return povcodec::oct24Encode(d);
-  }
-  return 0;
+  const SchemeInfo* s = schemeOf(scheme);
+  if (!s) return POVCODEC_NO_CODE;
+  return codecOf(*s)->encode(povcodec::Vec3{x, y, z});
 }
 
 int povcodec_decode(int scheme, uint32_t code, double out[3]) {
   povcodec::Vec3 d;
-  switch (scheme) {
-    case POVCODEC_LEGACY:
-      d = povcodec::legacyDecodeAngles(povcodec::legacyAngles(code), povcodec::LegacyDecode::edge);
-      break;
-    case POVCODEC_FS264:
-      d = povcodec::fs264Decode(static_cast<uint16_t>(code));
-      break;
-    case POVCODEC_TUNED16:
-      d = povcodec::tuned16Decode(static_cast<uint16_t>(code));
-      break;
-    case POVCODEC_OCT24:
-      d = povcodec::oct24Decode(code);
-      break;
-    case POVCODEC_EXACT_INDEX: {
-      const double* table = exactTable.load(std::memory_order_acquire);
-      if (table == nullptr || code >= exactCount.load(std::memory_order_relaxed)) {
-        setPlusX(out);
-        return -1;
-      }
-      d = {table[3 * size_t{code}], table[3 * size_t{code} + 1], table[3 * size_t{code} + 2]};
-      break;
-    }
-    default:
+  if (const SchemeInfo* s = schemeOf(scheme)) {
+    d = codecOf(*s)->decode(code);
+  } else if (scheme == POVCODEC_EXACT_INDEX) {
+    const double* table = exactTable.load(std::memory_order_acquire);
+    if (table == nullptr || code >= exactCount.load(std::memory_order_relaxed)) {
       setPlusX(out);
       return -1;
+    }
+    d = {table[3 * size_t{code}], table[3 * size_t{code} + 1], table[3 * size_t{code} + 2]};
+  } else {
+    setPlusX(out);
+    return -1;
   }
   out[0] = d.x;
   out[1] = d.y;
@@ -159,66 +142,41 @@ int povcodec_decode(int scheme, uint32_t code, double out[3]) {
 }
 
 int povcodec_put_direction(int scheme, uint32_t code, unsigned char bytes[3]) {
-  switch (scheme) {
-    case POVCODEC_LEGACY:
-      bytes[0] = static_cast<unsigned char>(code >> 8);  // theta; byte 19 stays as it is
-      bytes[1] = static_cast<unsigned char>(code);       // phi
-      return 0;
-    case POVCODEC_FS264:
-    case POVCODEC_TUNED16:
-      bytes[0] = 0;
-      bytes[1] = static_cast<unsigned char>(code);
-      bytes[2] = static_cast<unsigned char>(code >> 8);
-      return 0;
-    case POVCODEC_OCT24:  // photon_map.h: bytes 17-19, little-endian whatever the map's order
-    case POVCODEC_EXACT_INDEX:
-      bytes[0] = static_cast<unsigned char>(code);
-      bytes[1] = static_cast<unsigned char>(code >> 8);
-      bytes[2] = static_cast<unsigned char>(code >> 16);
-      return 0;
-  }
-  return -1;
+  if (const SchemeInfo* s = schemeOf(scheme))
+    povcodec::putDirectionCode(s->layout, code, bytes);  // legacy: byte 19 stays as it is
+  else if (scheme == POVCODEC_EXACT_INDEX)
+    povcodec::putDirectionCode(povcodec::CodeLayout::code24, code, bytes);
+  else
+    return -1;
+  return 0;
 }
 
 uint32_t povcodec_get_direction(int scheme, const unsigned char bytes[3]) {
-  switch (scheme) {
-    case POVCODEC_LEGACY:
-      return static_cast<uint32_t>(bytes[0]) << 8 | bytes[1];
-    case POVCODEC_FS264:
-    case POVCODEC_TUNED16:
-      return bytes[1] | static_cast<uint32_t>(bytes[2]) << 8;
-    case POVCODEC_OCT24:
-    case POVCODEC_EXACT_INDEX:
-      return bytes[0] | static_cast<uint32_t>(bytes[1]) << 8 |
-             static_cast<uint32_t>(bytes[2]) << 16;
-  }
+  if (const SchemeInfo* s = schemeOf(scheme)) return povcodec::getDirectionCode(s->layout, bytes);
+  if (scheme == POVCODEC_EXACT_INDEX)
+    return povcodec::getDirectionCode(povcodec::CodeLayout::code24, bytes);
   return 0;
 }
 
 int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned char bytes[3]) {
-  // A renderer calls this for every photon it stores: one switch on the scheme (the schemes
-  // povcodec_encode knows, which are knownScheme's), no look-up of its name.
-  switch (scheme) {
-    case POVCODEC_LEGACY:
-    case POVCODEC_FS264:
-    case POVCODEC_TUNED16:
-    case POVCODEC_OCT24:
-      return povcodec_put_direction(scheme, povcodec_encode(scheme, x, y, z), bytes);
-  }
-  return -1;
+  // A renderer calls this for every photon it stores: the row by index, no look-up of a name.
+  const SchemeInfo* s = schemeOf(scheme);
+  if (!s) return -1;
+  povcodec::putDirectionCode(s->layout, codecOf(*s)->encode(povcodec::Vec3{x, y, z}), bytes);
+  return 0;
 }
 
 namespace {
 
-// Every 16-bit code's decodeF32 direction, as floats (decodeF32's doubles are floats converted),
-// by the batch decode: a renderer pays this on its first photon (callgrind: one decodeF32 a code
-// took 14.6 million instructions for the table).
-std::vector<float> decodeTableOf(const povcodec::RingCode& ring) {
+// Every 16-bit code's direction as povcodec_decode gives it, as floats (the float table
+// decoder's doubles are floats converted), by the batch decode: a renderer pays this on its first
+// photon.
+std::vector<float> decodeTableOf(const povcodec::DirectionCodec& codec) {
   constexpr uint32_t kCodes = 65536;
   std::vector<uint32_t> codes(kCodes);
   for (uint32_t code = 0; code < kCodes; ++code) codes[code] = code;
   std::vector<povcodec::Vec3> d(kCodes);
-  ring.decodeMany(povcodec::RingDecoder::tableF32, codes, d);
+  codec.decodeMany(codes, d);
   std::vector<float> t(3 * size_t{kCodes});
   for (uint32_t code = 0; code < kCodes; ++code) {
     t[3 * code] = static_cast<float>(d[code].x);
@@ -230,18 +188,31 @@ std::vector<float> decodeTableOf(const povcodec::RingCode& ring) {
 
 }  // namespace
 
+// The ring code behind a scheme's coder (FS264, tuned16), or nullptr (legacy, oct24, unknown).
+namespace {
+const povcodec::RingCode* ringOf(int scheme) {
+  const SchemeInfo* s = schemeOf(scheme);
+  return s ? povcodec::ringCodeOf(*codecOf(*s)) : nullptr;
+}
+}  // namespace
+
 const float* povcodec_decode_table(int scheme) {
   try {
-    switch (scheme) {
-      case POVCODEC_FS264: {
-        static const std::vector<float> table = decodeTableOf(povcodec::fs264RingCode());
-        return table.data();
-      }
-      case POVCODEC_TUNED16: {
-        static const std::vector<float> table = decodeTableOf(povcodec::tuned16RingCode());
-        return table.data();
-      }
-    }
+    const povcodec::RingCode* ring = ringOf(scheme);
+    if (ring == nullptr || ring->codeCount() != 65536) return nullptr;
+    // One table per scheme id, built on first use and never freed; the pointer is published
+    // after the table it points to.
+    constexpr size_t kIds = povcodec::kSchemes.size();
+    static std::array<std::atomic<const float*>, kIds> ready{};
+    static std::array<std::once_flag, kIds> once;
+    static std::array<std::vector<float>, kIds> tables;
+    const size_t id = static_cast<size_t>(scheme);
+    if (const float* t = ready[id].load(std::memory_order_acquire)) return t;
+    std::call_once(once[id], [&] {
+      tables[id] = decodeTableOf(*codecOf(*schemeOf(scheme)));
+      ready[id].store(tables[id].data(), std::memory_order_release);
+    });
+    return tables[id].data();
   } catch (const std::exception&) {  // no memory: the caller decodes one call a photon
   }
   return nullptr;
@@ -249,22 +220,14 @@ const float* povcodec_decode_table(int scheme) {
 
 int povcodec_encode_directions(int scheme, size_t n, const double* xyz,
                                unsigned char* const* bytes) {
-  const povcodec::RingCode* ring = nullptr;
-  switch (scheme) {
-    case POVCODEC_FS264:
-      ring = &povcodec::fs264RingCode();
-      break;
-    case POVCODEC_TUNED16:
-      ring = &povcodec::tuned16RingCode();
-      break;
-    case POVCODEC_LEGACY:
-    case POVCODEC_OCT24:
-      // No batch kernel: their single encode is already straight-line arithmetic.
-      for (size_t i = 0; i < n; ++i)
-        povcodec_encode_direction(scheme, xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], bytes[i]);
-      return 0;
-    default:
-      return -1;
+  const SchemeInfo* s = schemeOf(scheme);
+  if (!s) return -1;
+  const povcodec::RingCode* ring = ringOf(scheme);
+  if (ring == nullptr) {
+    // No batch kernel: legacy's and oct24's single encode is already straight-line arithmetic.
+    for (size_t i = 0; i < n; ++i)
+      povcodec_encode_direction(scheme, xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], bytes[i]);
+    return 0;
   }
   // Chunks on the stack: no allocation (a renderer calls this from every shooting thread).
   constexpr size_t kChunk = 256;
@@ -277,7 +240,8 @@ int povcodec_encode_directions(int scheme, size_t n, const double* xyz,
       in[i] = povcodec::Vec3{d[0], d[1], d[2]};
     }
     ring->encodeNearestMany(std::span<const povcodec::Vec3>(in, m), std::span<uint32_t>(codes, m));
-    for (size_t i = 0; i < m; ++i) povcodec_put_direction(scheme, codes[i], bytes[start + i]);
+    for (size_t i = 0; i < m; ++i)
+      povcodec::putDirectionCode(s->layout, codes[i], bytes[start + i]);
   }
   return 0;
 }
@@ -292,7 +256,7 @@ uint32_t povcodec_crc32(uint32_t crc, const void* data, size_t size) {
 
 int povcodec_trailer(int scheme, uint32_t body_crc, int big_endian,
                      unsigned char out[POVCODEC_TRAILER_BYTES]) {
-  if (!knownScheme(scheme)) return -1;
+  if (!schemeOf(scheme)) return -1;
   povcodec::Trailer t;
   t.scheme = static_cast<DirectionScheme>(scheme);
   t.tableChecksum = povcodec::schemeTableChecksum(t.scheme);

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "povcodec/c_api.h"
 #include "povcodec/codecs/fs264.h"
 
 int main() {
@@ -10,5 +11,7 @@ int main() {
   const povcodec::Vec3 back = povcodec::fs264Decode(code);
   const double deg = povcodec::angleDeg(d, back);
   std::printf("code %u error %.4f deg\n", static_cast<unsigned>(code), deg);
+  if (povcodec_abi_version() != POVCODEC_ABI_VERSION) return 1;  // header and library agree
+  if (povcodec_encode(-1, d.x, d.y, d.z) != POVCODEC_NO_CODE) return 1;
   return deg < 0.57 ? 0 : 1;  // FS264's worst case is below 0.57 degrees
 }

@@ -14,6 +14,7 @@
 #include <span>
 #include <vector>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/codec.h"
 #include "random_directions.h"
 

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/smith.h"
 #include "random_directions.h"
@@ -176,8 +177,8 @@ TEST(RingCode, GeneralPathAgreesWithReference) {
   }
 }
 
-// K2's and K3's conditions on the pair of rows r, r + 1 (ring_code.h), written out again: each
-// row a pole or of >= 6 codes, the two score errors e(q) within 1e-10 together, and the
+// K2's and K3's conditions on the pair of rows r, r + 1 (docs/ring-code.md), written out again:
+// each row a pole or of >= 6 codes, the two score errors e(q) within 1e-10 together, and the
 // within-row margin 0.0017 hLo cos(lat)/n^2 >= 1e-12 of each row that is not a pole.
 bool kernelPairAllowed(const RingCode& c, int r) {
   const auto lat = c.latitude();
@@ -207,7 +208,7 @@ bool kernelPairAllowed(const RingCode& c, int r) {
 
 TEST(RingCode, KernelDeclinesWhereItMust) {
   // Every way the kernel can leave a direction to the general path, and that it decides the
-  // rest: ring_code.h, K1 to K3.
+  // rest: docs/ring-code.md, K1 to K3.
   const RingCode& c = fs264RingCode();
   const auto lat = c.latitude();
   const auto count = c.lngCount();
@@ -430,7 +431,7 @@ TEST(RingCode, NearestSearchesAgreeWithOffsetsAndWithoutSymmetry) {
 
 // The nearest code among every code of every row within 1.5 row gaps of u's latitude: a
 // superset of the candidates that needs only "angle >= latitude difference" and "the nearest
-// code is within Eseed < one row gap" (ring_code.h), not the two-row argument.
+// code is within Eseed < one row gap" (docs/ring-code.md), not the two-row argument.
 uint32_t prunedAllCodes(const RingCode& c, const std::vector<Vec3>& centres, Vec3 d) {
   const Vec3 u = normalized(d);
   const double phi = std::atan2(u.y, std::sqrt(u.x * u.x + u.z * u.z));

@@ -11,6 +11,7 @@
 #include <random>
 #include <string_view>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/analysis/latitude_bands.h"
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
 

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
 #include "random_directions.h"

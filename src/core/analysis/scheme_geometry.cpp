@@ -10,6 +10,7 @@
 #include <span>
 #include <stdexcept>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/analysis/latitude_bands.h"
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
@@ -129,9 +130,7 @@ double cellErrorIntegral(const LatLngCell& c) {
 }
 
 std::string_view defaultCoder(DirectionScheme s) {
-  if (s == DirectionScheme::tuned16) return "tuned16";
-  if (s == DirectionScheme::oct24) return "oct12-rtn";
-  return s == DirectionScheme::legacy ? "legacy-centre" : "fs264-nearest";
+  return schemeCoder(s);
 }
 
 IntrinsicError CoderGeometry::inRange(double loDeg, double hiDeg) const {
@@ -262,7 +261,7 @@ CoderGeometry roundingGeometry(const DirectionCodec& codec, const RingCode& ring
   return g;
 }
 
-// The nearest encoder: Voronoi cells. As ring_code.h proves, their vertices are the
+// The nearest encoder: Voronoi cells. As docs/ring-code.md proves, their vertices are the
 // circumcentres of two codes adjacent in one row and a code of the next row within 2 Eseed,
 // kept when no code is nearer than the three: RingCode::forEachVoronoiVertex, for any ring code
 // (FS264, tuned16, smith16). nearestGeometry keeps each vertex with its cells, for each row's
@@ -485,20 +484,32 @@ CoderGeometry octahedralGeometry(const OctahedralCodec& codec) {
 
 }  // namespace
 
+namespace {
+
+// The scheme (scheme.h) one of whose coders is `codecName`, or nullptr.
+const SchemeInfo* schemeOfCoder(std::string_view codecName) {
+  for (const SchemeInfo& s : kSchemes)
+    if (!codecName.empty() && (s.coders[0] == codecName || s.coders[1] == codecName)) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
 std::optional<CoderGeometry> computeCoderGeometry(std::string_view codecName) {
-  if (codecName == "legacy-edge") return legacyGeometry(LegacyDecode::edge);
-  if (codecName == "legacy-centre") return legacyGeometry(LegacyDecode::centre);
-  if (codecName != "fs264-seed" && codecName != "fs264-nearest" && codecName != "tuned16" &&
-      codecName != "oct12-rtn")
-    return std::nullopt;
+  const SchemeInfo* scheme = schemeOfCoder(codecName);
+  if (!scheme) return std::nullopt;
+  if (scheme->id == DirectionScheme::legacy)
+    return legacyGeometry(codecName == schemeCoder(scheme->id, LegacyDecode::edge)
+                              ? LegacyDecode::edge
+                              : LegacyDecode::centre);
   const DirectionCodec* codec = findCodec(codecName);
   if (!codec) return std::nullopt;
-  if (codecName == "oct12-rtn")
-    return octahedralGeometry(dynamic_cast<const OctahedralCodec&>(*codec));
-  if (codecName == "fs264-seed") return roundingGeometry(*codec, fs264RingCode());
-  if (codecName == "tuned16")
-    return nearestGeometry(*codec, tuned16RingCode(), DirectionScheme::tuned16);
-  return nearestGeometry(*codec, fs264RingCode(), DirectionScheme::fs264);
+  if (auto* oct = dynamic_cast<const OctahedralCodec*>(codec)) return octahedralGeometry(*oct);
+  RingEncoder encoder = RingEncoder::nearest;
+  const RingCode* ring = ringCodeOf(*codec, &encoder);
+  if (!ring) return std::nullopt;
+  if (encoder == RingEncoder::rounding) return roundingGeometry(*codec, *ring);
+  return nearestGeometry(*codec, *ring, scheme->id);
 }
 
 const CoderGeometry* coderGeometry(std::string_view codecName) {
@@ -509,11 +520,11 @@ const CoderGeometry* coderGeometry(std::string_view codecName) {
   std::optional<CoderGeometry> g;
   if (codecName == "legacy-edge") g = legacyGeometry(LegacyDecode::edge, tables::kLegacyEdge);
   if (codecName == "legacy-centre") g = legacyGeometry(LegacyDecode::centre, tables::kLegacyCentre);
-  if (codecName == "fs264-nearest")
+  if (codecName == defaultCoder(DirectionScheme::fs264))
     if (const DirectionCodec* codec = findCodec(codecName))
       g = tabulatedRing(*codec, fs264RingCode(), DirectionScheme::fs264, tables::kFs264NearestSouth,
                         true);
-  if (codecName == "tuned16")
+  if (codecName == defaultCoder(DirectionScheme::tuned16))
     if (const DirectionCodec* codec = findCodec(codecName))
       g = tabulatedRing(*codec, tuned16RingCode(), DirectionScheme::tuned16, tables::kTuned16,
                         false);

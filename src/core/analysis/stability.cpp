@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/codecs/fibonacci.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/codecs/octahedral.h"

@@ -102,13 +102,17 @@ struct Plan {
 };
 
 LegacyDecode decodeOf(std::string_view legacyCoder) {
-  return legacyCoder == "legacy-edge" ? LegacyDecode::edge : LegacyDecode::centre;
+  return legacyCoder == schemeCoder(DirectionScheme::legacy, LegacyDecode::edge)
+             ? LegacyDecode::edge
+             : LegacyDecode::centre;
 }
 
 // The coders a scheme is read with when the truth is known: both legacy decoders (POV-Ray's own
 // and the cell centre, which converters use), and the one FS264 coder.
 std::vector<std::string> truthCoders(DirectionScheme s, Fs264Encoder encoder) {
-  if (s == DirectionScheme::legacy) return {"legacy-edge", "legacy-centre"};
+  const SchemeInfo& row = schemeInfo(s);
+  if (row.choice == CoderChoice::legacyDecode)
+    return {std::string(row.coders[0]), std::string(row.coders[1])};
   return {coderName(s, LegacyDecode::centre, encoder)};
 }
 
@@ -214,11 +218,7 @@ double ErrorFigures::rmsDeg() const {
 }
 
 std::string coderName(DirectionScheme s, LegacyDecode legacyDecode, Fs264Encoder encoder) {
-  if (s == DirectionScheme::legacy)
-    return legacyDecode == LegacyDecode::edge ? "legacy-edge" : "legacy-centre";
-  if (s == DirectionScheme::tuned16) return "tuned16";
-  if (s == DirectionScheme::oct24) return "oct12-rtn";
-  return encoder == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
+  return std::string(schemeCoder(s, legacyDecode, encoder));
 }
 
 namespace {

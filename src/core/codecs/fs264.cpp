@@ -10,6 +10,7 @@
 #include <string>
 
 #include "povcodec/codec.h"
+#include "ring_code_private.h"
 
 namespace povcodec {
 
@@ -169,8 +170,8 @@ std::vector<std::unique_ptr<DirectionCodec>> makeFs264Codecs() {
 }
 
 // Exact worst cases of the nearest encoder beyond 2^18 codes, from RingCode::exactMaxError
-// (about 1.4 s, 5 s and 22 s here since the one vertex search, too slow for a first call of
-// maxError()); the disabled test Fs264Registry.DISABLED_TabulatedFamilyBounds recomputes them.
+// (seconds each, too slow for a first call of maxError()); the disabled test
+// Fs264Registry.DISABLED_TabulatedFamilyBounds recomputes them.
 constexpr double kFs20MaxDeg = 0.141245039, kFs22MaxDeg = 0.070662534, kFs24MaxDeg = 0.035302193;
 
 std::vector<std::unique_ptr<DirectionCodec>> makeFsFamilyCodecs() {

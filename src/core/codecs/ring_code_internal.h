@@ -8,7 +8,7 @@
 #include <mutex>
 #include <vector>
 
-#include "povcodec/codecs/ring_code.h"
+#include "ring_code_private.h"
 
 namespace povcodec {
 namespace ring_internal {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "povcodec/codec.h"
+#include "ring_code_private.h"
 
 namespace povcodec {
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "povcodec/codec.h"
+#include "ring_code_private.h"
 
 namespace povcodec {
 

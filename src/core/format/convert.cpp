@@ -129,16 +129,7 @@ using WriteBehind = WorkBehind;
 
 const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
                                   Fs264Encoder encoder) {
-  const char* name = nullptr;
-  if (s == DirectionScheme::legacy)
-    name = legacyDecode == LegacyDecode::centre ? "legacy-centre" : "legacy-edge";
-  else if (s == DirectionScheme::tuned16)
-    name = "tuned16";  // one encoder: nearest
-  else if (s == DirectionScheme::oct24)
-    name = "oct12-rtn";  // one encoder: rounding (octahedral.h)
-  else
-    name = encoder == Fs264Encoder::seed ? "fs264-seed" : "fs264-nearest";
-  return *findCodec(name);
+  return *findCodec(schemeCoder(s, legacyDecode, encoder));
 }
 
 namespace {

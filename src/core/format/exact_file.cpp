@@ -10,7 +10,7 @@
 #include <cstring>
 #include <memory>
 
-#include "povcodec/format/map_writer.h"
+#include "povcodec/format/crc32.h"
 
 namespace povcodec {
 
@@ -88,7 +88,7 @@ Result<ExactDirections> readExactFile(const std::string& path) {
                           std::to_string(expected) + (size < expected ? " (truncated)" : ""));
 
   // The size matches the counts, so the vector is as large as the bytes behind it.
-  uint32_t crc = crc32Fast(0, header, sizeof header);
+  uint32_t crc = crc32Update(0, header, sizeof header);
   e.directions.resize(n);
   std::vector<uint8_t> buffer(kChunkRecords * kExactRecordBytes);
   for (uint64_t first = 0; first < n; first += kChunkRecords) {
@@ -97,7 +97,7 @@ Result<ExactDirections> readExactFile(const std::string& path) {
     if (std::fread(buffer.data(), 1, bytes, file.get()) != bytes)
       return failAt(path, kExactHeaderBytes + first * kExactRecordBytes,
                     "unexpected end of file (did it shrink while being read?)");
-    crc = crc32Fast(crc, buffer.data(), bytes);
+    crc = crc32Update(crc, buffer.data(), bytes);
     for (size_t i = 0; i < count; ++i) {
       const uint8_t* r = buffer.data() + i * kExactRecordBytes;
       e.directions[first + i] = {std::bit_cast<double>(le64(r)), std::bit_cast<double>(le64(r + 8)),
@@ -142,7 +142,7 @@ Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint
   putLe32(header + 12, surfaceCount);
   putLe32(header + 16, mediaCount);
   putLe32(header + 20, locationCrc);
-  uint32_t crc = crc32Fast(0, header, sizeof header);
+  uint32_t crc = crc32Update(0, header, sizeof header);
   if (auto ok = file->writeAll(header, sizeof header); !ok) return ok;
 
   std::vector<uint8_t> buffer(kChunkRecords * kExactRecordBytes);
@@ -153,7 +153,7 @@ Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint
         putLe64(buffer.data() + i * kExactRecordBytes + 8 * k,
                 std::bit_cast<uint64_t>(xyz[3 * (first + i) + k]));
     const size_t bytes = count * kExactRecordBytes;
-    crc = crc32Fast(crc, buffer.data(), bytes);
+    crc = crc32Update(crc, buffer.data(), bytes);
     if (auto ok = file->writeAll(buffer.data(), bytes); !ok) return ok;
   }
   uint8_t tail[kExactCrcBytes];
@@ -169,7 +169,7 @@ uint32_t locationCrcUpdate(uint32_t crc, std::span<const PhotonRecord> records) 
   for (size_t first = 0; first < records.size(); first += kStretch) {
     const size_t count = std::min(kStretch, records.size() - first);
     for (size_t i = 0; i < count; ++i) std::memcpy(bytes + 12 * i, records[first + i].loc, 12);
-    crc = crc32Fast(crc, bytes, 12 * count);
+    crc = crc32Update(crc, bytes, 12 * count);
   }
   return crc;
 }

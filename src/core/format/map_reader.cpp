@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <bit>
@@ -16,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "povcodec/format/map_writer.h"
+#include "povcodec/format/crc32.h"
 #include "povcodec/io/working_memory.h"
 
 namespace povcodec {
@@ -234,7 +233,7 @@ Result<void> MapReader::readExact(void* dst, uint64_t n, const char* what) {
     if (std::ferror(file_)) return failAt(path_, offset_ + got, "cannot read: " + systemError());
     return failAt(path_, offset_ + got, std::string("file ends inside ") + what);
   }
-  if (checkCrc_) bodyCrc_ = crc32Fast(bodyCrc_, dst, n);
+  if (checkCrc_) bodyCrc_ = crc32Update(bodyCrc_, dst, n);
   offset_ += n;
   return {};
 }
@@ -285,7 +284,7 @@ Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
                       " (truncated record)" +
                       streamEndianHint(static_cast<uint32_t>(total), seekable_, options_));
   }
-  if (checkCrc_) bodyCrc_ = crc32Fast(bodyCrc_, out.data(), n * kRecordBytes);
+  if (checkCrc_) bodyCrc_ = crc32Update(bodyCrc_, out.data(), n * kRecordBytes);
   offset_ += n * kRecordBytes;
   Chunk c{section_, doneInSection_, n};
   doneInSection_ += n;
@@ -347,7 +346,7 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
         }
         got += static_cast<size_t>(r);
       }
-      if (checkCrc_) p.crc = crc32Fast(p.crc, dst, n);
+      if (checkCrc_) p.crc = crc32Update(p.crc, dst, n);
       p.bytes += n;
       return true;
     };
@@ -386,8 +385,7 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
   for (std::thread& t : threads) t.join();
   for (const Part& p : parts) {
     if (p.error) return povcodec::unexpected(*p.error);
-    bodyCrc_ =
-        static_cast<uint32_t>(::crc32_combine(bodyCrc_, p.crc, static_cast<z_off_t>(p.bytes)));
+    bodyCrc_ = crc32Combine(bodyCrc_, p.crc, p.bytes);
     offset_ += p.bytes;
   }
   section_ = Section::media;

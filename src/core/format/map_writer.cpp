@@ -1,9 +1,7 @@
 #include "povcodec/format/map_writer.h"
 
 #include <fcntl.h>
-#include <isa-l/crc.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <bit>
@@ -11,6 +9,8 @@
 #include <cstring>
 #include <limits>
 #include <utility>
+
+#include "povcodec/format/crc32.h"
 
 namespace povcodec {
 
@@ -81,7 +81,7 @@ Result<void> MapWriter::flushPending() {
 }
 
 Result<void> MapWriter::put(const void* data, uint64_t n) {
-  bodyCrc_ = crc32Fast(bodyCrc_, data, n);
+  bodyCrc_ = crc32Update(bodyCrc_, data, n);
   if (pending_.size() + n <= kGatherBytes) {
     pending_.append(static_cast<const char*>(data), n);
     return {};
@@ -123,7 +123,7 @@ MapWriter::Part MapWriter::part(uint64_t at) const {
 }
 
 Result<void> MapWriter::Part::put(const void* data, uint64_t n) {
-  crc_ = crc32Fast(crc_, data, n);
+  crc_ = crc32Update(crc_, data, n);
   if (auto ok = writer_->out_.writeAt(data, n, at_); !ok) return ok;
   at_ += n;
   // Writeback of this part's stretch, as for a sequential body.
@@ -149,8 +149,7 @@ Result<void> MapWriter::finishParts(DirectionScheme scheme, std::span<const Part
   for (size_t k = 0; k < parts.size(); ++k) {
     if (parts[k].writer_ != this || (k > 0 && parts[k].begin() != parts[k - 1].end()))
       return fail(out_.name(), "internal error: the parts of a body leave a gap");
-    crc = static_cast<uint32_t>(::crc32_combine(
-        crc, parts[k].crc_, static_cast<z_off_t>(parts[k].end() - parts[k].begin())));
+    crc = crc32Combine(crc, parts[k].crc_, parts[k].end() - parts[k].begin());
   }
   // The trailer follows the body: write(2) continues at the file offset, which the parts'
   // pwrite(2) left at 0.
@@ -186,12 +185,6 @@ Result<void> MapWriter::finish(DirectionScheme scheme) {
   if (auto ok = out_.commit(); !ok) return ok;
   finished_ = true;
   return {};
-}
-
-uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size) {
-  // ISA-L's reflected CRC-32 is zlib's (same polynomial, same pre- and post-inversion, so a
-  // running value chains the same way); it picks its PCLMUL/AVX-512 code at run time.
-  return crc32_gzip_refl(crc, static_cast<const unsigned char*>(data), size);
 }
 
 }  // namespace povcodec

@@ -1,13 +1,6 @@
 #include "povcodec/format/trailer.h"
 
-#include <zlib.h>
-
 #include <cstring>
-#include <limits>
-
-#include "povcodec/codecs/fs264.h"
-#include "povcodec/codecs/octahedral.h"
-#include "povcodec/codecs/tuned16.h"
 
 namespace povcodec {
 
@@ -24,49 +17,8 @@ uint32_t getLe32(const uint8_t* p) {
 
 }  // namespace
 
-uint32_t crc32Update(uint32_t crc, const void* data, uint64_t size) {
-  auto* p = static_cast<const Bytef*>(data);
-  while (size > 0) {  // zlib takes uInt lengths
-    const uInt n = static_cast<uInt>(std::min<uint64_t>(size, std::numeric_limits<uInt>::max()));
-    crc = static_cast<uint32_t>(::crc32(crc, p, n));
-    p += n;
-    size -= n;
-  }
-  return crc;
-}
-
 uint32_t schemeTableChecksum(DirectionScheme s) {
-  if (s == DirectionScheme::legacy) {
-    // The legacy code has no table; checksum its defining constants so the field is never 0.
-    const uint32_t constants[3] = {127, 63, 127};  // steps per pi, max theta code, max phi code
-    return crc32Update(0, constants, sizeof constants);
-  }
-  if (s == DirectionScheme::oct24) {
-    // No table either: its constants (octahedral.h), so a map of another octahedral size or
-    // rounding is refused: bits per axis, M, levels per axis, 0 = round half up, the code of
-    // NaN/zero input (+X), each a little-endian uint32.
-    const uint32_t m = (1u << (kOct24BitsPerAxis - 1)) - 1;
-    const uint32_t constants[5] = {kOct24BitsPerAxis, m, 2 * m + 1, 0, kOct24InvalidInputCode};
-    uint8_t bytes[sizeof constants];
-    for (size_t i = 0; i < 5; ++i) putLe32(&bytes[4 * i], constants[i]);
-    return crc32Update(0, bytes, sizeof bytes);
-  }
-  // Ring tables: the LngCount table as little-endian uint16 values, row 0 (south pole) first;
-  // tuned16 then adds its rows' longitude offsets in half cells (one byte each).
-  std::vector<uint8_t> bytes;
-  auto addCounts = [&bytes](const auto& counts) {
-    for (auto c : counts) {
-      bytes.push_back(static_cast<uint8_t>(c));
-      bytes.push_back(static_cast<uint8_t>(c >> 8));
-    }
-  };
-  if (s == DirectionScheme::fs264) {
-    addCounts(fs264Table().lngCount);
-  } else {
-    addCounts(tuned16Table().lngCount);
-    for (double o : tuned16Table().lngOffset) bytes.push_back(static_cast<uint8_t>(o * 2));
-  }
-  return crc32Update(0, bytes.data(), bytes.size());
+  return schemeInfo(s).tableChecksum;
 }
 
 std::array<uint8_t, kTrailerBytes> serializeTrailer(const Trailer& t) {
@@ -100,7 +52,7 @@ Result<Trailer> parseTrailer(const uint8_t* b, uint64_t size, const std::string&
                   "unknown trailer version " + std::to_string(t.version) + " (this build reads " +
                       std::to_string(kTrailerVersion) + ")");
   const uint32_t scheme = getLe32(&b[12]);
-  if (scheme > static_cast<uint32_t>(DirectionScheme::oct24))
+  if (!findScheme(scheme))
     return failAt(path, offset + 12, "unknown direction scheme id " + std::to_string(scheme));
   t.scheme = static_cast<DirectionScheme>(scheme);
   t.tableChecksum = getLe32(&b[16]);

@@ -15,8 +15,8 @@
  *   POVCODEC_FS264, POVCODEC_TUNED16
  *                    bytes[0] = 0, bytes[1..2] = the 16-bit code, little-endian
  *   POVCODEC_OCT24   bytes[0..2] = the 24-bit code, little-endian (byte 19 is POV-Ray's padding)
- * The functions below are the one place that knows each layout, so a renderer that goes through
- * them needs no change for a new scheme.
+ * The layouts are povcodec's scheme table (format/scheme.h, CodeLayout), which these functions
+ * read, so a renderer that goes through them needs no change for a new scheme.
  *
  * Every function is thread-safe; the codec tables are built on first use. Any int is a valid
  * scheme argument: an unknown id is reported (-1, NULL or 0 as stated), never undefined
@@ -31,6 +31,13 @@
 extern "C" {
 #endif
 
+/* The version of this interface: POVCODEC_ABI_VERSION is the header's, povcodec_abi_version()
+ * the library's; a renderer built against one header and linked against another library can
+ * compare them. 2: povcodec_encode returns POVCODEC_NO_CODE for an unknown scheme (1 returned
+ * 0, a valid code). */
+#define POVCODEC_ABI_VERSION 2
+int povcodec_abi_version(void);
+
 /* Direction scheme ids, as stored in the trailer. */
 enum {
   POVCODEC_LEGACY = 0,  /* POV-Ray 3.7's two truncated angle bytes */
@@ -39,19 +46,22 @@ enum {
   POVCODEC_OCT24 = 3    /* octahedral 12:12 in 24 bits, round to nearest */
 };
 
-/* The id of a scheme name ("legacy", "fs264", "tuned16", "oct24"), or -1 for any other string or
+/* The id of a scheme name (as povcodec_scheme_name spells it), or -1 for any other string or
  * NULL. */
 int povcodec_scheme_id(const char* name);
 
 /* The name of a scheme id, or NULL when the id is unknown. */
 const char* povcodec_scheme_name(int scheme);
 
-/* Every scheme name, quoted, for an error message: "legacy", "fs264" or "tuned16". */
+/* Every scheme name, quoted, in id order, for an error message: "legacy", "fs264", ... or the
+ * last. */
 const char* povcodec_scheme_choices(void);
 
 /* Encodes a direction (any finite non-zero vector; unit length not required) with a scheme.
  * NaN, infinite or zero input gives the scheme's documented invalid-input code (codec.h).
- * Returns the code (legacy: (uint8 theta) << 8 | (uint8 phi)), 0 for an unknown scheme. */
+ * Returns the code (legacy: (uint8 theta) << 8 | (uint8 phi)), or POVCODEC_NO_CODE for an
+ * unknown scheme: no scheme's code is that large (codes have at most 24 bits). */
+#define POVCODEC_NO_CODE 0xffffffffu
 uint32_t povcodec_encode(int scheme, double x, double y, double z);
 
 /* Decodes a code to a unit vector (legacy: POV-Ray's own edge decode). Returns 0, or -1 for an

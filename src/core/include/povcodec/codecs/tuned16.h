@@ -66,7 +66,7 @@ Vec3 tuned16Decode(uint16_t code);
 // cos and sin in double: the reference.
 Vec3 tuned16DecodeTrig(uint16_t code);
 
-// Registry entry "tuned16": nearest encoder, float hemisphere table.
+// The registry entry of the same name: nearest encoder, float hemisphere table.
 std::unique_ptr<DirectionCodec> makeTuned16Codec();
 
 }  // namespace povcodec

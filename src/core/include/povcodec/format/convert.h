@@ -21,7 +21,9 @@
 
 namespace povcodec {
 
-enum class Fs264Encoder { nearest, seed };
+// How convert and stats make FS264 codes: RingEncoder::nearest or RingEncoder::seed (the seed's
+// rounding encoder). The ring code's encoder choice under the name the options use.
+using Fs264Encoder = RingEncoder;
 
 struct ConvertOptions {
   DirectionScheme to = DirectionScheme::fs264;
@@ -49,8 +51,7 @@ struct ConvertReport {
   bool fromExact = false;  // the directions came from ConvertOptions::exact
 };
 
-// The coder convert reads or writes scheme s with: legacy-centre or legacy-edge, fs264-nearest
-// or fs264-seed, tuned16, oct12-rtn (the codec registry's names).
+// The coder convert reads or writes scheme s with: the codec of scheme.h's schemeCoder.
 const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
                                   Fs264Encoder encoder);
 

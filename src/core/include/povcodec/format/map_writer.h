@@ -86,9 +86,4 @@ class MapWriter {
   bool finished_ = false;
 };
 
-// zlib's CRC-32 (crc32Update of trailer.h, same results), continued from `crc`, by Intel's
-// ISA-L (carry-less multiply folding where the CPU has it). zlib 1.2.13's table code runs at
-// about 4 GB/s here, a quarter of convert's CPU time on a 200 MB map.
-uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size);
-
 }  // namespace povcodec

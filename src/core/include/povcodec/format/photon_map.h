@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "povcodec/format/scheme.h"
+
 namespace povcodec {
 
 // One record exactly as on disk (struct Photon in POV-Ray's photons.h). Kept as raw bytes so
@@ -17,7 +19,7 @@ struct PhotonRecord {
   float loc[3];          // bytes 0-11: where the photon landed (file byte order)
   uint8_t rgbe[4];       // bytes 12-15: flux, RGBE with exponent bias 250
   uint8_t info;          // byte 16: kd-tree split axis 0 = X, 1 = Y, 2 = Z
-  uint8_t direction[3];  // bytes 17-19: scheme-dependent (see DirectionScheme)
+  uint8_t direction[3];  // bytes 17-19: the direction, in its scheme's CodeLayout (scheme.h)
 };
 static_assert(sizeof(PhotonRecord) == 20, "the on-disk record is 20 bytes");
 
@@ -27,50 +29,18 @@ inline constexpr uint64_t kCountBytes = 4;
 enum class Section { surface, media };
 std::string_view sectionName(Section s);
 
-// How bytes 17-19 hold the direction.
-//  legacy: byte 17 = signed char theta (latitude), byte 18 = signed char phi (longitude),
-//          byte 19 = padding (POV-Ray leaves it uninitialised; povcodec writes 0).
-//          As a 16-bit code: (uint8 theta) << 8 | (uint8 phi).
-//  fs264:  byte 17 = 0, bytes 18-19 = the FS264 dirCode as little-endian uint16, where a POV-Ray
-//          built with FS264 would keep it in place of the two angle bytes.
-//  tuned16: the same layout as fs264, holding a tuned16 code (codecs/tuned16.h: povcodec's own
-//          ring table with a smaller worst case than FS264's at the same cost to decode).
-//  oct24:  bytes 17-19 = a 24-bit octahedral 12:12 code (codecs/octahedral.h, oct12-rtn), little-
-//          endian: byte 17 the low byte, byte 19 the high one. It uses byte 19, the padding the
-//          compiler adds to POV-Ray's 19-byte struct, so it costs no memory and no file size.
-enum class DirectionScheme : uint32_t { legacy = 0, fs264 = 1, tuned16 = 2, oct24 = 3 };
-std::string_view schemeName(DirectionScheme s);
-bool parseScheme(std::string_view name, DirectionScheme* out);
-
-// Bits of a scheme's direction code: 24 for oct24, 16 for the others.
-inline int schemeCodeBits(DirectionScheme s) {
-  return s == DirectionScheme::oct24 ? 24 : 16;
-}
-
-// Inline: convert runs them once per record (10 million times on a 10M-photon map).
+// Inline: convert runs them once per record (10 million times on a 10M-photon map). The layouts
+// are scheme.h's.
 inline uint32_t readDirectionCode(DirectionScheme s, const PhotonRecord& r) {
-  if (s == DirectionScheme::legacy)
-    return static_cast<uint32_t>((r.direction[0] << 8) | r.direction[1]);
-  if (s == DirectionScheme::oct24)
-    return r.direction[0] | (r.direction[1] << 8) | (static_cast<uint32_t>(r.direction[2]) << 16);
-  return static_cast<uint32_t>(r.direction[1] | (r.direction[2] << 8));
+  return getDirectionCode(schemeInfo(s).layout, r.direction);
 }
 
-// Writes the low 16 bits of `code` (24 for oct24).
+// Writes the low 16 bits of `code` (24 for oct24); legacy's padding byte 19 is written 0, so that
+// the output is reproducible.
 inline void writeDirectionCode(DirectionScheme s, uint32_t code, PhotonRecord& r) {
-  if (s == DirectionScheme::legacy) {
-    r.direction[0] = static_cast<uint8_t>(code >> 8);  // theta
-    r.direction[1] = static_cast<uint8_t>(code);       // phi
-    r.direction[2] = 0;  // POV-Ray's uninitialised padding; zero so output is reproducible
-  } else if (s == DirectionScheme::oct24) {
-    r.direction[0] = static_cast<uint8_t>(code);
-    r.direction[1] = static_cast<uint8_t>(code >> 8);
-    r.direction[2] = static_cast<uint8_t>(code >> 16);
-  } else {
-    r.direction[0] = 0;
-    r.direction[1] = static_cast<uint8_t>(code);
-    r.direction[2] = static_cast<uint8_t>(code >> 8);
-  }
+  const CodeLayout layout = schemeInfo(s).layout;
+  putDirectionCode(layout, code, r.direction);
+  if (layout == CodeLayout::legacyAngles) r.direction[2] = 0;
 }
 
 // The map's byte order. POV-Ray writes native order; a map from a big-endian machine has

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "povcodec/error.h"
+#include "povcodec/format/crc32.h"
 #include "povcodec/format/photon_map.h"
 
 namespace povcodec {
@@ -41,10 +42,8 @@ bool looksLikeTrailer(const uint8_t* bytes, uint64_t size);
 Result<Trailer> parseTrailer(const uint8_t* bytes, uint64_t size, const std::string& path,
                              uint64_t offset);
 
-// CRC-32 of the scheme's table, so a map converted with one table is not decoded with another.
+// The scheme's table checksum (scheme.h's SchemeInfo::tableChecksum), so a map converted with
+// one table is not decoded with another.
 uint32_t schemeTableChecksum(DirectionScheme s);
-
-// zlib's CRC-32, continued from `crc` (start with 0).
-uint32_t crc32Update(uint32_t crc, const void* data, uint64_t size);
 
 }  // namespace povcodec
