@@ -25,6 +25,9 @@ TEST(CApi, SchemeNamesAndIds) {
   EXPECT_EQ(povcodec_scheme_id("fs264"), POVCODEC_FS264);
   EXPECT_EQ(povcodec_scheme_id("tuned16"), POVCODEC_TUNED16);
   EXPECT_EQ(povcodec_scheme_id("oct24"), POVCODEC_OCT24);
+  // The first tuned16 table: its maps load and decode, a renderer is not offered it.
+  EXPECT_EQ(povcodec_scheme_id("tuned16-v1"), -1);
+  EXPECT_STREQ(povcodec_scheme_name(POVCODEC_TUNED16_V1), "tuned16-v1");
   EXPECT_EQ(povcodec_scheme_id("FS264"), -1);
   EXPECT_EQ(povcodec_scheme_id(""), -1);
   EXPECT_EQ(povcodec_scheme_id(nullptr), -1);
@@ -36,11 +39,11 @@ TEST(CApi, SchemeNamesAndIds) {
   EXPECT_EQ(povcodec_scheme_name(-1), nullptr);
   EXPECT_EQ(povcodec_scheme_name(99), nullptr);
   EXPECT_EQ(povcodec_scheme_name(1 << 30), nullptr);
-  // Every name the library knows, quoted, in id order (what a parse error lists).
+  // Every current name the library knows, quoted, in id order (what a parse error lists).
   std::string expected;
   for (uint32_t id = 0; id < 256; ++id) {
     const std::string_view name = schemeName(static_cast<DirectionScheme>(id));
-    if (name == "unknown") continue;
+    if (name == "unknown" || name == "tuned16-v1") continue;
     if (!expected.empty()) expected += "|";
     expected += '"' + std::string(name) + '"';
   }
@@ -50,7 +53,7 @@ TEST(CApi, SchemeNamesAndIds) {
       choices.replace(at, std::strlen(sep), "|");
   EXPECT_EQ(choices, expected);
   EXPECT_EQ(std::string(povcodec_scheme_choices()).rfind(" or "),
-            std::string(povcodec_scheme_choices()).size() - std::strlen(" or \"oct24\""));
+            std::string(povcodec_scheme_choices()).size() - std::strlen(" or \"tuned16\""));
 }
 
 TEST(CApi, CodesAndDirectionsAreTheLibrarys) {

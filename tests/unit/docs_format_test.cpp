@@ -92,7 +92,7 @@ TEST(DocsFormat, BytesTableHasEverySchemeAsWritten) {
       EXPECT_NE(cells[0].find("theta"), std::string::npos) << *found;
       EXPECT_NE(cells[1].find("phi"), std::string::npos) << *found;
       EXPECT_NE(cells[2].find(" 0 "), std::string::npos) << *found;
-    } else if (s == DirectionScheme::fs264 || s == DirectionScheme::tuned16) {
+    } else if (schemeInfo(s).layout == CodeLayout::code16) {
       // A 16-bit code in bytes 18-19, little-endian, byte 17 zero.
       EXPECT_EQ(r.direction[0], 0);
       EXPECT_EQ(r.direction[1], 0x34);

@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/ring_code.h"

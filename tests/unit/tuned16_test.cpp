@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "codecs/ring_code_private.h"
 #include "povcodec/codec.h"
 #include "povcodec/codecs/fs264.h"
 #include "random_directions.h"

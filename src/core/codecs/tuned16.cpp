@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "povcodec/codec.h"
+#include "ring_code_private.h"
 
 namespace povcodec {
 
