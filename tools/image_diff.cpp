@@ -3,6 +3,11 @@
 //   image_diff EXACT OFF IMAGE...   one line per IMAGE (tab-separated, after a header line):
 //                                   lit pixels, RMSE and max |IMAGE - EXACT| relative to EXACT's
 //                                   mean over the lit pixels, and visible pixels
+//   image_diff --bias EXACT OFF IMAGE...
+//                                   one line per IMAGE (after a header line): the photons'
+//                                   light it gains (> 0) or loses (< 0) on the lit pixels, as
+//                                   a share of theirs in EXACT: sum(IMAGE - EXACT) / sum(EXACT -
+//                                   OFF) over R, G, B (-1: every photon's light gone)
 //   image_diff --same A B           exit 0 when A and B have identical pixels, else print the
 //                                   largest difference and exit 1
 //   image_diff --png OUT.png EXACT IMAGE...
@@ -130,6 +135,7 @@ int writeStrip(const std::string& out, const std::vector<std::string>& paths) {
 int usage() {
   std::fprintf(stderr,
                "usage: image_diff EXACT.exr OFF.exr IMAGE.exr...\n"
+               "       image_diff --bias EXACT.exr OFF.exr IMAGE.exr...\n"
                "       image_diff --same A.exr B.exr\n"
                "       image_diff --png OUT.png EXACT.exr IMAGE.exr...\n");
   return 2;
@@ -156,6 +162,8 @@ int run(int argc, char** argv) {
   }
   if (argc >= 5 && std::string(argv[1]) == "--png")
     return writeStrip(argv[2], std::vector<std::string>(argv + 3, argv + argc));
+  const bool bias = argc >= 5 && std::string(argv[1]) == "--bias";
+  if (bias) ++argv, --argc;
   if (argc < 4 || std::string(argv[1]).starts_with("-")) return usage();
   const Image exact = readExr(argv[1]), off = readExr(argv[2]);
   if (!sameSize(exact, off)) {
@@ -177,6 +185,28 @@ int run(int argc, char** argv) {
     }
   }
   const double litMean = litCount ? litSum / (3.0 * litCount) : 0.0;
+  if (bias) {
+    double photonLight = 0;
+    for (size_t p = 0; p < pixels; ++p)
+      if (lit[p])
+        for (int c = 0; c < 3; ++c)
+          photonLight += double(exact.rgb[3 * p + c]) - off.rgb[3 * p + c];
+    std::printf("image\tlit\tphoton_light_change\n");
+    for (int i = 3; i < argc; ++i) {
+      const Image image = readExr(argv[i]);
+      if (!sameSize(image, exact)) {
+        std::fprintf(stderr, "image_diff: %s and %s differ in size\n", argv[i], argv[1]);
+        return 3;
+      }
+      double change = 0;
+      for (size_t p = 0; p < pixels; ++p)
+        if (lit[p])
+          for (int c = 0; c < 3; ++c) change += double(image.rgb[3 * p + c]) - exact.rgb[3 * p + c];
+      std::printf("%s\t%zu\t%.6g\n", argv[i], litCount,
+                  photonLight > 0 ? change / photonLight : 0.0);
+    }
+    return 0;
+  }
   std::printf("image\tpixels\tlit\tlit_mean\trmse_rel\tmax_rel\tvisible\n");
   for (int i = 3; i < argc; ++i) {
     const Image image = readExr(argv[i]);

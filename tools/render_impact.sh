@@ -80,7 +80,9 @@ fail() {
   echo "render_impact: $*" >&2
   exit "${2:-3}"
 }
-SCHEMES=(legacy fs264 tuned16 oct24)
+# RENDER_IMPACT_SCHEMES="legacy fs264 tuned16 tuned16-v1 oct24" adds the first tuned16 table
+# (docs/render-impact.md, the horizon scene).
+read -r -a SCHEMES <<<"${RENDER_IMPACT_SCHEMES:-legacy fs264 tuned16 oct24}"
 
 # wrapper DIR FILE SCENE [DECLARATIONS...]: DIR/FILE, which declares the hooks and includes SCENE.
 wrapper() {

@@ -4,7 +4,7 @@
 source "$SRC/tests/lib.sh"
 export POVCODEC
 expect 0 "$SRC/tools/regression.sh" --maps "$SCENE_MAPS" "$TMP/run"
-contains "regression: 24 baseline figures checked, 7 maps converted: pass" "$TMP/err"
+contains "regression: 24 baseline figures checked, 8 maps converted: pass" "$TMP/err"
 
 # Tighten one figure 10% below what FS264 achieves: the run must fail and say which.
 awk -F, 'BEGIN { OFS = "," } $1 == "mirror" && $3 == "fresh fs264-nearest" { $4 = $4 * 0.9 } { print }' \
