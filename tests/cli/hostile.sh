@@ -34,7 +34,7 @@ assert struct.unpack_from("<I", oc, t + 12)[0] == 3
 tr = bytearray(oc[t:]); tr[16] ^= 0x01; w("oct_badtable.ph", retrailer(oc[:t], tr))
 tr = bytearray(oc[t:]); tr[16:20] = fs[t + 16:t + 20]; w("oct_fstable.ph", retrailer(oc[:t], tr))
 tr = bytearray(fs[t:]); tr[12:16] = struct.pack("<I", 3); w("fs_as_oct.ph", retrailer(fs[:t], tr))
-tr = bytearray(oc[t:]); tr[12:16] = struct.pack("<I", 4); w("oct_id4.ph", retrailer(oc[:t], tr))
+tr = bytearray(oc[t:]); tr[12:16] = struct.pack("<I", 5); w("oct_id5.ph", retrailer(oc[:t], tr))
 bad = bytearray(oc); bad[t + 20] ^= 1; w("oct_badcrc.ph", bytes(bad))
 body = bytearray(oc); body[4 + 19] ^= 1; w("oct_badbody.ph", bytes(body))
 w("oct_truncated.ph", oc[:-5])
@@ -88,7 +88,7 @@ bad badbody.ph "byte [0-9]+: body CRC mismatch"
 bad oct_badtable.ph "byte [0-9]+: table checksum does not match this build's oct24 table"
 bad oct_fstable.ph "byte [0-9]+: table checksum does not match this build's oct24 table"
 bad fs_as_oct.ph "byte [0-9]+: table checksum does not match this build's oct24 table"
-bad oct_id4.ph "byte [0-9]+: unknown direction scheme id 4"
+bad oct_id5.ph "byte [0-9]+: unknown direction scheme id 5"
 bad oct_badcrc.ph "byte [0-9]+: trailer CRC mismatch"
 bad oct_badbody.ph "byte [0-9]+: body CRC mismatch"
 bad oct_truncated.ph "byte [0-9]+: 27 bytes after the media section are not a povcodec trailer"

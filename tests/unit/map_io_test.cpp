@@ -502,7 +502,7 @@ TEST(MapReader, Oct24TrailerIsChecked) {
                       "table checksum does not match this build's oct24 table"},
                  Case{16, schemeTableChecksum(DirectionScheme::fs264),
                       "table checksum does not match this build's oct24 table"},
-                 Case{12, 4, "unknown direction scheme id 4"}}) {
+                 Case{12, 5, "unknown direction scheme id 5"}}) {
     auto b = good;
     put(b, t + c.field, c.value);
     put(b, t + 28, crc32Update(0, &b[t], 28));
