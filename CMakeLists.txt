@@ -32,6 +32,9 @@ if(POVCODEC_BUILD_CLI)
   add_subdirectory(src/image)
   add_subdirectory(src/cli)
   add_subdirectory(tools)
+  # The bundled scenes, for a user's first render (README's tour; povray-povcodec(1)).
+  include(GNUInstallDirs)
+  install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples/scenes)
 endif()
 
 if(POVCODEC_BUILD_TESTS AND POVCODEC_BUILD_CLI)

@@ -5,12 +5,17 @@
 #   tools/dev.sh demo    build, render scenes/ with POV-Ray into out/, convert the glass caustic map to
 #                        FS264 and print its info
 #   tools/dev.sh test    build, then run the whole test suite (CTest)
-#   tools/dev.sh test-all  test, then the suite again under AddressSanitizer + UBSan (clang,
-#                        build-asan/) with a short libFuzzer run of the map reader: what CI runs
+#   tools/dev.sh test-all  test, then (as root) package and tests/install/packages.sh: the
+#                        packages installed, used and removed; then the suite again under
+#                        AddressSanitizer + UBSan (clang, build-asan/) with a short libFuzzer
+#                        run of the map reader: what CI runs
 #   tools/dev.sh docs    build, render scenes/ into out/, remake docs/'s deterministic files
 #                        (tools/docs.sh); `docs all` also the timing-dependent bench.csv/png
 #   tools/dev.sh packages  print the Debian packages deps installs, one a line (the README's
 #                        list; tests/cli/docs.sh checks that they agree)
+#   tools/dev.sh package  build, then the Debian packages into dist/ (packaging/make-debs.sh):
+#                        povcodec, povcodec-dev and povray-povcodec, the patched POV-Ray
+#                        ($PATCHED_POVRAY, else the one `povray` builds or finds built)
 #   tools/dev.sh povray  build, then the patched POV-Ray (tools/povray/build.sh: Debian's source
 #                        package, cached under $POVCODEC_CACHE, default ~/.cache/povcodec); the
 #                        last line printed is the binary's path. test and test-all build it too
@@ -22,6 +27,9 @@ cd "$(dirname "$0")/.."
 PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev libpng-dev libcairo2-dev fonts-dejavu-core nlohmann-json3-dev
           libgtest-dev zlib1g-dev libisal-dev python3 python3-matplotlib clang-format clang libclang-rt-14-dev
           strace)  # strace: tests/cli/convert.sh checks which syncs convert makes
+# help2man makes the man pages at build time, man-db renders them in their test; bash-completion,
+# dpkg-dev (dpkg-shlibdeps) and lintian: tools/dev.sh package and its test.
+PACKAGES+=(help2man man-db bash-completion dpkg-dev lintian)
 BUILD=build  # the release preset's binaryDir (CMakePresets.json)
 
 deps() {
@@ -62,6 +70,13 @@ run_tests() {
   ctest --preset release -j"$(nproc)"
 }
 
+package() {
+  build
+  local povray=${PATCHED_POVRAY:-}
+  [[ -n $povray ]] || povray=$(patched_povray | tail -n 1)
+  bash packaging/make-debs.sh "$BUILD" "$povray" dist
+}
+
 docs() {
   build
   mkdir -p out
@@ -72,6 +87,8 @@ docs() {
 
 run_all_tests() {
   run_tests
+  package >/dev/null
+  bash tests/install/packages.sh dist
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j"$(nproc)"
   ctest --preset asan -j"$(nproc)"
@@ -86,5 +103,6 @@ case "${1:-}" in
   docs) docs "${2:-deterministic}" ;;
   packages) printf '%s\n' "${PACKAGES[@]}" ;;
   povray) patched_povray ;;
-  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|povray" >&2; exit 2 ;;
+  package) package ;;
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|package|povray" >&2; exit 2 ;;
 esac

@@ -17,3 +17,23 @@ endif()
 # build/povcodec, where the README and the scripts look for it.
 set_target_properties(povcodec PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 install(TARGETS povcodec RUNTIME DESTINATION bin)
+
+# The man pages povcodec(1) and povcodec-CMD(1), made by help2man from the --help of the binary
+# just built (man/make_man_pages.sh), so they cannot say other than --help; build/man/.
+include(GNUInstallDirs)
+find_program(HELP2MAN help2man)
+if(NOT HELP2MAN)
+  message(FATAL_ERROR "help2man not found: it makes the man pages from --help (tools/dev.sh deps installs it)")
+endif()
+set(POVCODEC_MAN_DIR ${CMAKE_BINARY_DIR}/man)
+add_custom_command(
+  OUTPUT ${POVCODEC_MAN_DIR}/povcodec.1
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man/make_man_pages.sh $<TARGET_FILE:povcodec> ${POVCODEC_MAN_DIR}
+  DEPENDS povcodec man/make_man_pages.sh man/povcodec.h2m man/command.h2m
+  COMMENT "Man pages from povcodec --help (help2man)"
+  VERBATIM)
+add_custom_target(povcodec_man_pages ALL DEPENDS ${POVCODEC_MAN_DIR}/povcodec.1)
+install(DIRECTORY ${POVCODEC_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+# Bash completion: reads the commands and options from the installed binary's --help.
+install(FILES completion/povcodec.bash RENAME povcodec
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
