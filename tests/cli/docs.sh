@@ -48,6 +48,13 @@ for sub in convert info compare scheme stats bench render; do
   checks=$((checks + 1))
 done
 
+# No command line in the README or docs/ hides POV-Ray's messages: -GA (all console streams
+# off) turns a parse error such as an unknown direction_code into "Cannot parse input".
+if grep -nE -- '(^|[ `])[-+]GA([ `]|$)' "$SRC/README.md" "$SRC"/docs/*.md >"$TMP/ga"; then
+  fail "-GA in a command line: $(head -n 3 "$TMP/ga")"
+fi
+checks=$((checks + 1))
+
 # Users never see the developers' notes (../shared): README, docs/, --help, installed headers.
 for sub in convert info compare scheme stats bench render; do "$POVCODEC" "$sub" --help; done >"$TMP/helps"
 if grep -rnE 'shared/|FORMAT\.md' "$SRC/README.md" "$SRC/docs"/*.md "$TMP/helps" "$SRC/src/core/include" >"$TMP/shared"; then
