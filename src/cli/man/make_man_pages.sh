@@ -7,6 +7,8 @@
 #   make_man_pages.sh POVCODEC OUT_DIR
 set -euo pipefail
 povcodec=$1 out=$2
+# A sanitizer build's binary runs here too; leaks are the test suite's to find, not the build's.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
