@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The project's own setup, build and test entry point (README, "Quick start").
+# The project's own setup, build and test entry point (docs/testing.md).
 #   tools/dev.sh deps    install the Debian packages povcodec needs (as root; apt-get update first)
 #   tools/dev.sh build   deps, then configure and build into build/
 #   tools/dev.sh demo    build, render scenes/ with POV-Ray into out/, convert the glass caustic map to
@@ -11,7 +11,7 @@
 #                        run of the map reader: what CI runs
 #   tools/dev.sh docs    build, render scenes/ into out/, remake docs/'s deterministic files
 #                        (tools/docs.sh); `docs all` also the timing-dependent bench.csv/png
-#   tools/dev.sh packages  print the Debian packages deps installs, one a line (the README's
+#   tools/dev.sh packages  print the Debian packages deps installs, one a line (docs/testing.md's
 #                        list; tests/cli/docs.sh checks that they agree)
 #   tools/dev.sh package  build, then the Debian packages into dist/ (packaging/make-debs.sh):
 #                        povcodec, povcodec-dev and povray-povcodec, the patched POV-Ray

@@ -1,8 +1,9 @@
 # The README and docs/ against the code: the committed docs/stats.csv is what the code prints
-# now (tools/docs.sh, the recipe `tools/dev.sh docs` runs); the README's package list is
-# dev.sh's; every option a subcommand's --help lists is in the README's synopsis of that
-# subcommand, and every option there exists; no user-facing text points at the developers'
-# shared notes.
+# now (tools/docs.sh, the recipe `tools/dev.sh docs` runs); the package list of docs/testing.md
+# is dev.sh's; every command --help lists has a section in docs/commands.md whose synopsis has
+# every option of its --help, and every option there exists; every command has its line in
+# the README; no command line hides POV-Ray's errors; no user-facing text points at the
+# developers' shared notes. (The pages' terminal sessions are run by tests/cli/examples.sh.)
 source "$SRC/tests/lib.sh"
 
 # docs/stats.csv, byte for byte (the other deterministic files take minutes or depend on the
@@ -11,25 +12,31 @@ bash "$SRC/tools/docs.sh" "$(dirname "$POVCODEC")" "$SCENE_MAPS" "$TMP" stats.cs
 cmp -s "$TMP/stats.csv" "$SRC/docs/stats.csv" ||
   fail "docs/stats.csv is not what the code prints (remake it: ./tools/dev.sh docs): $(diff "$SRC/docs/stats.csv" "$TMP/stats.csv" | head -n 6)"
 
-# The package list: the backquoted names of the README paragraph that names `tools/dev.sh
-# packages`, against what that prints.
+# The package list: the backquoted names of the docs/testing.md paragraph that names
+# `tools/dev.sh packages`, against what that prints.
 bash "$SRC/tools/dev.sh" packages | sort >"$TMP/dev-packages"
-awk '/`tools\/dev.sh packages` prints/ { on = 1; next } on && /^$/ { exit } on' "$SRC/README.md" |
+awk '/`tools\/dev.sh packages` prints/ { on = 1; next } on && /^$/ { exit } on' "$SRC/docs/testing.md" |
   awk '{ last = sub(/What for:.*/, ""); print } last { exit }' |
   grep -o '`[^`]*`' | tr -d '`' | sort >"$TMP/readme-packages"
-[[ -s "$TMP/readme-packages" ]] || fail "README: no package list after '\`tools/dev.sh packages\` prints'"
+[[ -s "$TMP/readme-packages" ]] || fail "docs/testing.md: no package list after '\`tools/dev.sh packages\` prints'"
 cmp -s "$TMP/dev-packages" "$TMP/readme-packages" ||
-  fail "README's package list is not dev.sh's: $(diff "$TMP/dev-packages" "$TMP/readme-packages" | grep '^[<>]' | tr '\n' ' ')"
+  fail "docs/testing.md's package list is not dev.sh's: $(diff "$TMP/dev-packages" "$TMP/readme-packages" | grep '^[<>]' | tr '\n' ' ')"
 
-# Synopses: the first code block after the subcommand's heading ("### NAME" or "### NAME: ...").
+# Synopses: the first code block after the command's heading in docs/commands.md ("## NAME"
+# or "## NAME: ..."). The commands are those povcodec --help lists.
 synopsis() {
-  awk -v h="### $1" '$0 == h || index($0, h ":") == 1 { on = 1; next }
+  awk -v h="## $1" '$0 == h || index($0, h ":") == 1 { on = 1; next }
     on && /^```/ { if (inblock) exit; inblock = 1; next }
-    inblock' "$SRC/README.md"
+    inblock' "$SRC/docs/commands.md"
 }
-for sub in convert info compare scheme stats bench render; do
+"$POVCODEC" --help | awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 }' >"$TMP/commands"
+[[ $(wc -l <"$TMP/commands") -ge 7 ]] || fail "povcodec --help lists $(wc -l <"$TMP/commands") commands"
+while IFS= read -r sub; do
+  # The README's line for it, linking its section.
+  grep -qE "^\| \[\`$sub\`\]\(docs/commands.md#$sub[a-z-]*\) \|" "$SRC/README.md" ||
+    fail "README: no line for $sub linking docs/commands.md#$sub"
   synopsis "$sub" >"$TMP/synopsis"
-  grep -q "^povcodec $sub" "$TMP/synopsis" || { fail "README: no synopsis block for $sub"; continue; }
+  grep -q "^povcodec $sub" "$TMP/synopsis" || { fail "docs/commands.md: no synopsis block for $sub"; continue; }
   "$POVCODEC" "$sub" --help >"$TMP/help"
   # Option lines of CLI11's help: "  -j,--jobs UINT ..." or "  --to TEXT ...".
   grep -oE '^  -[^ ]+' "$TMP/help" | sed 's/^  //' | while IFS= read -r names; do
@@ -41,12 +48,12 @@ for sub in convert info compare scheme stats bench render; do
     done
     ((found)) || echo "$names"
   done >"$TMP/missing"
-  [[ -s "$TMP/missing" ]] && fail "README's $sub synopsis lacks $(tr '\n' ' ' <"$TMP/missing")"
+  [[ -s "$TMP/missing" ]] && fail "docs/commands.md's $sub synopsis lacks $(tr '\n' ' ' <"$TMP/missing")"
   grep -oE -- '(^|[^a-z-])--[a-z][a-z-]*' "$TMP/synopsis" | sed 's/^[^-]//' | sort -u |
     while IFS= read -r opt; do grep -qE -- "(^|[ ,])$opt( |$)" "$TMP/help" || echo "$opt"; done >"$TMP/stale"
-  [[ -s "$TMP/stale" ]] && fail "README's $sub synopsis names options $sub --help does not have: $(tr '\n' ' ' <"$TMP/stale")"
+  [[ -s "$TMP/stale" ]] && fail "docs/commands.md's $sub synopsis names options $sub --help does not have: $(tr '\n' ' ' <"$TMP/stale")"
   checks=$((checks + 1))
-done
+done <"$TMP/commands"
 
 # No command line in the README or docs/ hides POV-Ray's messages: -GA (all console streams
 # off) turns a parse error such as an unknown direction_code into "Cannot parse input".
@@ -55,8 +62,21 @@ if grep -nE -- '(^|[ `])[-+]GA([ `]|$)' "$SRC/README.md" "$SRC"/docs/*.md >"$TMP
 fi
 checks=$((checks + 1))
 
+# Every relative link of the README and docs/ names a file that is there. Pending: pages that
+# other branches write (design.md: schemes, render-impact.md: horizon); drop each from this list
+# once it is merged.
+pending=" docs/design.md docs/render-impact.md "
+for page in "$SRC/README.md" "$SRC"/docs/*.md; do
+  { grep -oE '\]\([^)#]+' "$page" || true; } | sed 's/^](//' | { grep -vE '^[a-z]+:' || true; } | while IFS= read -r target; do
+    file=$(realpath -m "$(dirname "$page")/$target")
+    [[ -e $file || $pending == *" ${file#"$SRC"/} "* ]] || echo "${page#"$SRC"/}: $target"
+  done
+done >"$TMP/links"
+[[ -s $TMP/links ]] && fail "links to nothing: $(head -n 5 "$TMP/links" | tr '\n' ' ')"
+checks=$((checks + 1))
+
 # Users never see the developers' notes (../shared): README, docs/, --help, installed headers.
-for sub in convert info compare scheme stats bench render; do "$POVCODEC" "$sub" --help; done >"$TMP/helps"
+while IFS= read -r sub; do "$POVCODEC" "$sub" --help; done <"$TMP/commands" >"$TMP/helps"
 if grep -rnE 'shared/|FORMAT\.md' "$SRC/README.md" "$SRC/docs"/*.md "$TMP/helps" "$SRC/src/core/include" >"$TMP/shared"; then
   fail "points at the shared notes: $(head -n 3 "$TMP/shared")"
 fi

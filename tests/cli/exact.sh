@@ -9,7 +9,7 @@ TRUTH=$SRC/scenes/mirror.truth.json
 RECEIVER=$SRC/scenes/mirror.receiver.json
 
 # make_exact MAP TRUTH|made-up OUT [crc-xor]: writes a synthetic exact-direction file for MAP,
-# laid out as the README's "The exact-direction file" says.
+# laid out as docs/format.md, "The exact-direction file", says.
 make_exact() {
   "$PY" - "$@" <<'PYEOF'
 import json, math, struct, sys, zlib
