@@ -88,6 +88,9 @@ def main():
         bin_dir = os.path.join(tmp, "bin")
         os.mkdir(bin_dir)
         os.symlink(povcodec, os.path.join(bin_dir, "povcodec"))
+        if patched and not os.access(patched, os.X_OK):
+            print(f"FAIL: PATCHED_POVRAY={patched} is not an executable", file=sys.stderr)
+            return 1
         if patched:
             os.symlink(os.path.abspath(patched), os.path.join(bin_dir, "povray-povcodec"))
         home = os.path.join(tmp, "home")
