@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "povcodec/expected.h"
 
@@ -30,3 +31,26 @@ inline Unexpected<Error> failAt(std::string path, uint64_t offset, std::string m
 }
 
 }  // namespace povcodec
+
+// Error propagation in a function that returns a Result, as Draco's DRACO_RETURN_IF_ERROR and
+// DRACO_ASSIGN_OR_RETURN: the caller's error goes up unchanged, so no call site spells out
+// `if (!x) return unexpected(x.error());`. EXPR is evaluated once. ASSIGN_OR_RETURN is several
+// statements: as the body of an if or a loop, brace it.
+//
+//   POVCODEC_RETURN_IF_ERROR(writer.finish(to));                 // any Result<T>, T discarded
+//   POVCODEC_ASSIGN_OR_RETURN(auto reader, MapReader::open(in));  // declares or assigns LHS
+#define POVCODEC_RETURN_IF_ERROR(expr)                         \
+  do {                                                         \
+    if (auto povcodec_result_ = (expr); !povcodec_result_)     \
+      return ::povcodec::unexpected(povcodec_result_.error()); \
+  } while (false)
+
+#define POVCODEC_ASSIGN_OR_RETURN(lhs, expr) \
+  POVCODEC_ASSIGN_OR_RETURN_IMPL_(POVCODEC_CONCAT_(povcodec_result_, __LINE__), lhs, expr)
+
+#define POVCODEC_CONCAT_INNER_(a, b) a##b
+#define POVCODEC_CONCAT_(a, b) POVCODEC_CONCAT_INNER_(a, b)
+#define POVCODEC_ASSIGN_OR_RETURN_IMPL_(result, lhs, expr)    \
+  auto result = (expr);                                       \
+  if (!result) return ::povcodec::unexpected(result.error()); \
+  lhs = std::move(*result)
