@@ -229,6 +229,51 @@ TEST(Fs264Encode, EveryCodeRoundTripsThroughEveryDecoder) {
     }
 }
 
+// Golden direction -> code values across latitudes, south pole to north, the longitude moving
+// round the circle: computed once from the encoders (fs264-nearest, fs264-seed) and held here
+// so that a change to either shows. Checked independently: the seed code is the proposal's
+// formula (latCode, lngCode, LatBase as the running sum of LngCount, bugs.povray.org task
+// 264), and the nearest code decodes no farther from the direction than the seed code does.
+// The latitudes keep clear of the row edges (-90 + 0.4 + 0.8 k degrees), where the formula's
+// rounding ties and the vector's latitude may fall either side.
+TEST(Fs264Encode, GoldenCodesAcrossLatitudes) {
+  struct Golden {
+    double latDeg, lngDeg;
+    uint32_t nearest, seed;
+  };
+  const Golden golden[] = {
+      {-89.7, -170.0, 0, 0},        {-88.3, -122.7, 9, 9},        {-80.3, -75.4, 444, 444},
+      {-67.5, -28.1, 2460, 2460},   {-52.3, 19.2, 6822, 6822},    {-37.5, 66.5, 13025, 13025},
+      {-23.0, 113.8, 20202, 20202}, {-9.0, 161.1, 27730, 27730},  {-0.3, -170.0, 32323, 32323},
+      {0.3, -122.7, 32841, 32841},  {6.5, -75.4, 36553, 36553},   {21.0, -28.1, 44585, 44585},
+      {34.0, 19.2, 51111, 51111},   {48.5, 66.5, 57327, 57327},   {61.0, 113.8, 61552, 61552},
+      {73.5, 161.1, 64195, 64195},  {84.3, -170.0, 65357, 65357}, {88.9, -122.7, 65530, 65530},
+      {89.8, -75.4, 65535, 65535},
+  };
+
+  const DirectionCodec* nearest = findCodec("fs264-nearest");
+  const DirectionCodec* seed = findCodec("fs264-seed");
+  ASSERT_NE(nearest, nullptr);
+  ASSERT_NE(seed, nullptr);
+  const Fs264Table& t = fs264Table();
+  const int LatCount = t.rowCount;
+  for (const Golden& g : golden) {
+    SCOPED_TRACE(testing::Message() << "lat " << g.latDeg << ", lng " << g.lngDeg);
+    const double lat = g.latDeg * M_PI / 180, lng = g.lngDeg * M_PI / 180;
+    const Vec3 d = latLng(lat, lng);
+    EXPECT_EQ(nearest->encode(d), g.nearest);
+    EXPECT_EQ(seed->encode(d), g.seed);
+    // The proposal's formula, LatBase summed here from LngCount alone.
+    const int latCode = (int)((LatCount - 1) * (lat / M_PI + 0.5) + 0.5);
+    const int LC = t.lngCount[latCode];
+    const int lngCode = (int)(LC * (lng / (2 * M_PI) + 0.5) + 0.5) % LC;
+    int latBase = 0;
+    for (int r = 0; r < latCode; ++r) latBase += t.lngCount[r];
+    EXPECT_EQ(g.seed, static_cast<uint32_t>(latBase + lngCode));
+    EXPECT_LE(angleDeg(d, nearest->decode(g.nearest)), angleDeg(d, seed->decode(g.seed)));
+  }
+}
+
 TEST(Fs264Encode, SpecialInputs) {
   const RingCode& c = fs264RingCode();
   const double denorm = std::numeric_limits<double>::denorm_min();
