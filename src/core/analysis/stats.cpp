@@ -288,194 +288,194 @@ ErrorImage intrinsicErrorImage(const std::vector<const DirectionCodec*>& codecs,
   return img;
 }
 
-Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
-  auto reader = MapReader::open(path, o.read);
-  if (!reader) return povcodec::unexpected(reader.error());
-  StatsReport report;
-  report.path = path;
-  report.bands = o.bands;
-  const DirectionScheme stored = reader->layout().scheme;
-  const Endian endian = reader->layout().endian;
+namespace {
 
-  auto referenceCodec = codec(coderName(stored, o.legacyDecode, o.encoder));
-  if (!referenceCodec) return fail(path, referenceCodec.error().message);
-  auto made = makePlans(stored, o);
-  if (!made) return fail(path, made.error().message);
-  std::vector<Plan>& plans = *made;
-  DecodeCache cache;
-  const size_t nBands = o.bands.size();
-  const size_t pixels = o.imageHeight > 0 ? size_t{2} * o.imageHeight * o.imageHeight : 0;
-  for (Plan& p : plans) {
-    p.bands.resize(nBands);
-    for (size_t b = 0; b < nBands; ++b) p.usedInBand.emplace_back(p.measuredScheme);
-    p.used.emplace(p.measuredScheme);
-    p.imageSum.assign(pixels, 0);
+// One run of mapStats, in steps: the figures that need no map (prepare), the map's photons
+// (countCodes without a truth, measureAgainstTruth with one), the figures of the code
+// histogram, then the report.
+class StatsRun {
+ public:
+  StatsRun(const std::string& path, const StatsOptions& o, const MapLayout& layout,
+           const DirectionCodec& reference, std::vector<Plan> plans)
+      : o_(o),
+        stored_(layout.scheme),
+        endian_(layout.endian),
+        reference_(reference),
+        plans_(std::move(plans)),
+        pixels_(o.imageHeight > 0 ? size_t{2} * o.imageHeight * o.imageHeight : 0),
+        codes_(codeSpaceSize(stored_)),
+        // Photons per stored code, per section: counts fit 32 bits (a section's count is a C
+        // int).
+        histogram_{WorkingArray<uint32_t>(codes_), WorkingArray<uint32_t>(codes_)},
+        imageCount_(pixels_, 0) {
+    report_.path = path;
+    report_.bands = o.bands;
+    for (Plan& p : plans_) {
+      p.bands.resize(o.bands.size());
+      for (size_t b = 0; b < o.bands.size(); ++b) p.usedInBand.emplace_back(p.measuredScheme);
+      p.used.emplace(p.measuredScheme);
+      p.imageSum.assign(pixels_, 0);
+    }
   }
-  std::vector<double> imageCount(pixels, 0);
 
-  // Photons per stored code, per section: counts fit 32 bits (a section's count is a C int).
-  const size_t kCodes = codeSpaceSize(stored);
-  WorkingArray<uint32_t> histogram[2] = {WorkingArray<uint32_t>(kCodes),
-                                         WorkingArray<uint32_t>(kCodes)};
-  std::map<Unexplained, uint64_t> excluded;
-  std::vector<PhotonRecord> buffer(kChunkRecords);
-  // Codes the stored scheme's encoder never writes: legacy's outside POV-Ray's range, oct24's
-  // from 4095^2 up.
-  auto undefinedCode = [stored](uint32_t c) {
-    if (stored == DirectionScheme::legacy) return isUndefinedLegacyCode(static_cast<uint16_t>(c));
-    return stored == DirectionScheme::oct24 && c >= kOct24CodeCount;
-  };
-  const bool withTruth = o.truth || o.exact;
+  bool withTruth() const { return o_.truth || o_.exact; }
 
   // What the figures need besides the map: every compared coder's decoded codes, the codes it
   // has in each band, its intrinsic error. Without a truth nothing of it is needed before the
-  // map is read, so it is worked out on a second thread while this one reads the map (on a
-  // 10M-photon map about as long as the read; tools/bench_stats.sh); with a truth the
+  // map is read, so mapStats works it out on a second thread while this one reads the map (on
+  // a 10M-photon map about as long as the read; tools/bench_stats.sh); with a truth the
   // per-photon loop needs the decoded codes, so it comes first.
-  std::map<std::string, std::vector<uint64_t>> available;  // codes per band, per coder
-  auto prepare = [&]() -> Result<void> {
-    for (Plan& p : plans) p.decoded = cache.of(*p.measured);
-    cache.of(**referenceCodec);
-    for (Plan& p : plans) {
-      auto [it, added] = available.try_emplace(p.comparison.scheme);
+  void prepare() {
+    for (Plan& p : plans_) p.decoded = cache_.of(*p.measured);
+    cache_.of(reference_);
+    for (Plan& p : plans_) {
+      auto [it, added] = available_.try_emplace(p.comparison.scheme);
       if (!added) continue;
       (void)coderGeometry(p.comparison.scheme);  // built once, kept (scheme_geometry.h)
-      it->second.assign(nBands, 0);
+      it->second.assign(o_.bands.size(), 0);
       const uint64_t space = codeSpaceSize(p.measuredScheme);
       for (uint64_t c = 0; c < space; ++c)
         if (isDefinedCode(p.measuredScheme, static_cast<uint32_t>(c)))
-          ++it->second[o.bands.bandOf(latitudeDeg((*p.decoded)[static_cast<uint32_t>(c)]))];
+          ++it->second[o_.bands.bandOf(latitudeDeg((*p.decoded)[static_cast<uint32_t>(c)]))];
     }
-    return {};
-  };
-  // Declared after all that its task uses: destroyed (joined) first on every way out.
-  WorkBehind behind;
-  if (withTruth)
-    (void)prepare();
-  else
-    behind.post(prepare);
-
-  std::optional<ExactMatch> match;
-  if (o.exact) {
-    match.emplace(*o.exact, reader->path());
-    if (auto ok = match->start(reader->layout()); !ok) return povcodec::unexpected(ok.error());
   }
 
-  if (!withTruth) {
-    // Without a truth every figure follows from the codes: just count them, from a regular
-    // file on two threads (MapReader::readAll), each into its own histograms, added up after.
-    // One for oct24, whose 2^24-entry histograms are 64 MiB each.
-    const int workers = schemeCodeBits(stored) > 16 ? 1 : 2;
+  // Without a truth every figure follows from the codes: just count them, from a regular file
+  // on two threads (MapReader::readAll), each into its own histograms, added up after. One for
+  // oct24, whose 2^24-entry histograms are 64 MiB each.
+  Result<void> countCodes(MapReader& reader) {
+    const int workers = schemeCodeBits(stored_) > 16 ? 1 : 2;
     std::vector<WorkingArray<uint32_t>> more;  // worker 1's, by section
-    if (workers > 1) more.emplace_back(kCodes), more.emplace_back(kCodes);
+    if (workers > 1) more.emplace_back(codes_), more.emplace_back(codes_);
     uint64_t counted[2][2] = {};  // photons per worker and section
-    auto read = reader->readAll(
+    POVCODEC_RETURN_IF_ERROR(reader.readAll(
         workers, kChunkRecords, [&](int w, const Chunk& c, std::span<const PhotonRecord> records) {
           const int section = c.section == Section::surface ? 0 : 1;
-          if (!(section == 0 ? o.surface : o.media)) return;
-          WorkingArray<uint32_t>& h = w == 0 ? histogram[section] : more[section];
+          if (!(section == 0 ? o_.surface : o_.media)) return;
+          WorkingArray<uint32_t>& h = w == 0 ? histogram_[section] : more[section];
           counted[w][section] += records.size();
-          for (const PhotonRecord& r : records) ++h[readDirectionCode(stored, r)];
-        });
-    if (!read) return povcodec::unexpected(read.error());
+          for (const PhotonRecord& r : records) ++h[readDirectionCode(stored_, r)];
+        }));
     for (size_t section = 0; section < more.size(); ++section)
-      for (size_t c = 0; c < kCodes; ++c) histogram[section][c] += more[section][c];
-    report.surface = counted[0][0] + counted[1][0];
-    report.media = counted[0][1] + counted[1][1];
+      for (size_t c = 0; c < codes_; ++c) histogram_[section][c] += more[section][c];
+    report_.surface = counted[0][0] + counted[1][0];
+    report_.media = counted[0][1] + counted[1][1];
+    return {};
   }
-  while (withTruth) {
-    auto chunk = reader->next(buffer);
-    if (!chunk) return povcodec::unexpected(chunk.error());
-    if (chunk->count == 0) break;
-    std::span<const Vec3> exact;  // the chunk's exact directions, with an exact file
-    if (match) {
-      auto d = match->next(*chunk, buffer);  // every section: the location CRC covers both
-      if (!d) return povcodec::unexpected(d.error());
-      exact = *d;
-    }
-    const bool surface = chunk->section == Section::surface;
-    if (!(surface ? o.surface : o.media)) continue;
-    (surface ? report.surface : report.media) += chunk->count;
-    WorkingArray<uint32_t>& h = histogram[surface ? 0 : 1];
-    for (size_t i = 0; i < chunk->count; ++i) {
-      const PhotonRecord& r = buffer[i];
-      const uint32_t code = readDirectionCode(stored, r);
-      ++h[code];
-      Expected<Vec3, Unexplained> truth = Vec3{};
+
+  // With a truth (a scene, or an exact file `match`), each photon's error against it.
+  Result<void> measureAgainstTruth(MapReader& reader, ExactMatch* match) {
+    std::vector<PhotonRecord> buffer(kChunkRecords);
+    for (;;) {
+      POVCODEC_ASSIGN_OR_RETURN(const Chunk chunk, reader.next(buffer));
+      if (chunk.count == 0) return {};
+      std::span<const Vec3> exact;  // the chunk's exact directions, with an exact file
       if (match) {
-        truth = exact[i];
-      } else {
-        float loc[3];
-        photonLocation(r, endian, loc);
-        truth = trueDirection(*o.truth, {loc[0], loc[1], loc[2]});
+        // Every section: the location CRC covers both.
+        POVCODEC_ASSIGN_OR_RETURN(exact, match->next(chunk, buffer));
       }
-      if (!truth) {
-        ++excluded[truth.error()];
-        continue;
-      }
-      ++report.measured;
-      const size_t band = o.bands.bandOf(latitudeDeg(*truth));
-      const size_t pixel = pixels ? imagePixel(*truth, o.imageHeight) : 0;
-      if (pixels) imageCount[pixel] += 1;
-      for (Plan& p : plans) {
-        if (p.section && *p.section != chunk->section) continue;
-        uint32_t c = code;
-        if (p.comparison.measure == Measure::transcoded) c = p.translate(code);
-        if (p.comparison.measure == Measure::fresh) c = p.measured->encode(*truth);
-        const double err = angleDeg(*truth, (*p.decoded)[c]);
-        p.bands[band].add(err);
-        p.usedInBand[band].insert(c);
-        p.used->insert(c);
-        if (pixels) p.imageSum[pixel] += err;
+      const bool surface = chunk.section == Section::surface;
+      if (!(surface ? o_.surface : o_.media)) continue;
+      (surface ? report_.surface : report_.media) += chunk.count;
+      WorkingArray<uint32_t>& h = histogram_[surface ? 0 : 1];
+      for (size_t i = 0; i < chunk.count; ++i) {
+        const PhotonRecord& r = buffer[i];
+        const uint32_t code = readDirectionCode(stored_, r);
+        ++h[code];
+        measurePhoton(chunk.section, code, match ? exact[i] : truthOf(r));
       }
     }
   }
-  report.layout = reader->layout();
-  if (auto ok = behind.drain(); !ok) return povcodec::unexpected(ok.error());
 
   // The code histogram: entropy, distinct codes, undefined codes and, without a truth, every
   // figure (each code's photons share one reference direction and one converted code).
-  const Directions reference = cache.of(**referenceCodec);
-  // The entropy of both sections together, summed here rather than from a third histogram
-  // (another 64 MiB for oct24).
-  const double total = static_cast<double>(report.surface + report.media);
-  double combinedBits = 0;
-  for (uint32_t c = 0; c < kCodes; ++c) {
-    const uint64_t n = uint64_t{histogram[0][c]} + histogram[1][c];
-    if (!n) continue;
-    combinedBits -= n / total * std::log2(n / total);
-    ++report.distinctCodes;
-    if (undefinedCode(c)) {
-      report.undefinedCodes += n;
-      ++report.distinctUndefinedCodes;
+  void addHistogramFigures() {
+    const Directions reference = cache_.of(reference_);
+    // The entropy of both sections together, summed here rather than from a third histogram
+    // (another 64 MiB for oct24).
+    const double total = static_cast<double>(report_.surface + report_.media);
+    double combinedBits = 0;
+    for (uint32_t c = 0; c < codes_; ++c) {
+      const uint64_t n = uint64_t{histogram_[0][c]} + histogram_[1][c];
+      if (!n) continue;
+      combinedBits -= n / total * std::log2(n / total);
+      ++report_.distinctCodes;
+      if (undefinedCode(c)) {
+        report_.undefinedCodes += n;
+        ++report_.distinctUndefinedCodes;
+      }
+      if (!withTruth()) addCodeFigures(c, n, reference[c]);
     }
-    if (withTruth) continue;
-    const Vec3 ref = reference[c];
-    const size_t band = o.bands.bandOf(latitudeDeg(ref));
-    const size_t pixel = pixels ? imagePixel(ref, o.imageHeight) : 0;
-    if (pixels) imageCount[pixel] += n;
-    for (Plan& p : plans) {
+    report_.entropyBits = combinedBits;
+  }
+
+  StatsReport finish(const MapLayout& layout) {
+    report_.layout = layout;
+    if (!withTruth()) report_.measured = report_.surface + report_.media;
+    report_.reference = o_.exact   ? "exact"
+                        : o_.truth ? "truth"
+                                   : coderName(stored_, o_.legacyDecode, o_.encoder);
+    auto entropy = [&](const WorkingArray<uint32_t>& h) { return entropyOf<uint32_t>(h.span()); };
+    report_.entropySurfaceBits = entropy(histogram_[0]);
+    report_.entropyMediaBits = entropy(histogram_[1]);
+    for (const auto& [why, n] : excluded_) report_.excluded.emplace_back(why, n);
+    for (Plan& p : plans_) report_.comparisons.push_back(comparisonStats(p));
+    if (pixels_) report_.image = errorImage();
+    return std::move(report_);
+  }
+
+ private:
+  // Codes the stored scheme's encoder never writes: legacy's outside POV-Ray's range, oct24's
+  // from 4095^2 up.
+  bool undefinedCode(uint32_t c) const {
+    if (stored_ == DirectionScheme::legacy) return isUndefinedLegacyCode(static_cast<uint16_t>(c));
+    return stored_ == DirectionScheme::oct24 && c >= kOct24CodeCount;
+  }
+
+  Expected<Vec3, Unexplained> truthOf(const PhotonRecord& r) const {
+    float loc[3];
+    photonLocation(r, endian_, loc);
+    return trueDirection(*o_.truth, {loc[0], loc[1], loc[2]});
+  }
+
+  void measurePhoton(Section section, uint32_t code, const Expected<Vec3, Unexplained>& truth) {
+    if (!truth) {
+      ++excluded_[truth.error()];
+      return;
+    }
+    ++report_.measured;
+    const size_t band = o_.bands.bandOf(latitudeDeg(*truth));
+    const size_t pixel = pixels_ ? imagePixel(*truth, o_.imageHeight) : 0;
+    if (pixels_) imageCount_[pixel] += 1;
+    for (Plan& p : plans_) {
+      if (p.section && *p.section != section) continue;
+      uint32_t c = code;
+      if (p.comparison.measure == Measure::transcoded) c = p.translate(code);
+      if (p.comparison.measure == Measure::fresh) c = p.measured->encode(*truth);
+      const double err = angleDeg(*truth, (*p.decoded)[c]);
+      p.bands[band].add(err);
+      p.usedInBand[band].insert(c);
+      p.used->insert(c);
+      if (pixels_) p.imageSum[pixel] += err;
+    }
+  }
+
+  // The n photons of stored code c, against its reference direction.
+  void addCodeFigures(uint32_t c, uint64_t n, Vec3 ref) {
+    const size_t band = o_.bands.bandOf(latitudeDeg(ref));
+    const size_t pixel = pixels_ ? imagePixel(ref, o_.imageHeight) : 0;
+    if (pixels_) imageCount_[pixel] += n;
+    for (Plan& p : plans_) {
       const uint32_t t = p.translate(c);
       const double err = angleDeg(ref, (*p.decoded)[t]);
       p.bands[band].add(err, n);
       p.usedInBand[band].insert(t);
       p.used->insert(t);
-      if (pixels) p.imageSum[pixel] += err * n;
+      if (pixels_) p.imageSum[pixel] += err * n;
     }
   }
-  if (match)
-    if (auto ok = match->finish(); !ok) return povcodec::unexpected(ok.error());
-  if (!withTruth) report.measured = report.surface + report.media;
-  report.reference = o.exact   ? "exact"
-                     : o.truth ? "truth"
-                               : coderName(stored, o.legacyDecode, o.encoder);
-  auto entropy = [&](const WorkingArray<uint32_t>& h) { return entropyOf<uint32_t>(h.span()); };
-  report.entropyBits = combinedBits;
-  report.entropySurfaceBits = entropy(histogram[0]);
-  report.entropyMediaBits = entropy(histogram[1]);
-  for (const auto& [why, n] : excluded) report.excluded.emplace_back(why, n);
 
-  for (Plan& p : plans) {
+  ComparisonStats comparisonStats(const Plan& p) {
     ComparisonStats s;
     s.comparison = p.comparison;
     const CoderGeometry* g = coderGeometry(p.comparison.scheme);
@@ -483,39 +483,86 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
     if (g) s.intrinsic = {g->meanErrorDeg, g->maxErrorDeg};
     s.codesAvailable = codesDefined(p.measuredScheme);
     s.codesUsed = p.used->size();
-    for (size_t b = 0; b < nBands; ++b) {
+    for (size_t b = 0; b < o_.bands.size(); ++b) {
       BandStats bs;
       bs.error = p.bands[b];
-      bs.codesAvailable = available[p.comparison.scheme][b];
+      bs.codesAvailable = available_[p.comparison.scheme][b];
       bs.codesUsed = p.usedInBand[b].size();
-      if (g) bs.intrinsic = g->inRange(o.bands[b].loDeg, o.bands[b].hiDeg);
+      if (g) bs.intrinsic = g->inRange(o_.bands[b].loDeg, o_.bands[b].hiDeg);
       s.overall.photons += bs.error.photons;
       s.overall.sumDeg += bs.error.sumDeg;
       s.overall.sumSqDeg += bs.error.sumSqDeg;
       s.overall.maxDeg = std::max(s.overall.maxDeg, bs.error.maxDeg);
       s.bands.push_back(bs);
     }
-    report.comparisons.push_back(std::move(s));
+    return s;
   }
 
-  if (pixels) {
+  ErrorImage errorImage() const {
     ErrorImage img;
-    img.height = o.imageHeight;
-    img.width = 2 * o.imageHeight;
-    for (const Plan& p : plans) {
-      ImageChannel c{errorChannelName(p.comparison), std::vector<float>(pixels, 0.0f)};
-      for (size_t i = 0; i < pixels; ++i)
-        if (imageCount[i] > 0) c.pixels[i] = static_cast<float>(p.imageSum[i] / imageCount[i]);
+    img.height = o_.imageHeight;
+    img.width = 2 * o_.imageHeight;
+    for (const Plan& p : plans_) {
+      ImageChannel c{errorChannelName(p.comparison), std::vector<float>(pixels_, 0.0f)};
+      for (size_t i = 0; i < pixels_; ++i)
+        if (imageCount_[i] > 0) c.pixels[i] = static_cast<float>(p.imageSum[i] / imageCount_[i]);
       img.channels.push_back(std::move(c));
     }
-    ImageChannel density{kDensityChannel, std::vector<float>(pixels)};
-    for (size_t i = 0; i < pixels; ++i)
+    ImageChannel density{kDensityChannel, std::vector<float>(pixels_)};
+    for (size_t i = 0; i < pixels_; ++i)
       density.pixels[i] = static_cast<float>(
-          imageCount[i] / pixelSolidAngle(static_cast<int>(i / img.width), img.height));
+          imageCount_[i] / pixelSolidAngle(static_cast<int>(i / img.width), img.height));
     img.channels.push_back(std::move(density));
-    report.image = std::move(img);
+    return img;
   }
-  return report;
+
+  const StatsOptions& o_;
+  const DirectionScheme stored_;
+  const Endian endian_;
+  const DirectionCodec& reference_;
+  std::vector<Plan> plans_;
+  const size_t pixels_;
+  const size_t codes_;
+  WorkingArray<uint32_t> histogram_[2];
+  std::vector<double> imageCount_;
+  std::map<Unexplained, uint64_t> excluded_;
+  DecodeCache cache_;
+  std::map<std::string, std::vector<uint64_t>> available_;  // codes per band, per coder
+  StatsReport report_;
+};
+
+}  // namespace
+
+Result<StatsReport> mapStats(const std::string& path, const StatsOptions& o) {
+  POVCODEC_ASSIGN_OR_RETURN(MapReader reader, MapReader::open(path, o.read));
+  const DirectionScheme stored = reader.layout().scheme;
+  auto referenceCodec = codec(coderName(stored, o.legacyDecode, o.encoder));
+  if (!referenceCodec) return fail(path, referenceCodec.error().message);
+  auto plans = makePlans(stored, o);
+  if (!plans) return fail(path, plans.error().message);
+  StatsRun run(path, o, reader.layout(), **referenceCodec, std::move(*plans));
+  // Declared after all that its task uses: destroyed (joined) first on every way out.
+  WorkBehind behind;
+  if (run.withTruth())
+    run.prepare();
+  else
+    behind.post([&run]() -> Result<void> {
+      run.prepare();
+      return {};
+    });
+  std::optional<ExactMatch> match;
+  if (o.exact) {
+    match.emplace(*o.exact, reader.path());
+    POVCODEC_RETURN_IF_ERROR(match->start(reader.layout()));
+  }
+  if (run.withTruth())
+    POVCODEC_RETURN_IF_ERROR(run.measureAgainstTruth(reader, match ? &*match : nullptr));
+  else
+    POVCODEC_RETURN_IF_ERROR(run.countCodes(reader));
+  POVCODEC_RETURN_IF_ERROR(behind.drain());
+  run.addHistogramFigures();
+  if (match) POVCODEC_RETURN_IF_ERROR(match->finish());
+  return run.finish(reader.layout());
 }
 
 }  // namespace povcodec

@@ -18,70 +18,134 @@ namespace {
 
 // Records per read/write: 320 KiB, three buffers of it in flight (write-behind below), whatever
 // the map's size. Together they stay within a 1 MiB L2, so the translation, the CRC and
-// write(2)'s copy find the records read(2) just put there: 80-82 ms against 89 ms with 2^16
-// records per chunk for a 10M-photon map here (--no-sync, best of 5, same run).
+// write(2)'s copy find the records read(2) just put there.
 constexpr size_t kChunkRecords = 1 << 14;
 // The parallel path's (convertInParts): 1.25 MiB a pread and a pwrite. Its two threads take
 // turns on OUT's inode lock, so what counts is how long each write holds it and how many times
-// the lock changes hands: measured side by side (10M photons, --no-sync, medians of 11
-// interleaved runs, 2026-12-19): 2^14 records 56.3 ms, 2^15 53.1, 2^16 51.0 (`cp` 43.2).
-// Tried and dropped: chunks of 2 MiB and 20 bytes, each write cut at a multiple of 2 MiB of the
-// file (the page cache's largest folios). --no-sync gained about 2 ms in 55, but durable
-// convert's fsync then took 350-520 ms instead of 150-200 in two to four runs of seven (1 MiB
-// cuts the same), which builds with 2^16-record chunks never showed in 56 runs.
+// the lock changes hands; larger chunks measured faster, up to this size.
 constexpr size_t kPartChunkRecords = 1 << 16;
 
 // From a 16-bit scheme, one table lookup per record. An entry holds the target code in bits
 // 0-23, bit 31 set for a legacy code POV-Ray never writes (isUndefinedLegacyCode: 33,151 of the
 // 65,536, the theta bytes beyond +-63 and phi -128), and bit 30 while such an entry is not
-// computed yet: convertMap encodes only the codes POV-Ray writes up front, the others the first
-// time a map holds one (the two workers of the parallel path may both compute one; they store
-// the same value).
+// computed yet: only the codes POV-Ray writes are encoded up front, the others the first time a
+// map holds one (the two workers of the parallel path may both compute one; they store the same
+// value).
 constexpr uint32_t kUndefinedSource = 1u << 31;
 constexpr uint32_t kNotYet = 1u << 30;
 
-struct Lookup {
-  std::span<uint32_t> table;  // empty: from oct24, no table
-  DirectionScheme from = DirectionScheme::legacy, to = DirectionScheme::legacy;
-  LegacyDecode legacyDecode = LegacyDecode::centre;
-  Fs264Encoder encoder = Fs264Encoder::nearest;
+// Records translated per block, the codes and directions on the stack.
+constexpr size_t kTranslateBlock = 2048;
 
-  uint32_t at(uint32_t code) const {
-    const uint32_t t = std::atomic_ref<uint32_t>(table[code]).load(std::memory_order_relaxed);
+void buildLookup(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
+                 Fs264Encoder encoder, std::span<uint32_t> table);
+
+// Rewrites the direction code of each record from `from` to `to`, made once per conversion.
+// From a 16-bit scheme by the lookup table above; from oct24 (no table) by the codecs' batch
+// forms; with exact directions, by a fresh encode of each. translate() is const and keeps its
+// scratch on the stack, so the parallel path's two workers share one translator.
+class RecordTranslator {
+ public:
+  RecordTranslator(DirectionScheme from, const ConvertOptions& options)
+      : from_(from),
+        to_(options.to),
+        legacyDecode_(options.legacyDecode),
+        encoder_(options.encoder),
+        // In working memory (io/working_memory.h): a few huge pages instead of 64 faults.
+        table_(schemeCodeBits(from) > 16 ? 0 : 1 << 16) {
+    if (!table_.empty()) buildLookup(from_, to_, legacyDecode_, encoder_, table_.span());
+    if (options.exact) exactEncoder_ = &schemeCodec(to_, legacyDecode_, encoder_);
+  }
+
+  bool byTable() const { return !table_.empty(); }
+
+  // The records' codes in place; `exact` (one per record) when the translator was made with
+  // exact directions. Returns the count of undefined source codes (ConvertReport).
+  uint64_t translate(std::span<PhotonRecord> records, std::span<const Vec3> exact) const {
+    if (!exactEncoder_ && byTable()) return translateByTable(records);
+    uint64_t undefined = 0;
+    for (size_t first = 0; first < records.size(); first += kTranslateBlock) {
+      const size_t n = std::min(kTranslateBlock, records.size() - first);
+      const std::span<PhotonRecord> block = records.subspan(first, n);
+      undefined +=
+          exactEncoder_ ? encodeExact(block, exact.subspan(first, n)) : translateByCodecs(block);
+    }
+    return undefined;
+  }
+
+ private:
+  // The table's entry for `code`, computed on first use when it is deferred.
+  uint32_t entry(uint32_t code) const {
+    const uint32_t t = std::atomic_ref<uint32_t>(table_[code]).load(std::memory_order_relaxed);
     return t & kNotYet ? fill(code) : t;
   }
   [[gnu::noinline]] uint32_t fill(uint32_t code) const {
     uint32_t target = 0;
-    translateCodes(from, to, legacyDecode, encoder, std::span(&code, 1), std::span(&target, 1));
+    translateCodes(from_, to_, legacyDecode_, encoder_, std::span(&code, 1), std::span(&target, 1));
     const uint32_t t = target | kUndefinedSource;
-    std::atomic_ref<uint32_t>(table[code]).store(t, std::memory_order_relaxed);
+    std::atomic_ref<uint32_t>(table_[code]).store(t, std::memory_order_relaxed);
     return t;
   }
-};
-
-uint64_t translateInPlace(const Lookup& lookup, std::span<PhotonRecord> records) {
-  const DirectionScheme from = lookup.from, to = lookup.to;
-  uint64_t undefined = 0;
-  for (PhotonRecord& r : records) {
-    const uint32_t t = lookup.at(readDirectionCode(from, r));
-    undefined += t >> 31;
-    writeDirectionCode(to, t & 0xffffff, r);
+  // Whether the source code is one POV-Ray never writes (oct24: from 4095^2 up), without
+  // computing a deferred entry.
+  bool undefinedSource(uint32_t code) const {
+    if (!byTable()) return code >= kOct24CodeCount;
+    return std::atomic_ref<uint32_t>(table_[code]).load(std::memory_order_relaxed) >> 31;
   }
-  return undefined;
-}
+
+  uint64_t translateByTable(std::span<PhotonRecord> records) const {
+    const DirectionScheme from = from_, to = to_;
+    uint64_t undefined = 0;
+    for (PhotonRecord& r : records) {
+      const uint32_t t = entry(readDirectionCode(from, r));
+      undefined += t >> 31;
+      writeDirectionCode(to, t & 0xffffff, r);
+    }
+    return undefined;
+  }
+
+  uint64_t translateByCodecs(std::span<PhotonRecord> records) const {
+    std::array<uint32_t, kTranslateBlock> source, target;
+    uint64_t undefined = 0;
+    for (size_t i = 0; i < records.size(); ++i) {
+      source[i] = readDirectionCode(from_, records[i]);
+      undefined += source[i] >= kOct24CodeCount;
+    }
+    translateCodes(from_, to_, legacyDecode_, encoder_, std::span(source.data(), records.size()),
+                   target);
+    for (size_t i = 0; i < records.size(); ++i) writeDirectionCode(to_, target[i], records[i]);
+    return undefined;
+  }
+
+  uint64_t encodeExact(std::span<PhotonRecord> records, std::span<const Vec3> exact) const {
+    std::array<uint32_t, kTranslateBlock> codes;
+    exactEncoder_->encodeMany(exact, std::span(codes.data(), records.size()));
+    uint64_t undefined = 0;
+    for (size_t i = 0; i < records.size(); ++i) {
+      // The source's undefined codes are still counted.
+      undefined += undefinedSource(readDirectionCode(from_, records[i]));
+      writeDirectionCode(to_, codes[i], records[i]);
+    }
+    return undefined;
+  }
+
+  DirectionScheme from_, to_;
+  LegacyDecode legacyDecode_;
+  Fs264Encoder encoder_;
+  WorkingArray<uint32_t> table_;  // empty: from oct24
+  const DirectionCodec* exactEncoder_ = nullptr;
+};
 
 // A regular input of 2^20 records or more into OUT's temporary file: both halves at once. Each
 // of two threads reads its run of records with pread(2) (MapReader::readAll), translates it in
 // its own buffer and writes it with pwrite(2) at the same offset in OUT (records keep their
 // places: the converted body is as long as the input's, the trailer after it), so each core
 // makes a whole pass over half of the map, where the sequential path reads and translates on
-// one and writes on the other. Measured (2026-12-19, --no-sync, alternating runs): 10M photons
-// 81 ms against 85 (medians of 9), 100M 425 against 500 (of 5); the writes take turns on the
-// file's inode lock, which bounds the gain. The split is readAll's: part 0 from the surface
-// count, the media count in the part where the media section starts (with no media photon, at
-// the end of the last).
-Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer, const Lookup& lookup,
-                                     ConvertReport report) {
+// one and writes on the other; the writes take turns on the file's inode lock, which bounds the
+// gain. The split is readAll's: part 0 from the surface count, the media count in the part
+// where the media section starts (with no media photon, at the end of the last).
+Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
+                                     const RecordTranslator& translator, ConvertReport report) {
   constexpr int kWorkers = 2;
   const MapLayout& layout = reader.layout();
   const uint64_t s = layout.surfaceCount, m = *layout.mediaCount, split = (s + m) / 2;
@@ -92,9 +156,8 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer, const
     uint64_t undefined = 0, surface = 0, media = 0;
   };
   std::array<Tally, kWorkers> tallies{};
-  if (auto ok = parts[0].putCount(Section::surface, s); !ok)
-    return povcodec::unexpected(ok.error());
-  auto read = reader.readAll(
+  POVCODEC_RETURN_IF_ERROR(parts[0].putCount(Section::surface, s));
+  POVCODEC_RETURN_IF_ERROR(reader.readAll(
       kWorkers, kPartChunkRecords,
       [&](int w, const Chunk& c, std::span<PhotonRecord> records) {
         auto& error = errors[static_cast<size_t>(w)];
@@ -103,29 +166,24 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer, const
         Tally& t = tallies[static_cast<size_t>(w)];
         if (c.section == Section::media && c.first == 0)
           if (auto ok = part.putCount(Section::media, m); !ok) return void(error = ok.error());
-        t.undefined += translateInPlace(lookup, records);
+        t.undefined += translator.translate(records, {});
         (c.section == Section::surface ? t.surface : t.media) += records.size();
         if (auto ok = part.put(records); !ok) error = ok.error();
       },
-      split);
-  if (!read) return povcodec::unexpected(read.error());
+      split));
   for (const auto& e : errors)
     if (e) return povcodec::unexpected(*e);
-  if (m == 0)
-    if (auto ok = parts.back().putCount(Section::media, 0); !ok)
-      return povcodec::unexpected(ok.error());
+  if (m == 0) POVCODEC_RETURN_IF_ERROR(parts.back().putCount(Section::media, 0));
   for (const Tally& t : tallies) {
     report.undefinedSourceCodes += t.undefined;
     report.surface += t.surface;
     report.media += t.media;
   }
-  if (auto ok = writer.finishParts(report.to, parts); !ok) return povcodec::unexpected(ok.error());
+  POVCODEC_RETURN_IF_ERROR(writer.finishParts(report.to, parts));
   return report;
 }
 
 }  // namespace
-
-using WriteBehind = WorkBehind;
 
 const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
                                   Fs264Encoder encoder) {
@@ -159,8 +217,6 @@ void translateCodesVia(const DirectionCodec& source, const DirectionCodec& targe
   }
 }
 
-constexpr size_t kTranslateBlock = 2048;
-
 // table[c] for every source code c but those `skip` leaves to the caller, the codes in blocks
 // on the stack.
 template <class Skip>
@@ -183,21 +239,22 @@ void translateAll(const DirectionCodec& source, const DirectionCodec& target,
   if (n > 0) flush();
 }
 
-// Fills lookup.table (a 16-bit source) as Lookup says: from legacy to another scheme, the codes
-// POV-Ray writes now and the others on first use (the 65,536 decodes and encodes were 6.7 of
-// the 12.8 million instructions of a convert to fs264 of a small map, callgrind).
-void buildLookup(const Lookup& l) {
-  const bool fromLegacy = l.from == DirectionScheme::legacy;
-  const bool deferUndefined = fromLegacy && l.to != DirectionScheme::legacy;
+// Fills `table` (a 16-bit source) as RecordTranslator reads it: from legacy to another scheme,
+// the codes POV-Ray writes now and the others on first use (the 65,536 decodes and encodes were
+// 6.7 of the 12.8 million instructions of a convert to fs264 of a small map, callgrind).
+void buildLookup(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
+                 Fs264Encoder encoder, std::span<uint32_t> table) {
+  const bool fromLegacy = from == DirectionScheme::legacy;
+  const bool deferUndefined = fromLegacy && to != DirectionScheme::legacy;
   auto undefined = [](uint32_t c) { return isUndefinedLegacyCode(static_cast<uint16_t>(c)); };
   if (deferUndefined)
-    translateAll(schemeCodec(l.from, l.legacyDecode, l.encoder),
-                 schemeCodec(l.to, l.legacyDecode, l.encoder), l.table, undefined);
+    translateAll(schemeCodec(from, legacyDecode, encoder), schemeCodec(to, legacyDecode, encoder),
+                 table, undefined);
   else
-    buildTranslation(l.from, l.to, l.legacyDecode, l.encoder, l.table);
+    buildTranslation(from, to, legacyDecode, encoder, table);
   if (fromLegacy)
-    for (uint32_t c = 0; c < l.table.size(); ++c)
-      if (undefined(c)) l.table[c] = kUndefinedSource | (deferUndefined ? kNotYet : l.table[c]);
+    for (uint32_t c = 0; c < table.size(); ++c)
+      if (undefined(c)) table[c] = kUndefinedSource | (deferUndefined ? kNotYet : table[c]);
 }
 
 }  // namespace
@@ -237,129 +294,99 @@ std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
   return table;
 }
 
-Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
-                                 const ConvertOptions& options) {
-  if (in == out && in != "-")
-    return fail(out, "is the input file; povcodec never writes over its input");
-  auto reader = MapReader::open(in, options.read);
-  if (!reader) return povcodec::unexpected(reader.error());
-  const MapLayout& layout = reader->layout();
+namespace {
 
-  ConvertReport report;
-  report.from = layout.scheme;
-  report.to = options.to;
-  report.endian = layout.endian;
-  // From a 16-bit scheme, one lookup per record (Lookup above; the loop runs 10 million times
-  // on a 10M-photon map; with the inline byte accessors of photon_map.h it is a few
-  // instructions). From oct24 (no table) the chunk's codes are translated by translateCodes. In
-  // working memory (io/working_memory.h), as are the chunk buffers: a few huge pages instead of
-  // 400 faults.
-  WorkingArray<uint32_t> table(schemeCodeBits(report.from) > 16 ? 0 : 1 << 16);
-  const Lookup lookup{table.span(), report.from, report.to, options.legacyDecode, options.encoder};
-  if (!table.empty()) buildLookup(lookup);
-  std::vector<uint32_t> sourceCodes, targetCodes;
-  if (table.empty()) sourceCodes.resize(kChunkRecords), targetCodes.resize(kChunkRecords);
+// Chunk k is read into buffer k % kBuffers once the write of chunk k - kBuffers is done.
+constexpr size_t kBuffers = 3;
 
-  // Chunk k is read into buffer k % kBuffers once the write of chunk k - kBuffers is done.
-  constexpr size_t kBuffers = 3;
-  WorkingArray<PhotonRecord> bufferMemory;  // made on the first chunk: not for the parallel path
-  std::array<std::span<PhotonRecord>, kBuffers> buffers;
-  std::array<uint64_t, kBuffers> lastWrite{};  // ticket of the write that last used each buffer
+// The writes of the chunk read last are held back until the next read succeeds, and the last
+// ones until the reader has checked the end of the input (convert.h): an input that fails late
+// never leaves a complete-looking map on a stream. Posted writes run behind, on WorkBehind's
+// thread, in order.
+class HeldWrites {
+ public:
+  explicit HeldWrites(WorkBehind& behind) : behind_(behind) {}
 
-  // With an exact file: its directions, encoded per chunk in place of the lookup's code.
-  std::optional<ExactMatch> match;
-  const DirectionCodec* exactEncoder = nullptr;
-  std::vector<uint32_t> exactCodes;
-  if (options.exact) {
-    match.emplace(*options.exact, reader->path());
-    if (auto ok = match->start(layout); !ok) return povcodec::unexpected(ok.error());
-    exactEncoder = &schemeCodec(report.to, options.legacyDecode, options.encoder);
-    exactCodes.resize(kChunkRecords);
-    report.fromExact = true;
+  // Holds a write that reads from buffer `b` (kBuffers: none).
+  void hold(WorkBehind::Task task, size_t b = kBuffers) {
+    held_.push_back(std::move(task));
+    if (b < kBuffers) heldBuffer_ = b;
+  }
+  // Posts what is held, in order.
+  void release() {
+    for (auto& task : held_) {
+      const uint64_t ticket = behind_.post(std::move(task));
+      if (heldBuffer_ < kBuffers) lastWrite_[heldBuffer_] = ticket;  // the write is posted last
+    }
+    held_.clear();
+    heldBuffer_ = kBuffers;
+  }
+  // Waits until buffer b's last write is done: it may then be read into.
+  void waitForBuffer(size_t b) { behind_.waitFor(lastWrite_[b]); }
+
+ private:
+  WorkBehind& behind_;
+  std::vector<WorkBehind::Task> held_;
+  size_t heldBuffer_ = kBuffers;                // the buffer the held write reads from
+  std::array<uint64_t, kBuffers> lastWrite_{};  // ticket of the write that last used each buffer
+};
+
+// kBuffers chunk buffers in working memory (io/working_memory.h), made on first use: not for
+// the parallel path.
+class ChunkBuffers {
+ public:
+  std::span<PhotonRecord> operator[](size_t b) {
+    if (memory_.empty()) memory_ = WorkingArray<PhotonRecord>(kBuffers * kChunkRecords);
+    return memory_.span().subspan(b * kChunkRecords, kChunkRecords);
   }
 
-  OutputRules rules;
-  rules.inputs = {in};
-  rules.noClobber = options.noClobber;
-  rules.durability = options.durability;
-  auto writer = MapWriter::create(out, layout.endian, rules);
-  if (!writer) return povcodec::unexpected(writer.error());
-  if (!match && !table.empty() && reader->readsInParallel(2) && writer->writesInParts())
-    return convertInParts(*reader, *writer, lookup, report);
-  // Declared after the writer and the buffers: destroyed (joined) first, so no task outlives
-  // what it writes from or to, whichever way this function returns.
-  WriteBehind behind;
-  // The writes of the chunk read last are held back until the next read succeeds, and the last
-  // ones until the reader has checked the end of the input (convert.h): an input that fails
-  // late never leaves a complete-looking map on a stream.
-  std::vector<WriteBehind::Task> held;
-  size_t heldBuffer = kBuffers;  // the buffer the held write reads from; kBuffers: none
-  auto release = [&] {
-    for (auto& task : held) {
-      const uint64_t ticket = behind.post(std::move(task));
-      if (heldBuffer < kBuffers) lastWrite[heldBuffer] = ticket;  // the write is posted last
-    }
-    held.clear();
-    heldBuffer = kBuffers;
-  };
+ private:
+  WorkingArray<PhotonRecord> memory_;
+};
+
+// The one loop: read a chunk, translate it, hand its write to the thread behind, while the next
+// chunk is read into another buffer. `out` names OUT in a task's internal error.
+Result<ConvertReport> convertInOrder(MapReader& reader, MapWriter& writer,
+                                     const RecordTranslator& translator, ExactMatch* match,
+                                     const std::string& out, ConvertReport report) {
+  const MapLayout& layout = reader.layout();
+  ChunkBuffers buffers;
+  // Declared after the buffers (and the writer, the caller's): destroyed (joined) first, so no
+  // task outlives what it writes from or to, whichever way this function returns.
+  WorkBehind behind;
+  HeldWrites held(behind);
   const uint64_t surfaceCount = layout.surfaceCount;
-  held.push_back([&] { return writer->beginSection(Section::surface, surfaceCount); });
+  held.hold(
+      [&writer, surfaceCount] { return writer.beginSection(Section::surface, surfaceCount); });
   for (size_t k = 0;; ++k) {
     const size_t b = k % kBuffers;
-    if (k >= kBuffers) behind.waitFor(lastWrite[b]);
+    if (k >= kBuffers) held.waitForBuffer(b);
     if (behind.failed()) break;  // the writer's error is returned below
-    if (bufferMemory.empty()) {
-      bufferMemory = WorkingArray<PhotonRecord>(kBuffers * kChunkRecords);
-      for (size_t i = 0; i < kBuffers; ++i)
-        buffers[i] = bufferMemory.span().subspan(i * kChunkRecords, kChunkRecords);
-    }
     const std::span<PhotonRecord> buffer = buffers[b];
-    auto chunk = reader->next(buffer);
-    if (!chunk) return povcodec::unexpected(chunk.error());
+    POVCODEC_ASSIGN_OR_RETURN(const Chunk chunk, reader.next(buffer));
+    const std::span<PhotonRecord> records = buffer.first(chunk.count);
     // At the end, an exact file of other photons fails before the held writes go out.
-    if (chunk->count == 0 && match)
-      if (auto ok = match->finish(); !ok) return povcodec::unexpected(ok.error());
-    release();
-    if (chunk->count == 0) break;
-    if (chunk->section == Section::media && chunk->first == 0) {
+    if (chunk.count == 0 && match) POVCODEC_RETURN_IF_ERROR(match->finish());
+    held.release();
+    if (chunk.count == 0) break;
+    if (chunk.section == Section::media && chunk.first == 0) {
       const uint64_t mediaCount = *layout.mediaCount;
-      held.push_back([&, mediaCount] { return writer->beginSection(Section::media, mediaCount); });
+      held.hold([&writer, mediaCount] { return writer.beginSection(Section::media, mediaCount); });
     }
-    uint64_t undefined = 0;
+    std::span<const Vec3> exact;  // with an exact file: its directions, encoded instead
     if (match) {
-      auto exact = match->next(*chunk, buffer);
-      if (!exact) return povcodec::unexpected(exact.error());
-      exactEncoder->encodeMany(*exact, std::span(exactCodes).first(chunk->count));
-      for (size_t i = 0; i < chunk->count; ++i) {
-        PhotonRecord& r = buffer[i];
-        // The source's undefined codes are still counted (oct24 has no lookup table).
-        const uint32_t source = readDirectionCode(report.from, r);
-        undefined += table.empty() ? source >= kOct24CodeCount : table[source] >> 31;
-        writeDirectionCode(report.to, exactCodes[i], r);
-      }
-    } else if (!table.empty()) {
-      undefined = translateInPlace(lookup, std::span(buffer.data(), chunk->count));
-    } else {
-      const size_t n = chunk->count;
-      for (size_t i = 0; i < n; ++i) {
-        sourceCodes[i] = readDirectionCode(report.from, buffer[i]);
-        undefined += sourceCodes[i] >= kOct24CodeCount;
-      }
-      translateCodes(report.from, report.to, options.legacyDecode, options.encoder,
-                     std::span(sourceCodes.data(), n), targetCodes);
-      for (size_t i = 0; i < n; ++i) writeDirectionCode(report.to, targetCodes[i], buffer[i]);
+      POVCODEC_ASSIGN_OR_RETURN(exact, match->next(chunk, records));
     }
-    report.undefinedSourceCodes += undefined;
-    (chunk->section == Section::surface ? report.surface : report.media) += chunk->count;
-    const std::span<const PhotonRecord> records(buffer.data(), chunk->count);
-    held.push_back([&, records] { return writer->write(records); });
-    heldBuffer = b;
+    report.undefinedSourceCodes += translator.translate(records, exact);
+    (chunk.section == Section::surface ? report.surface : report.media) += chunk.count;
+    held.hold([&writer, records] { return writer.write(records); }, b);
   }
   if (!behind.failed()) {
     // An empty media section produced no chunk: its count still has to be written.
-    if (report.media == 0) behind.post([&] { return writer->beginSection(Section::media, 0); });
+    if (report.media == 0)
+      behind.post([&writer] { return writer.beginSection(Section::media, 0); });
     const DirectionScheme to = report.to;
-    behind.post([&, to] { return writer->finish(to); });
+    behind.post([&writer, to] { return writer.finish(to); });
   }
   if (auto ok = behind.drain(); !ok) {
     Error e = ok.error();
@@ -367,6 +394,40 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     return povcodec::unexpected(std::move(e));
   }
   return report;
+}
+
+OutputRules outputRules(const std::string& in, const ConvertOptions& options) {
+  OutputRules rules;
+  rules.inputs = {in};
+  rules.noClobber = options.noClobber;
+  rules.durability = options.durability;
+  return rules;
+}
+
+}  // namespace
+
+Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
+                                 const ConvertOptions& options) {
+  if (in == out && in != "-")
+    return fail(out, "is the input file; povcodec never writes over its input");
+  POVCODEC_ASSIGN_OR_RETURN(MapReader reader, MapReader::open(in, options.read));
+  const MapLayout& layout = reader.layout();
+  ConvertReport report;
+  report.from = layout.scheme;
+  report.to = options.to;
+  report.endian = layout.endian;
+  report.fromExact = options.exact != nullptr;
+  const RecordTranslator translator(report.from, options);
+  std::optional<ExactMatch> match;
+  if (options.exact) {
+    match.emplace(*options.exact, reader.path());
+    POVCODEC_RETURN_IF_ERROR(match->start(layout));
+  }
+  POVCODEC_ASSIGN_OR_RETURN(MapWriter writer,
+                            MapWriter::create(out, layout.endian, outputRules(in, options)));
+  if (!match && translator.byTable() && reader.readsInParallel(2) && writer.writesInParts())
+    return convertInParts(reader, writer, translator, report);
+  return convertInOrder(reader, writer, translator, match ? &*match : nullptr, out, report);
 }
 
 }  // namespace povcodec

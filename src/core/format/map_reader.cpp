@@ -300,80 +300,80 @@ bool MapReader::readsInParallel(int workers) const {
          doneInSection_ == 0 && !finished_;
 }
 
-Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& visit,
-                                uint64_t splitAt) {
-  const uint64_t s = layout_.surfaceCount;
-  const uint64_t total = s + layout_.mediaCount.value_or(0);
-  if (!readsInParallel(workers)) {
-    WorkingArray<PhotonRecord> buffer(chunkRecords);  // io/working_memory.h: huge pages
-    for (;;) {
-      auto c = next(buffer.span());
-      if (!c) return povcodec::unexpected(c.error());
-      if (c->count == 0) return {};
-      visit(0, *c, buffer.span().first(c->count));
+namespace {
+
+// Part k of a parallel read: records [from, to) of both sections in file order, and the bytes it
+// covers: its records, and the media count when the media section starts inside it (or, with
+// no media photon, right after the last part). Their CRCs chain in file order (crc32_combine).
+struct ReadPart {
+  uint64_t from = 0, to = 0;
+  uint32_t crc = 0;
+  uint64_t bytes = 0;
+  std::optional<Error> error;
+};
+
+// What every part's reader shares.
+struct PartRead {
+  int fd = -1;
+  const std::string& path;
+  bool checkCrc = false;
+  uint64_t surface = 0, media = 0;
+  size_t chunkRecords = 0;
+  const MapReader::Visit& visit;
+};
+
+// Reads n bytes at `at` whole (pread may return less), into the part's CRC; on a fault, sets
+// the part's error and returns false.
+bool preadWhole(const PartRead& r, ReadPart& p, uint64_t at, void* dst, size_t n,
+                const std::string& what) {
+  size_t got = 0;
+  while (got < n) {
+    const ssize_t k =
+        ::pread(r.fd, static_cast<char*>(dst) + got, n - got, static_cast<off_t>(at + got));
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) {
+      std::string why = k < 0 ? "cannot read: " + systemError() : "file ends inside ";
+      if (k == 0) why.append(what).append(" (the file shrank while it was read)");
+      p.error = Error{r.path, at + got, std::move(why)};
+      return false;
     }
+    got += static_cast<size_t>(k);
   }
-  const uint64_t m = *layout_.mediaCount;
-  const int fd = ::fileno(file_);
-  // Part k: records [from, to) of both sections in file order, and the bytes it covers: its
-  // records, and the media count when the media section starts inside it (or, with no media
-  // photon, right after the last part). Their CRCs chain in file order (crc32_combine).
-  struct Part {
-    uint64_t from = 0, to = 0;
-    uint32_t crc = 0;
-    uint64_t bytes = 0;
-    std::optional<Error> error;
-  };
-  std::vector<Part> parts(static_cast<size_t>(workers));
-  for (size_t k = 0; k < parts.size(); ++k) {
-    parts[k].from = total * k / parts.size();
-    parts[k].to = total * (k + 1) / parts.size();
+  if (r.checkCrc) p.crc = crc32Fast(p.crc, dst, n);
+  p.bytes += n;
+  return true;
+}
+
+// Worker k's run: its records chunk by chunk to visit, the media count where it lies in them.
+void readPart(const PartRead& r, int k, bool last, ReadPart& p) {
+  const uint64_t s = r.surface, total = r.surface + r.media;
+  const uint64_t mediaCountAt = kCountBytes + kRecordBytes * s;
+  uint8_t count[4];
+  WorkingArray<PhotonRecord> buffer(r.chunkRecords);  // io/working_memory.h: huge pages
+  for (uint64_t i = p.from; i < p.to;) {
+    if (i == s && !preadWhole(r, p, mediaCountAt, count, 4, "the media photon count")) return;
+    const bool surface = i < s;
+    const size_t n =
+        static_cast<size_t>(std::min<uint64_t>(r.chunkRecords, (surface ? s : p.to) - i));
+    const size_t take = static_cast<size_t>(std::min<uint64_t>(n, p.to - i));
+    // Surface record i is at 4 + 20 i; media record j = i - s at 4 + 20 s + 4 + 20 j.
+    const uint64_t at = (surface ? kCountBytes : 2 * kCountBytes) + kRecordBytes * i;
+    const Section section = surface ? Section::surface : Section::media;
+    const uint64_t first = surface ? i : i - s;
+    if (!preadWhole(r, p, at, buffer.data(), take * kRecordBytes,
+                    std::string(sectionName(section)) + " photon " + std::to_string(first) +
+                        " of " + std::to_string(surface ? s : r.media)))
+      return;
+    r.visit(k, Chunk{section, first, take}, buffer.span().first(take));
+    i += take;
   }
-  if (parts.size() == 2 && splitAt > 0 && splitAt < total) parts[0].to = parts[1].from = splitAt;
-  auto work = [&](int k) {
-    Part& p = parts[static_cast<size_t>(k)];
-    // Reads n bytes at `at` whole (pread may return less), into the part's CRC.
-    auto readAt = [&](uint64_t at, void* dst, size_t n, const std::string& what) -> bool {
-      size_t got = 0;
-      while (got < n) {
-        const ssize_t r =
-            ::pread(fd, static_cast<char*>(dst) + got, n - got, static_cast<off_t>(at + got));
-        if (r < 0 && errno == EINTR) continue;
-        if (r <= 0) {
-          std::string why = r < 0 ? "cannot read: " + systemError() : "file ends inside ";
-          if (r == 0) why.append(what).append(" (the file shrank while it was read)");
-          p.error = Error{path_, at + got, std::move(why)};
-          return false;
-        }
-        got += static_cast<size_t>(r);
-      }
-      if (checkCrc_) p.crc = crc32Fast(p.crc, dst, n);
-      p.bytes += n;
-      return true;
-    };
-    const uint64_t mediaCountAt = kCountBytes + kRecordBytes * s;
-    uint8_t count[4];
-    WorkingArray<PhotonRecord> buffer(chunkRecords);  // io/working_memory.h: huge pages
-    for (uint64_t i = p.from; i < p.to;) {
-      if (i == s && !readAt(mediaCountAt, count, 4, "the media photon count")) return;
-      const bool surface = i < s;
-      const size_t n =
-          static_cast<size_t>(std::min<uint64_t>(chunkRecords, (surface ? s : p.to) - i));
-      const size_t take = static_cast<size_t>(std::min<uint64_t>(n, p.to - i));
-      // Surface record i is at 4 + 20 i; media record j = i - s at 4 + 20 s + 4 + 20 j.
-      const uint64_t at = (surface ? kCountBytes : 2 * kCountBytes) + kRecordBytes * i;
-      const Section section = surface ? Section::surface : Section::media;
-      const uint64_t first = surface ? i : i - s;
-      if (!readAt(at, buffer.data(), take * kRecordBytes,
-                  std::string(sectionName(section)) + " photon " + std::to_string(first) + " of " +
-                      std::to_string(surface ? s : m)))
-        return;
-      visit(k, Chunk{section, first, take}, buffer.span().first(take));
-      i += take;
-    }
-    if (m == 0 && p.to == total && k + 1 == workers)
-      (void)readAt(mediaCountAt, count, 4, "the media photon count");
-  };
+  if (r.media == 0 && p.to == total && last)
+    (void)preadWhole(r, p, mediaCountAt, count, 4, "the media photon count");
+}
+
+// Runs work(k) for every worker k, 0 on this thread.
+template <class Work>
+void runWorkers(int workers, const Work& work) {
   std::vector<std::thread> threads;
   for (int k = 1; k < workers; ++k) {
     try {
@@ -384,7 +384,33 @@ Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& v
   }
   work(0);
   for (std::thread& t : threads) t.join();
-  for (const Part& p : parts) {
+}
+
+}  // namespace
+
+Result<void> MapReader::readInOrder(size_t chunkRecords, const Visit& visit) {
+  WorkingArray<PhotonRecord> buffer(chunkRecords);  // io/working_memory.h: huge pages
+  for (;;) {
+    POVCODEC_ASSIGN_OR_RETURN(const Chunk c, next(buffer.span()));
+    if (c.count == 0) return {};
+    visit(0, c, buffer.span().first(c.count));
+  }
+}
+
+Result<void> MapReader::readAll(int workers, size_t chunkRecords, const Visit& visit,
+                                uint64_t splitAt) {
+  if (!readsInParallel(workers)) return readInOrder(chunkRecords, visit);
+  const uint64_t s = layout_.surfaceCount, m = *layout_.mediaCount, total = s + m;
+  std::vector<ReadPart> parts(static_cast<size_t>(workers));
+  for (size_t k = 0; k < parts.size(); ++k) {
+    parts[k].from = total * k / parts.size();
+    parts[k].to = total * (k + 1) / parts.size();
+  }
+  if (parts.size() == 2 && splitAt > 0 && splitAt < total) parts[0].to = parts[1].from = splitAt;
+  const PartRead read{::fileno(file_), path_, checkCrc_, s, m, chunkRecords, visit};
+  runWorkers(workers,
+             [&](int k) { readPart(read, k, k + 1 == workers, parts[static_cast<size_t>(k)]); });
+  for (const ReadPart& p : parts) {
     if (p.error) return povcodec::unexpected(*p.error);
     bodyCrc_ =
         static_cast<uint32_t>(::crc32_combine(bodyCrc_, p.crc, static_cast<z_off_t>(p.bytes)));

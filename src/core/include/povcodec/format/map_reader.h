@@ -90,6 +90,8 @@ class MapReader {
   Result<void> readExact(void* dst, uint64_t n, const char* what);
   Result<uint64_t> readCount(Section s);
   Result<void> finish();
+  // readAll on this thread, with next().
+  Result<void> readInOrder(size_t chunkRecords, const Visit& visit);
 
   std::string path_;
   ReadOptions options_;
