@@ -1,14 +1,11 @@
 // Zeroed memory for a command's big, short-lived working arrays (chunk buffers, translation
 // tables, code histograms, decode tables), backed by 2 MiB transparent huge pages where the
 // kernel offers them (madvise(MADV_HUGEPAGE); Linux's default THP mode, "madvise", gives them only
-// to memory that asks). Why: every first touch of a 4 KiB page is a page fault, and on the
-// virtual machines this project is measured on (PVM guests, pvm.vtlb on the kernel command line)
-// one costs 10 to 14 us: stats paid about 1,900 of them on any map (its decode tables and
-// histograms, about 20 ms of CPU), convert about 650. One 2 MiB huge page is one fault (0.13 to
-// 0.25 ms for 2 MiB against 5 to 7 ms in small pages, same machine). Blocks below kHugePagesFrom
-// come from calloc, as does everything when the kernel has no huge pages (the memory is then the
-// same, only slower to fault in). Resident memory grows by at most one huge page a block over what
-// the block holds.
+// to memory that asks). Why: every first touch of a 4 KiB page is a page fault, dear on a virtual
+// machine, and one huge page is one fault in place of 512. Blocks below kHugePagesFrom come from
+// calloc, as does everything when the kernel has no huge pages (the memory is then the same, only
+// slower to fault in). Resident memory grows by at most one huge page a block over what the
+// block holds.
 #pragma once
 
 #include <cstddef>
