@@ -149,7 +149,7 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
   // Against a truth: one set of rows, or with an exact file one per section that has photons.
   auto addTruthPlans = [&]() -> Result<void> {
     for (const std::string& d : truthCoders(stored, o.encoder))
-      if (auto p = add(Measure::stored, d, "", stored); !p) return povcodec::unexpected(p.error());
+      POVCODEC_RETURN_IF_ERROR(add(Measure::stored, d, "", stored));
     for (DirectionScheme t : against) {
       if (t == stored) continue;
       for (const std::string& src : truthCoders(stored, o.encoder))
@@ -164,7 +164,7 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
     for (DirectionScheme t : against) {
       if (t == stored) continue;
       for (const std::string& dst : truthCoders(t, o.encoder))
-        if (auto p = add(Measure::fresh, dst, "", t); !p) return povcodec::unexpected(p.error());
+        POVCODEC_RETURN_IF_ERROR(add(Measure::fresh, dst, "", t));
     }
     return {};
   };
@@ -176,7 +176,7 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
   }
   for (const auto& s : sections) {
     section = s;
-    if (auto ok = addTruthPlans(); !ok) return povcodec::unexpected(ok.error());
+    POVCODEC_RETURN_IF_ERROR(addTruthPlans());
   }
   return plans;
 }

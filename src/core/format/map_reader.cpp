@@ -248,9 +248,8 @@ Result<uint64_t> MapReader::readCount(Section s) {
     if (c == EOF) return failAt(path_, 0, "empty input: no surface photon count");
     std::ungetc(c, file_);
   }
-  auto ok = readExact(
-      raw, 4, s == Section::surface ? "the surface photon count" : "the media photon count");
-  if (!ok) return povcodec::unexpected(ok.error());
+  POVCODEC_RETURN_IF_ERROR(readExact(
+      raw, 4, s == Section::surface ? "the surface photon count" : "the media photon count"));
   const int32_t v = decodeCount(raw, layout_.endian);
   if (v < 0)
     return failAt(path_, at,
@@ -262,16 +261,13 @@ Result<uint64_t> MapReader::readCount(Section s) {
 Result<Chunk> MapReader::next(std::span<PhotonRecord> out) {
   if (finished_) return Chunk{Section::media, 0, 0};
   if (section_ == Section::surface && doneInSection_ == layout_.surfaceCount) {
-    auto count = readCount(Section::media);
-    if (!count) return povcodec::unexpected(count.error());
-    layout_.mediaCount = *count;
+    POVCODEC_ASSIGN_OR_RETURN(layout_.mediaCount, readCount(Section::media));
     section_ = Section::media;
     doneInSection_ = 0;
   }
   const uint64_t total = section_ == Section::surface ? layout_.surfaceCount : *layout_.mediaCount;
   if (section_ == Section::media && doneInSection_ == total) {
-    auto done = finish();
-    if (!done) return povcodec::unexpected(done.error());
+    POVCODEC_RETURN_IF_ERROR(finish());
     return Chunk{Section::media, doneInSection_, 0};
   }
   const size_t n = static_cast<size_t>(std::min<uint64_t>(out.size(), total - doneInSection_));

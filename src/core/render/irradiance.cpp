@@ -80,14 +80,13 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
   if (!reader) return povcodec::unexpected(reader.error());
   LoadReport r;
   r.layout = reader->layout();
-  if (check)
-    if (auto ok = check(r.layout); !ok) return povcodec::unexpected(ok.error());
+  if (check) POVCODEC_RETURN_IF_ERROR(check(r.layout));
 
   // Read the surface records (media photons are not gathered here) ...
   std::optional<ExactMatch> match;
   if (exact) {
     match.emplace(*exact, reader->path());
-    if (auto ok = match->start(r.layout); !ok) return povcodec::unexpected(ok.error());
+    POVCODEC_RETURN_IF_ERROR(match->start(r.layout));
   }
   std::vector<PhotonRecord> records;
   records.reserve(r.layout.surfaceCount);
@@ -97,12 +96,11 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
     if (!chunk) return povcodec::unexpected(chunk.error());
     if (chunk->count == 0) break;
     if (match)  // media chunks too: the location CRC covers every record
-      if (auto d = match->next(*chunk, buffer); !d) return povcodec::unexpected(d.error());
+      POVCODEC_RETURN_IF_ERROR(match->next(*chunk, buffer));
     if (chunk->section == Section::surface)
       records.insert(records.end(), buffer.begin(), buffer.begin() + chunk->count);
   }
-  if (match)
-    if (auto ok = match->finish(); !ok) return povcodec::unexpected(ok.error());
+  if (match) POVCODEC_RETURN_IF_ERROR(match->finish());
   r.surface = records.size();
   {
     // Is the record order the tree POV-Ray built? Then the render searches it as POV-Ray does.
