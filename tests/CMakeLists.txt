@@ -1,8 +1,8 @@
 # Unit tests (GoogleTest) and tests that run the real binary (and the real POV-Ray).
 file(GLOB POVCODEC_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(povcodec_tests ${POVCODEC_UNIT_TESTS})
-target_link_libraries(povcodec_tests PRIVATE povcodec::core povcodec_image GTest::gtest_main
-                                             nlohmann_json::nlohmann_json)
+target_link_libraries(povcodec_tests PRIVATE povcodec::core povcodec_cli povcodec_image
+                                             GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(povcodec_tests PRIVATE
   POVCODEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POVCODEC_BINARY="$<TARGET_FILE:povcodec>"

@@ -1,15 +1,24 @@
-# Thin front ends: one file per subcommand, each a setup_x/run_x pair over the core library.
+# Thin front ends: one file per subcommand, each a setupX/run pair over the core library. The
+# commands are a library of their own, so that the unit tests run them and check their output;
+# the executable is main.cpp over it.
 file(GLOB POVCODEC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(povcodec ${POVCODEC_CLI_SOURCES})
-target_link_libraries(povcodec PRIVATE povcodec::core povcodec_image_loaded CLI11::CLI11
-                                       nlohmann_json::nlohmann_json)
+list(REMOVE_ITEM POVCODEC_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(povcodec_cli STATIC ${POVCODEC_CLI_SOURCES})
+target_include_directories(povcodec_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The image layer's headers only: the executable links the module loader
+# (povcodec_image_loaded), the tests the encoders themselves (povcodec_image).
+target_include_directories(povcodec_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/image)
+target_link_libraries(povcodec_cli PUBLIC povcodec::core CLI11::CLI11
+                                   PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(povcodec main.cpp)
+target_link_libraries(povcodec PRIVATE povcodec_cli povcodec_image_loaded)
 target_compile_definitions(povcodec PRIVATE POVCODEC_VERSION="${PROJECT_VERSION}")
 # The C++ runtime linked in: loading and relocating libstdc++.so (and its iostreams' set-up) is
-# paid at every start, which a script running povcodec over many maps pays for each (measured
-# on a 2-core VM: `convert --to fs264` of a 260 KB map 13.4 -> 11.4 ms, of a 10M-photon map
-# 51.3 -> 48.2 ms, medians of 31 interleaved runs). The image module keeps the shared one that
-# OpenEXR needs; only data crosses its table (src/image/image_codecs.h). Not in sanitizer
-# builds, whose runtime must replace operator new and delete.
+# paid at every start, which a script running povcodec over many maps pays for each. The image
+# module keeps the shared one that OpenEXR needs; only data crosses its table
+# (src/image/image_codecs.h). Not in sanitizer builds, whose runtime must replace operator new
+# and delete.
 option(POVCODEC_STATIC_CXX_RUNTIME "Link libstdc++ and libgcc into the povcodec executable" ON)
 if(POVCODEC_STATIC_CXX_RUNTIME AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   target_link_options(povcodec PRIVATE -static-libstdc++ -static-libgcc)

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 
 #include "commands.h"
 #include "options.h"
@@ -21,7 +21,7 @@ struct BenchFlags {
   std::vector<std::string> codecs;
   size_t count = kBenchDefaultCount;
   std::string set = "all";
-  std::string format = "table";
+  Format format = Format::table;
   bool stability = false;
   bool list = false;
 };
@@ -54,8 +54,8 @@ void printTable(std::ostream& out, const std::vector<std::vector<std::string>>& 
   }
 }
 
-void printBench(std::ostream& out, const BenchReport& r, const std::string& format) {
-  if (format == "json") {
+void printBench(std::ostream& out, const BenchReport& r, Format format) {
+  if (format == Format::json) {
     nlohmann::ordered_json j;
     j["format_version"] = 1;
     j["count"] = r.count;
@@ -86,7 +86,7 @@ void printBench(std::ostream& out, const BenchReport& r, const std::string& form
     out << j.dump(2) << "\n";
     return;
   }
-  if (format == "csv") {
+  if (format == Format::csv) {
     out << "codec,bits,set,mean_deg,rms_deg,max_deg,max_kind,sampled_max_deg,bound_deg,encode_ns,"
            "decode_ns,encode_vs_oct8,decode_vs_oct8\n";
     for (const BenchRow& row : r.rows)
@@ -115,8 +115,8 @@ void printBench(std::ostream& out, const BenchReport& r, const std::string& form
   printTable(out, rows, 1);
 }
 
-void printStability(std::ostream& out, const StabilityReport& r, const std::string& format) {
-  if (format == "json") {
+void printStability(std::ostream& out, const StabilityReport& r, Format format) {
+  if (format == Format::json) {
     nlohmann::ordered_json j;
     j["format_version"] = 1;
     j["valid_inputs_pass"] = r.validInputsPass();
@@ -142,7 +142,7 @@ void printStability(std::ostream& out, const StabilityReport& r, const std::stri
     out << j.dump(2) << "\n";
     return;
   }
-  if (format == "csv") {
+  if (format == Format::csv) {
     out << "codec,family,valid,inputs,failures,worst_deg,result\n";
     for (const auto& row : r.rows)
       for (size_t f = 0; f < row.cells.size(); ++f) {
@@ -194,17 +194,16 @@ void printStability(std::ostream& out, const StabilityReport& r, const std::stri
     out << (notRun.empty() ? "\nAll pass.\n" : "\nAll cells that ran pass" + unrun + ".\n");
 }
 
-int run(BenchFlags f) {
+int run(BenchFlags f, std::ostream& out, std::ostream& err) {
   f.codecs = codecNamesOf(f.codecs);  // oct24 for oct12-rtn (options.h)
   if (f.list) {
-    for (const auto& name : benchCodecNames()) std::cout << name << "\n";
+    for (const auto& name : benchCodecNames()) out << name << "\n";
     return kOk;
   }
   for (const auto& name : f.codecs) {
     const auto known = benchCodecNames();
     if (std::find(known.begin(), known.end(), name) == known.end()) {
-      std::cerr << "povcodec: bench: unknown codec '" << name
-                << "' (povcodec bench --list names them)\n";
+      err << "povcodec: bench: unknown codec '" << name << "' (povcodec bench --list names them)\n";
       return kUsage;
     }
   }
@@ -212,25 +211,24 @@ int run(BenchFlags f) {
   if (f.stability) {
     auto r = runStability(f.codecs);
     if (!r) {
-      std::cerr << "povcodec: bench: " << r.error().describe() << "\n";
+      err << "povcodec: bench: " << r.error().describe() << "\n";
       return kUsage;
     }
-    printStability(std::cout, *r, f.format);
+    printStability(out, *r, f.format);
     return r->allPass() ? kOk : kCheckFailed;
   }
   BenchOptions o;
   o.codecs = f.codecs;
   o.count = f.count;
   if (f.set != "all") o.sets = {*parseDirectionSet(f.set)};
-  if (progress)
-    o.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+  if (progress) o.progress = [&err](const std::string& s) { err << "\r\033[K" << s << std::flush; };
   auto r = runBench(o);
-  if (progress) std::cerr << "\r\033[K" << std::flush;
+  if (progress) err << "\r\033[K" << std::flush;
   if (!r) {
-    std::cerr << "povcodec: bench: " << r.error().describe() << "\n";
+    err << "povcodec: bench: " << r.error().describe() << "\n";
     return kUsage;
   }
-  printBench(std::cout, *r, f.format);
+  printBench(out, *r, f.format);
   return kOk;
 }
 
@@ -252,13 +250,13 @@ Command setupBench(CLI::App& root) {
   app->add_option("--set", f->set, "Direction set (direction_sets.h)")
       ->check(CLI::IsMember({"uniform", "poles", "equator", "all"}))
       ->capture_default_str();
-  app->add_option("--format", f->format, "Output: table (for people), csv or json (data only)")
-      ->check(CLI::IsMember({"table", "csv", "json"}))
-      ->capture_default_str();
+  addChoice(app, "--format", f->format, kFormats,
+            "Output: table (for people), csv or json (data only)")
+      ->default_str(wordOf(kFormats, f->format));
   app->add_flag("--stability", f->stability,
                 "Run the adversarial-input matrix instead (exit 1 if any cell fails)");
   app->add_flag("--list", f->list, "Print the codec names, in table order");
-  return {app, [f] { return run(*f); }};
+  return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 
 }  // namespace povcodec::cli

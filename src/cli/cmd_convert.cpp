@@ -3,9 +3,9 @@
 
 #include <atomic>
 #include <filesystem>
-#include <iostream>
 #include <mutex>
 #include <optional>
+#include <ostream>
 #include <set>
 #include <system_error>
 #include <thread>
@@ -62,98 +62,100 @@ std::string precisionNote(const std::set<DirectionScheme>& sources, DirectionSch
          " is for maps shot by a POV-Ray patched for it, or written with convert --exact)";
 }
 
-int run(const ConvertFlags& f) {
-  ConvertOptions options;
-  options.to = kSchemeNames.at(f.to);
-  options.read = f.read.options();
-  options.legacyDecode = f.legacyDecode;
-  options.encoder = f.encoder;
-  options.durability = f.noSync ? Durability::none : Durability::sync;
-  options.noClobber = f.noClobber;
+using Work = std::vector<std::pair<std::string, std::string>>;  // (input, output)
 
-  // Pairs of (input, output).
-  std::vector<std::pair<std::string, std::string>> work;
+// The (input, output) pairs of IN OUT, or of IN... -o DIR; kOk, or the exit code of a refusal
+// (one line on err each; a batch with a clash is refused whole, before any work).
+int planWork(const ConvertFlags& f, Work* work, std::ostream& err) {
   if (f.outDir.empty()) {
     if (f.files.size() != 2) {
-      std::cerr
-          << "povcodec: convert takes IN OUT, or IN... -o DIR (see povcodec convert --help)\n";
+      err << "povcodec: convert takes IN OUT, or IN... -o DIR (see povcodec convert --help)\n";
       return kUsage;
     }
     if (f.files[1].empty()) {
-      std::cerr << "povcodec: OUT is an empty name (see povcodec convert --help)\n";
+      err << "povcodec: OUT is an empty name (see povcodec convert --help)\n";
       return kUsage;
     }
-    work.emplace_back(f.files[0], f.files[1]);
+    work->emplace_back(f.files[0], f.files[1]);
   } else if (!f.exact.empty()) {
-    std::cerr << "povcodec: --exact belongs to one map: convert IN OUT --exact FILE\n";
+    err << "povcodec: --exact belongs to one map: convert IN OUT --exact FILE\n";
     return kUsage;
   } else {
     std::error_code ec;
     if (!std::filesystem::is_directory(f.outDir, ec)) {
-      std::cerr << "povcodec: " << f.outDir << ": output folder does not exist\n";
+      err << "povcodec: " << f.outDir << ": output folder does not exist\n";
       return kBadInput;
     }
     for (const auto& in : f.files) {
       if (in == "-") {
-        std::cerr << "povcodec: -: standard input cannot be converted into a folder\n";
+        err << "povcodec: -: standard input cannot be converted into a folder\n";
         return kUsage;
       }
     }
-    // Before any work: a batch with two inputs for one output, or an output over an input,
-    // is refused whole (nothing written).
     BatchPlan plan = planBatch(f.files, f.outDir, f.keepPaths);
-    for (const std::string& line : plan.clashes) std::cerr << "povcodec: " << line << "\n";
+    for (const std::string& line : plan.clashes) err << "povcodec: " << line << "\n";
     if (!plan.clashes.empty()) return kUsage;
-    for (auto& job : plan.jobs) work.emplace_back(std::move(job.in), std::move(job.out));
+    for (auto& job : plan.jobs) work->emplace_back(std::move(job.in), std::move(job.out));
   }
   if (f.keepPaths && f.outDir.empty()) {
-    std::cerr << "povcodec: --keep-paths needs -o DIR\n";
+    err << "povcodec: --keep-paths needs -o DIR\n";
     return kUsage;
   }
+  return kOk;
+}
 
-  std::optional<ExactDirections> exact;
-  if (!f.exact.empty()) {
-    if (!readExactOption(f.exact, &exact)) return kBadInput;
-    options.exact = &*exact;
+// One file's conversion; an exception (out of memory) fails this file, not the batch.
+Result<ConvertReport> convertOne(const std::string& in, const std::string& out,
+                                 const ConvertOptions& options, bool keepPaths) {
+  try {
+    std::error_code ec;
+    const auto parent = std::filesystem::path(out).parent_path();
+    if (keepPaths && !parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (ec) return fail(parent.string(), "cannot create the folder: " + ec.message());
+    return convertMap(in, out, options);
+  } catch (const std::exception& e) {
+    return fail(out, std::string("internal error: ") + e.what());
   }
+}
 
-  // Batch conversions run on every core; each file succeeds or fails on its own.
+// What a batch leaves: a line per file in the order given (an error line starts "error: "),
+// and the schemes the converted maps were read from.
+struct BatchResult {
+  std::vector<std::string> lines;
+  std::set<DirectionScheme> sources;
+  bool anyFailed = false;
+};
+
+// Converts every pair on up to f.jobs threads (default one per core); each file succeeds or
+// fails on its own. A progress bar on err when it is a terminal and there is more than one.
+BatchResult convertAll(const Work& work, const ConvertOptions& options, const ConvertFlags& f,
+                       std::ostream& err) {
   const unsigned threads = std::max(
       1u, std::min<unsigned>(f.jobs ? f.jobs : std::thread::hardware_concurrency(), work.size()));
   const bool progress = work.size() > 1 && !f.quiet && ::isatty(STDERR_FILENO);
   std::atomic<size_t> nextJob{0};
-  std::atomic<size_t> done{0};
-  std::atomic<bool> anyFailed{false};
-  std::vector<std::string> lines(work.size());
-  std::set<DirectionScheme> sources;  // of the maps converted
+  size_t done = 0;
+  BatchResult result;
+  result.lines.resize(work.size());
   std::mutex io;
   auto worker = [&] {
     for (size_t j; (j = nextJob++) < work.size();) {
       const auto& [in, out] = work[j];
-      Result<ConvertReport> r = fail(out, "not converted");
-      try {
-        std::error_code ec;
-        const auto parent = std::filesystem::path(out).parent_path();
-        if (f.keepPaths && !parent.empty()) std::filesystem::create_directories(parent, ec);
-        r = ec ? fail(parent.string(), "cannot create the folder: " + ec.message())
-               : convertMap(in, out, options);
-      } catch (const std::exception& e) {  // out of memory: this file fails, not the batch
-        r = fail(out, std::string("internal error: ") + e.what());
-      }
+      const Result<ConvertReport> r = convertOne(in, out, options, f.keepPaths);
       std::lock_guard lock(io);
       if (r) {
-        lines[j] = describe(in, out, *r, f.exact);
-        if (!r->fromExact) sources.insert(r->from);  // exact directions: no note
+        result.lines[j] = describe(in, out, *r, f.exact);
+        if (!r->fromExact) result.sources.insert(r->from);  // exact directions: no note
       } else {
-        anyFailed = true;
-        lines[j] = "error: " + r.error().describe();
+        result.anyFailed = true;
+        result.lines[j] = "error: " + r.error().describe();
       }
       ++done;
       if (progress) {
         const int width = 40;
         const int filled = static_cast<int>(width * done / work.size());
-        std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
-                  << done << "/" << work.size() << std::flush;
+        err << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done
+            << "/" << work.size() << std::flush;
       }
     }
   };
@@ -166,17 +168,38 @@ int run(const ConvertFlags& f) {
   }
   worker();
   for (auto& t : pool) t.join();
-  if (progress) std::cerr << "\r\033[K";
-  // Reports in the order the files were given, whatever order the threads finished in.
-  for (const auto& line : lines) {
-    if (line.rfind("error: ", 0) == 0)
-      std::cerr << "povcodec: " << line.substr(7) << "\n";
-    else if (!f.quiet)
-      std::cerr << "povcodec: " << line << "\n";
+  if (progress) err << "\r\033[K";
+  return result;
+}
+
+int run(const ConvertFlags& f, std::ostream& /*out: the maps' bytes go to their files*/,
+        std::ostream& err) {
+  ConvertOptions options;
+  options.to = kSchemeNames.at(f.to);
+  options.read = f.read.options();
+  options.legacyDecode = f.legacyDecode;
+  options.encoder = f.encoder;
+  options.durability = f.noSync ? Durability::none : Durability::sync;
+  options.noClobber = f.noClobber;
+
+  Work work;
+  if (const int refused = planWork(f, &work, err); refused != kOk) return refused;
+  std::optional<ExactDirections> exact;
+  if (!f.exact.empty()) {
+    if (!readExactOption(f.exact, &exact, err)) return kBadInput;
+    options.exact = &*exact;
   }
-  if (const std::string note = precisionNote(sources, options.to); !note.empty())
-    std::cerr << "povcodec: " << note << "\n";
-  return anyFailed ? kBadInput : kOk;
+  const BatchResult result = convertAll(work, options, f, err);
+  // Reports in the order the files were given, whatever order the threads finished in.
+  for (const auto& line : result.lines) {
+    if (line.rfind("error: ", 0) == 0)
+      err << "povcodec: " << line.substr(7) << "\n";
+    else if (!f.quiet)
+      err << "povcodec: " << line << "\n";
+  }
+  if (const std::string note = precisionNote(result.sources, options.to); !note.empty())
+    err << "povcodec: " << note << "\n";
+  return result.anyFailed ? kBadInput : kOk;
 }
 
 }  // namespace
@@ -220,7 +243,7 @@ Command setupConvert(CLI::App& root) {
                 "whole or not at all to other programs, but an operating system crash soon "
                 "after can leave it empty or damaged. For batches followed by one `sync`.");
   app->add_flag("-q,--quiet", f->quiet, "No per-file report on stderr (errors are still printed)");
-  return {app, [f] { return run(*f); }};
+  return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 
 }  // namespace povcodec::cli

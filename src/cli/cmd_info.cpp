@@ -1,7 +1,7 @@
 // povcodec info: what a map holds (scheme, counts, size, bounds, flux, kd-tree, codes).
 #include <cstdio>
-#include <iostream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 
 #include "commands.h"
 #include "options.h"
@@ -71,71 +71,77 @@ nlohmann::ordered_json sectionJson(const SectionInfo& s) {
   return j;
 }
 
-int run(const InfoFlags& f) {
+nlohmann::ordered_json infoJson(const std::string& path, const MapInfo& info, const InfoFlags& f) {
+  const MapLayout& l = info.layout;
+  nlohmann::ordered_json j;
+  j["format_version"] = 1;
+  j["path"] = path;
+  j["scheme"] = schemeName(l.scheme);
+  j["scheme_source"] = f.read.schemeSource(l);
+  j["byte_order"] = endianName(l.endian);
+  j["file_size"] = info.fileSize;
+  j["trailer"] = l.trailer.has_value();
+  j["surface"] = sectionJson(info.surface);
+  j["media"] = sectionJson(info.media);
+  j["distinct_codes"] = info.distinctCodes;
+  j["distinct_undefined_codes"] = info.distinctUndefinedCodes;
+  j["codes_defined"] = codesDefined(l.scheme);
+  j["warnings"] = info.warnings;
+  return j;
+}
+
+void printInfo(std::ostream& out, const std::string& path, const MapInfo& info,
+               const InfoFlags& f) {
+  const MapLayout& l = info.layout;
+  out << path << "\n";
+  out << "  scheme: " << schemeName(l.scheme) << " (" << f.read.schemeSource(l) << ")\n";
+  out << "  byte order: " << endianName(l.endian) << "-endian\n";
+  out << "  file size: " << info.fileSize << " bytes\n";
+  printSection(out, "surface", info.surface);
+  printSection(out, "media", info.media);
+  // Of the codes the scheme defines; legacy codes POV-Ray never writes are counted apart
+  // (they are not among the defined ones, and would take the share past 100%).
+  const uint64_t defined = info.distinctCodes - info.distinctUndefinedCodes;
+  const double pct = 100.0 * defined / codesDefined(l.scheme);
+  out << "  distinct direction codes: " << defined << " of " << codesDefined(l.scheme)
+      << " defined (" << num(pct) << "%)";
+  if (info.distinctUndefinedCodes)
+    out << ", and " << info.distinctUndefinedCodes << " distinct codes POV-Ray never writes";
+  out << "\n";
+}
+
+// The kd-tree line is a check (README, exit codes): a record order POV-Ray's loader would take
+// as its tree but that is not the tree it builds fails, after the report. True when it held.
+bool checkKdTree(std::ostream& err, const std::string& path, const MapInfo& info) {
+  std::string notTree;
+  for (const auto* s : {&info.surface, &info.media})
+    if (!s->kdTree.ok())
+      notTree +=
+          std::string(notTree.empty() ? "" : " and ") + (s == &info.surface ? "surface" : "media");
+  if (notTree.empty()) return true;
+  err << "povcodec: " << path << ": kd-tree check failed: the " << notTree
+      << " record order is not the tree POV-Ray builds (its loader does not rebuild it)\n";
+  return false;
+}
+
+int run(const InfoFlags& f, std::ostream& out, std::ostream& err) {
   int exit = kOk;
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
   for (const auto& path : f.maps) {
     auto info = mapInfo(path, f.read.options());
     if (!info) {
-      std::cerr << "povcodec: " << info.error().describe() << "\n";
+      err << "povcodec: " << info.error().describe() << "\n";
       exit = kBadInput;
       continue;
     }
-    const MapLayout& l = info->layout;
-    const char* schemeSource = l.schemeFromTrailer     ? "from povcodec trailer"
-                               : f.read.from != "auto" ? "from --from"
-                                                       : "no trailer: POV-Ray's own format";
-    if (f.json) {
-      nlohmann::ordered_json j;
-      j["format_version"] = 1;
-      j["path"] = path;
-      j["scheme"] = schemeName(l.scheme);
-      j["scheme_source"] = schemeSource;
-      j["byte_order"] = endianName(l.endian);
-      j["file_size"] = info->fileSize;
-      j["trailer"] = l.trailer.has_value();
-      j["surface"] = sectionJson(info->surface);
-      j["media"] = sectionJson(info->media);
-      j["distinct_codes"] = info->distinctCodes;
-      j["distinct_undefined_codes"] = info->distinctUndefinedCodes;
-      j["codes_defined"] = codesDefined(l.scheme);
-      j["warnings"] = info->warnings;
-      all.push_back(j);
-    } else {
-      std::cout << path << "\n";
-      std::cout << "  scheme: " << schemeName(l.scheme) << " (" << schemeSource << ")\n";
-      std::cout << "  byte order: " << endianName(l.endian) << "-endian\n";
-      std::cout << "  file size: " << info->fileSize << " bytes\n";
-      printSection(std::cout, "surface", info->surface);
-      printSection(std::cout, "media", info->media);
-      // Of the codes the scheme defines; legacy codes POV-Ray never writes are counted apart
-      // (they are not among the defined ones, and would take the share past 100%).
-      const uint64_t defined = info->distinctCodes - info->distinctUndefinedCodes;
-      const double pct = 100.0 * defined / codesDefined(l.scheme);
-      std::cout << "  distinct direction codes: " << defined << " of " << codesDefined(l.scheme)
-                << " defined (" << num(pct) << "%)";
-      if (info->distinctUndefinedCodes)
-        std::cout << ", and " << info->distinctUndefinedCodes
-                  << " distinct codes POV-Ray never writes";
-      std::cout << "\n";
-    }
-    for (const auto& w : info->warnings)
-      std::cerr << "povcodec: " << path << ": warning: " << w << "\n";
-    // The kd-tree line is a check (README, exit codes): a record order POV-Ray's loader would
-    // take as its tree but that is not the tree it builds is exit 1, after the report.
-    std::string notTree;
-    for (const auto* s : {&info->surface, &info->media})
-      if (!s->kdTree.ok())
-        notTree += std::string(notTree.empty() ? "" : " and ") +
-                   (s == &info->surface ? "surface" : "media");
-    if (!notTree.empty()) {
-      std::cerr << "povcodec: " << path << ": kd-tree check failed: the " << notTree
-                << " record order is not the tree POV-Ray builds (its loader does not rebuild "
-                   "it)\n";
-      if (exit == kOk) exit = kCheckFailed;
-    }
+    if (f.json)
+      all.push_back(infoJson(path, *info, f));
+    else
+      printInfo(out, path, *info, f);
+    for (const auto& w : info->warnings) err << "povcodec: " << path << ": warning: " << w << "\n";
+    if (!checkKdTree(err, path, *info) && exit == kOk) exit = kCheckFailed;
   }
-  if (f.json) std::cout << all.dump(2) << "\n";
+  if (f.json) out << all.dump(2) << "\n";
   return exit;
 }
 
@@ -154,7 +160,7 @@ Command setupInfo(CLI::App& root) {
   app->add_option("maps", f->maps, "Photon maps ('-' for standard input)")->required();
   f->read.add(app);
   app->add_flag("--json", f->json, "JSON on stdout (an array, one object per map)");
-  return {app, [f] { return run(*f); }};
+  return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 
 }  // namespace povcodec::cli

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ostream>
 #include <sstream>
 #include <thread>
 
@@ -30,6 +30,10 @@ namespace {
 
 using nlohmann::json;
 
+// --gather-tree: the map's own kd-tree where it is one POV-Ray built, or an exact one.
+enum class GatherTree { map, exact };
+const Words<GatherTree> kGatherTrees = {{"map", GatherTree::map}, {"exact", GatherTree::exact}};
+
 struct RenderFlags {
   std::string map;
   std::string truth;
@@ -39,11 +43,11 @@ struct RenderFlags {
   std::string size;  // WxH; empty: 200 along the receiver's longer edge, square pixels
   std::string exr;
   std::string png;
-  std::string format = "table";
+  Format format = Format::table;
   int threads = 0;
   double radius = 0;
   std::vector<int> gather = {20, 100};
-  std::string gatherTree = "map";
+  GatherTree gatherTree = GatherTree::map;
   OutputFlags output;
   ReadFlags read;
 };
@@ -132,7 +136,7 @@ std::string excludedText(const LoadReport& r) {
 // Which kd-tree the gather searched, and why (irradiance.h, photon_gather.h).
 std::string treeText(const Context& c) {
   if (c.image.mapTree) return "the map's own kd-tree, searched as POV-Ray searches it";
-  if (c.flags.gatherTree == "exact") return "an exact kd-tree (--gather-tree exact)";
+  if (c.flags.gatherTree == GatherTree::exact) return "an exact kd-tree (--gather-tree exact)";
   if (!c.load.mapTree) return "an exact kd-tree (the records are not a tree POV-Ray built)";
   return "an exact kd-tree (photons left out break the map's)";
 }
@@ -296,91 +300,137 @@ bool parseSize(const std::string& s, int* w, int* h) {
   return true;
 }
 
-int run(const RenderFlags& f) {
-  std::vector<const DirectionCodec*> codecs;
+// The codecs --codecs names, each once; kOk or kUsage (with the line on err).
+int pickCodecs(const RenderFlags& f, std::vector<const DirectionCodec*>* codecs,
+               std::ostream& err) {
   for (const auto& name : f.codecs) {
     const DirectionCodec* c = findCodec(codecNameOf(name));  // oct24 for oct12-rtn (options.h)
     if (!c) {
-      std::cerr << "povcodec: --codecs: unknown codec \"" << name
-                << "\" (povcodec bench lists them)\n";
+      err << "povcodec: --codecs: unknown codec \"" << name << "\" (povcodec bench lists them)\n";
       return kUsage;
     }
-    for (const auto* seen : codecs)
+    for (const auto* seen : *codecs)
       if (seen == c) {
-        std::cerr << "povcodec: --codecs: \"" << name << "\" is listed twice\n";
+        err << "povcodec: --codecs: \"" << name << "\" is listed twice\n";
         return kUsage;
       }
-    codecs.push_back(c);
+    codecs->push_back(c);
   }
+  return kOk;
+}
+
+// The checks of the arguments among themselves, before any file is read; kOk or kUsage.
+int checkArguments(const RenderFlags& f, RenderOptions* o, std::ostream& err) {
   if (f.gather[0] < 0 || f.gather[1] < 1 || f.gather[0] > f.gather[1]) {
-    std::cerr << "povcodec: --gather: MIN,MAX with 0 <= MIN <= MAX and MAX >= 1\n";
+    err << "povcodec: --gather: MIN,MAX with 0 <= MIN <= MAX and MAX >= 1\n";
     return kUsage;
   }
   if (!f.png.empty() && (f.png == f.exr || sameFile(f.png, f.exr))) {
-    std::cerr << "povcodec: --exr and --png name the same file " << f.png
-              << "; the preview would replace the image\n";
+    err << "povcodec: --exr and --png name the same file " << f.png
+        << "; the preview would replace the image\n";
     return kUsage;
   }
-  RenderOptions o;
-  if (!f.size.empty() && !parseSize(f.size, &o.width, &o.height)) {
-    std::cerr << "povcodec: --size: expected WxH, each 1..8192, e.g. 200x200\n";
+  if (!f.size.empty() && !parseSize(f.size, &o->width, &o->height)) {
+    err << "povcodec: --size: expected WxH, each 1..8192, e.g. 200x200\n";
     return kUsage;
   }
-
   if (f.truth.empty() == f.exact.empty()) {
-    std::cerr << "povcodec: render needs --truth FILE or --exact FILE (one of them)\n";
+    err << "povcodec: render needs --truth FILE or --exact FILE (one of them)\n";
     return kUsage;
   }
-  std::optional<SceneModel> truth;
-  std::optional<ExactDirections> exact;
+  return kOk;
+}
+
+// The exact directions: the truth file's scene model, or the exact-direction file, held whole
+// (24 bytes a photon, about its size), so one that cannot fit is refused before it is read.
+// False (with the line on err) when the file cannot be read or would not fit.
+bool readTruth(const RenderFlags& f, std::optional<SceneModel>* truth,
+               std::optional<ExactDirections>* exact, std::ostream& err) {
   if (!f.truth.empty()) {
     auto read = readTruthFile(f.truth);
     if (!read) {
-      std::cerr << "povcodec: " << read.error().describe() << "\n";
-      return kBadInput;
+      err << "povcodec: " << read.error().describe() << "\n";
+      return false;
     }
-    truth = *read;
-  } else {
-    // The exact-direction file is held whole (24 bytes a photon, about its size): refuse one
-    // that cannot fit before reading it.
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(f.exact, ec);
-    const MemoryLimit available = availableMemory();
-    if (!ec && size + allowanceBytes(f.threads) > available.bytes) {
-      std::cerr << "povcodec: " << f.exact << ": render holds the exact-direction file in memory ("
-                << gigabytes(size) << "), more than the " << gigabytes(available.bytes)
-                << " the process may use (" << available.what << ")\n";
-      return kBadInput;
-    }
-    if (!readExactOption(f.exact, &exact)) return kBadInput;
+    *truth = *read;
+    return true;
   }
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(f.exact, ec);
+  const MemoryLimit available = availableMemory();
+  if (!ec && size + allowanceBytes(f.threads) > available.bytes) {
+    err << "povcodec: " << f.exact << ": render holds the exact-direction file in memory ("
+        << gigabytes(size) << "), more than the " << gigabytes(available.bytes)
+        << " the process may use (" << available.what << ")\n";
+    return false;
+  }
+  return readExactOption(f.exact, exact, err);
+}
+
+// Without --size: 200 pixels along the receiver's longer edge, square pixels.
+void defaultSize(const Receiver& receiver, RenderOptions* o) {
+  const double u = length(receiver.u), v = length(receiver.v);
+  o->width = u >= v ? 200 : std::max(1, static_cast<int>(std::lround(200 * u / v)));
+  o->height = v >= u ? 200 : std::max(1, static_cast<int>(std::lround(200 * v / u)));
+}
+
+// Whether a map of this layout fits in what the process may allocate, checked before it is
+// read (renderPeakBytes says what is counted); exact: the exact directions already held.
+Result<void> fitsInMemory(const RenderFlags& f, const MapLayout& layout, size_t codecCount,
+                          const ExactDirections* exact, uint64_t pixels) {
+  const RenderMemory need = renderPeakBytes(layout.surfaceCount, codecCount, exact != nullptr,
+                                            exact ? exact->mediaCount : 0, pixels);
+  const uint64_t exactHeld =
+      exact ? static_cast<uint64_t>(exact->directions.capacity()) * sizeof(Vec3) : 0;
+  const MemoryLimit available = availableMemory();
+  // The exact directions are already held: RLIMIT_AS/DATA's headroom has them subtracted.
+  const uint64_t total =
+      need.bytes + allowanceBytes(f.threads) - (available.lessUsed ? exactHeld : 0);
+  if (total <= available.bytes) return {};
+  return fail(f.map, std::to_string(layout.surfaceCount) + " surface photons need about " +
+                         gigabytes(total) + " to render (" + std::to_string(need.perPhoton) +
+                         " bytes a photon with " + std::to_string(codecCount) +
+                         " codecs; render --help), more than the " + gigabytes(available.bytes) +
+                         " the process may use (" + available.what + ")");
+}
+
+// The EXR, and the PNG preview when asked for; false (with the line on err) when one fails.
+bool writeImages(const RenderFlags& f, const IrradianceImage& image, std::ostream& err) {
+  const OutputRules rules = f.output.rules({f.map, f.truth, f.receiver});
+  if (auto ok = writeExr(f.exr, toExr(image, f), rules); !ok) {
+    err << "povcodec: " << ok.error().describe() << "\n";
+    return false;
+  }
+  if (f.png.empty()) return true;
+  const auto preview = makePreview(image, f.png);
+  if (!preview) {
+    err << "povcodec: " << preview.error().describe() << "\n";
+    return false;
+  }
+  if (auto ok = writePng(f.png, preview->width, preview->height, preview->rgb, rules); !ok) {
+    err << "povcodec: " << ok.error().describe() << "\n";
+    return false;
+  }
+  return true;
+}
+
+int run(const RenderFlags& f, std::ostream& out, std::ostream& err) {
+  std::vector<const DirectionCodec*> codecs;
+  RenderOptions o;
+  if (const int bad = pickCodecs(f, &codecs, err); bad != kOk) return bad;
+  if (const int bad = checkArguments(f, &o, err); bad != kOk) return bad;
+  std::optional<SceneModel> truth;
+  std::optional<ExactDirections> exact;
+  if (!readTruth(f, &truth, &exact, err)) return kBadInput;
   auto receiver = readReceiverFile(f.receiver);
   if (!receiver) {
-    std::cerr << "povcodec: " << receiver.error().describe() << "\n";
+    err << "povcodec: " << receiver.error().describe() << "\n";
     return kBadInput;
   }
-  if (f.size.empty()) {
-    const double u = length(receiver->u), v = length(receiver->v);
-    o.width = u >= v ? 200 : std::max(1, static_cast<int>(std::lround(200 * u / v)));
-    o.height = v >= u ? 200 : std::max(1, static_cast<int>(std::lround(200 * v / u)));
-  }
-  // Refuse a map that would not fit before reading it (renderPeakBytes says what is counted).
+  if (f.size.empty()) defaultSize(*receiver, &o);
   const uint64_t pixels = static_cast<uint64_t>(o.width) * o.height;
-  auto fits = [&](const MapLayout& layout) -> Result<void> {
-    const RenderMemory need = renderPeakBytes(layout.surfaceCount, codecs.size(), exact.has_value(),
-                                              exact ? exact->mediaCount : 0, pixels);
-    const uint64_t exactHeld =
-        exact ? static_cast<uint64_t>(exact->directions.capacity()) * sizeof(Vec3) : 0;
-    const MemoryLimit available = availableMemory();
-    // The exact directions are already held: RLIMIT_AS/DATA's headroom has them subtracted.
-    const uint64_t total =
-        need.bytes + allowanceBytes(f.threads) - (available.lessUsed ? exactHeld : 0);
-    if (total <= available.bytes) return {};
-    return fail(f.map, std::to_string(layout.surfaceCount) + " surface photons need about " +
-                           gigabytes(total) + " to render (" + std::to_string(need.perPhoton) +
-                           " bytes a photon with " + std::to_string(codecs.size()) +
-                           " codecs; render --help), more than the " + gigabytes(available.bytes) +
-                           " the process may use (" + available.what + ")");
+  auto fits = [&](const MapLayout& layout) {
+    return fitsInMemory(f, layout, codecs.size(), exact ? &*exact : nullptr, pixels);
   };
   LoadReport load;
   auto photons =
@@ -388,43 +438,67 @@ int run(const RenderFlags& f) {
             : loadRenderPhotons(f.map, f.read.options(), *exact, codecs, &load, f.threads, fits);
   exact.reset();  // copied into the photons' truth: not held through the render
   if (!photons) {
-    std::cerr << "povcodec: " << photons.error().describe() << "\n";
+    err << "povcodec: " << photons.error().describe() << "\n";
     return kBadInput;
   }
   o.threads = f.threads;
   o.gather.radius = f.radius;
   o.gather.minCount = f.gather[0];
   o.gather.maxCount = f.gather[1];
-  o.exactTree = f.gatherTree == "exact";
+  o.exactTree = f.gatherTree == GatherTree::exact;
   const IrradianceImage image = renderIrradiance(*photons, *receiver, o);
-
-  if (auto ok = writeExr(f.exr, toExr(image, f), f.output.rules({f.map, f.truth, f.receiver}));
-      !ok) {
-    std::cerr << "povcodec: " << ok.error().describe() << "\n";
-    return kBadInput;
-  }
-  if (!f.png.empty()) {
-    const auto preview = makePreview(image, f.png);
-    if (!preview) {
-      std::cerr << "povcodec: " << preview.error().describe() << "\n";
-      return kBadInput;
-    }
-    if (auto ok = writePng(f.png, preview->width, preview->height, preview->rgb,
-                           f.output.rules({f.map, f.truth, f.receiver}));
-        !ok) {
-      std::cerr << "povcodec: " << ok.error().describe() << "\n";
-      return kBadInput;
-    }
-  }
+  if (!writeImages(f, image, err)) return kBadInput;
   const Context c{f, load, image, !(f.radius > 0)};
-  if (f.format == "json")
-    printJson(c, std::cout);
-  else if (f.format == "csv")
-    printCsv(c, std::cout);
-  else
-    printTable(c, std::cout);
+  switch (f.format) {
+    case Format::json:
+      printJson(c, out);
+      break;
+    case Format::csv:
+      printCsv(c, out);
+      break;
+    case Format::table:
+      printTable(c, out);
+      break;
+  }
   return kOk;
 }
+
+// render --help's footer: the model, the outputs, the receiver file, memory and exit codes.
+constexpr const char* kRenderFooter =
+    "Estimate per pixel, as POV-Ray's Trace::ComputePhotonDiffuseLight (docs/format.md): sum "
+    "of flux x (N.d) / clamp(n.d, 0.1, 1) over the gathered photons, skipping N.d < 1e-10, "
+    "divided by pi r^2; n the receiver's plane normal, N its bumped normal, d the photon's "
+    "direction. Gather: POV-Ray's adaptive search for the --gather MIN..MAX nearest photons "
+    "from a base radius (automatic as POV-Ray computes it, or --radius), in the map's own "
+    "kd-tree searched as POV-Ray searches it, which can miss a photon where the tree's "
+    "inexact balance leaves one on the wrong side (--gather-tree exact: the exact nearest).\n"
+    "Modelled as: a white floor, diffuse 1, brilliance 1, no ambient, no highlights, no other "
+    "light, the flux as luminance; the bump normal analytic (POV-Ray's normal patterns take "
+    "finite differences); the automatic radius from evenly spaced samples (POV-Ray's from "
+    "std::rand(): give POV-Ray the radius printed to gather the same photons). Checked against "
+    "the patched POV-Ray's render of such a receiver: the same pixels to the half floats of its "
+    "OpenEXR file (about 0.03% RMSE; README, render).\n"
+    "EXR channels: truth.Y and CODEC.Y (the estimates, luminance), CODEC.error.Y (CODEC.Y - "
+    "truth.Y), gather.count, gather.radius.\n"
+    "PNG: top row the truth's and each codec's estimate (grey, one scale); bottom row a legend "
+    "and each codec's error (black none, orange brighter than the truth, blue darker, one "
+    "scale), labelled with RMSE and max.\n"
+    "Receiver file: {\"corner\": [x,y,z], \"u\": [x,y,z], \"v\": [x,y,z], \"normal\": [x,y,z], "
+    "\"bump\": {\"amplitude\": A, \"frequency\": F}}: the rectangle corner + s u + t v (image "
+    "rows along u, rows stepping along v), the normal toward the lit side, bump height A "
+    "sin(2 pi F s) sin(2 pi F t) (optional).\n"
+    "Memory: the surface photons are held in memory, at the peak (the render, with the "
+    "kd-tree) 64 + 24 x C bytes a surface photon, C the number of --codecs (112 for the "
+    "default two: location 12, flux 8, the truth's and each codec's direction 24 each, "
+    "kd-tree node 20); while reading, each photon's 20-byte record and 2 bytes of flags beside "
+    "the first three (66); with --exact, 24 more a photon (surface and media) while reading "
+    "and decoding. Per pixel about 40 + 16 x C bytes. Before the map is read this is checked "
+    "against the physical memory and the process's address-space and data limits (ulimit -v, "
+    "-d); a map that would not fit is refused (exit 3). 10^8 surface photons with two codecs: "
+    "about 11.2 GB counted, 11.4 GB peak resident measured (README, Performance).\n"
+    "Exit 0 done, 2 bad arguments, 3 unreadable or malformed map, truth, exact-direction or "
+    "receiver file, an exact-direction file of another map, a map that would not fit in memory, "
+    "or an unwritable output.";
 
 }  // namespace
 
@@ -437,41 +511,7 @@ Command setupRender(CLI::App& root) {
       "scene's truth and with each codec's encoding of it; writes the estimates and their "
       "differences to EXR, a side-by-side PNG, and RMSE and max difference per codec. The map's "
       "surface photons are held in memory; media photons are not gathered.");
-  app->footer(
-      "Estimate per pixel, as POV-Ray's Trace::ComputePhotonDiffuseLight (docs/format.md): sum "
-      "of flux x (N.d) / clamp(n.d, 0.1, 1) over the gathered photons, skipping N.d < 1e-10, "
-      "divided by pi r^2; n the receiver's plane normal, N its bumped normal, d the photon's "
-      "direction. Gather: POV-Ray's adaptive search for the --gather MIN..MAX nearest photons "
-      "from a base radius (automatic as POV-Ray computes it, or --radius), in the map's own "
-      "kd-tree searched as POV-Ray searches it, which can miss a photon where the tree's "
-      "inexact balance leaves one on the wrong side (--gather-tree exact: the exact nearest).\n"
-      "Modelled as: a white floor, diffuse 1, brilliance 1, no ambient, no highlights, no other "
-      "light, the flux as luminance; the bump normal analytic (POV-Ray's normal patterns take "
-      "finite differences); the automatic radius from evenly spaced samples (POV-Ray's from "
-      "std::rand(): give POV-Ray the radius printed to gather the same photons). Checked against "
-      "the patched POV-Ray's render of such a receiver: the same pixels to the half floats of its "
-      "OpenEXR file (about 0.03% RMSE; README, render).\n"
-      "EXR channels: truth.Y and CODEC.Y (the estimates, luminance), CODEC.error.Y (CODEC.Y - "
-      "truth.Y), gather.count, gather.radius.\n"
-      "PNG: top row the truth's and each codec's estimate (grey, one scale); bottom row a legend "
-      "and each codec's error (black none, orange brighter than the truth, blue darker, one "
-      "scale), labelled with RMSE and max.\n"
-      "Receiver file: {\"corner\": [x,y,z], \"u\": [x,y,z], \"v\": [x,y,z], \"normal\": [x,y,z], "
-      "\"bump\": {\"amplitude\": A, \"frequency\": F}}: the rectangle corner + s u + t v (image "
-      "rows along u, rows stepping along v), the normal toward the lit side, bump height A "
-      "sin(2 pi F s) sin(2 pi F t) (optional).\n"
-      "Memory: the surface photons are held in memory, at the peak (the render, with the "
-      "kd-tree) 64 + 24 x C bytes a surface photon, C the number of --codecs (112 for the "
-      "default two: location 12, flux 8, the truth's and each codec's direction 24 each, "
-      "kd-tree node 20); while reading, each photon's 20-byte record and 2 bytes of flags beside "
-      "the first three (66); with --exact, 24 more a photon (surface and media) while reading "
-      "and decoding. Per pixel about 40 + 16 x C bytes. Before the map is read this is checked "
-      "against the physical memory and the process's address-space and data limits (ulimit -v, "
-      "-d); a map that would not fit is refused (exit 3). 10^8 surface photons with two codecs: "
-      "about 11.2 GB counted, 11.4 GB peak resident measured (README, Performance).\n"
-      "Exit 0 done, 2 bad arguments, 3 unreadable or malformed map, truth, exact-direction or "
-      "receiver file, an exact-direction file of another map, a map that would not fit in memory, "
-      "or an unwritable output.");
+  app->footer(kRenderFooter);
   app->add_option("map", f->map, "Photon map (POV-Ray's, or converted by povcodec)")->required();
   auto* truthOption =
       app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)");
@@ -490,9 +530,8 @@ Command setupRender(CLI::App& root) {
                   "square pixels)");
   app->add_option("--exr", f->exr, "Output EXR")->required();
   app->add_option("--png", f->png, "Also write the side-by-side preview here (PNG)");
-  app->add_option("--format", f->format, "Output format of the table")
-      ->check(CLI::IsMember({"table", "csv", "json"}))
-      ->capture_default_str();
+  addChoice(app, "--format", f->format, kFormats, "Output format of the table")
+      ->default_str(wordOf(kFormats, f->format));
   app->add_option("--threads", f->threads,
                   "Threads (0: every core); the images do not depend on it")
       ->check(CLI::NonNegativeNumber)
@@ -505,15 +544,14 @@ Command setupRender(CLI::App& root) {
       ->delimiter(',')
       ->expected(2)
       ->capture_default_str();
-  app->add_option("--gather-tree", f->gatherTree,
-                  "map: search the map's own kd-tree as POV-Ray does (where the records are one "
-                  "POV-Ray built, none left out; else exact); exact: an exact tree, the nearest "
-                  "photons POV-Ray means to gather")
-      ->check(CLI::IsMember({"map", "exact"}))
-      ->capture_default_str();
+  addChoice(app, "--gather-tree", f->gatherTree, kGatherTrees,
+            "map: search the map's own kd-tree as POV-Ray does (where the records are one "
+            "POV-Ray built, none left out; else exact); exact: an exact tree, the nearest "
+            "photons POV-Ray means to gather")
+      ->default_str(wordOf(kGatherTrees, f->gatherTree));
   f->read.add(app);
   f->output.add(app);
-  return {app, [f] { return run(*f); }};
+  return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 
 }  // namespace povcodec::cli

@@ -2,7 +2,7 @@
 // cells are not in rows, 1-degree latitude strips) with each row's exact worst case, mean error
 // and cell area, and how much of the scheme's code space it uses.
 #include <cstdio>
-#include <iostream>
+#include <ostream>
 
 #include "commands.h"
 #include "exr_image.h"
@@ -106,21 +106,20 @@ void printTable(const std::vector<const CoderGeometry*>& g, const SchemeFlags& f
   }
 }
 
-int run(const SchemeFlags& f) {
+int run(const SchemeFlags& f, std::ostream& out, std::ostream& err) {
   std::vector<const CoderGeometry*> geometry;
   std::vector<const DirectionCodec*> codecs;
   for (const std::string& name : codersOf(f.scheme)) {
     const CoderGeometry* g = coderGeometry(name);
     const DirectionCodec* c = findCodec(name);
     if (!g || !c) {
-      std::cerr << "povcodec: scheme " << f.scheme << ": codec " << name
-                << " is not in this build\n";
+      err << "povcodec: scheme " << f.scheme << ": codec " << name << " is not in this build\n";
       return kBadInput;
     }
     geometry.push_back(g);
     codecs.push_back(c);
   }
-  printTable(geometry, f, std::cout);
+  printTable(geometry, f, out);
   if (!f.exr.empty()) {
     const ErrorImage img = intrinsicErrorImage(codecs, f.exrHeight);
     ExrImage exr{img.width, img.height, {}, {}};
@@ -131,7 +130,7 @@ int run(const SchemeFlags& f) {
                        "centre direction: angle to decode(encode(d))"},
                       {"povcodec.projection", kEquirectangularNote}};
     if (auto ok = writeExr(f.exr, exr, f.output.rules({})); !ok) {
-      std::cerr << "povcodec: " << ok.error().describe() << "\n";
+      err << "povcodec: " << ok.error().describe() << "\n";
       return kBadInput;
     }
   }
@@ -159,7 +158,7 @@ Command setupScheme(CLI::App& root) {
       ->check(CLI::Range(2, 8192))
       ->capture_default_str();
   f->output.add(app);
-  return {app, [f] { return run(*f); }};
+  return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 
 }  // namespace povcodec::cli

@@ -2,9 +2,9 @@
 // own decoded directions (what converting costs) or against a scene's exact truth.
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ostream>
 
 #include "commands.h"
 #include "exr_image.h"
@@ -16,16 +16,22 @@ namespace povcodec::cli {
 
 namespace {
 
+// --section: the photons measured.
+enum class SectionChoice { all, surface, media };
+const Words<SectionChoice> kSections = {{"all", SectionChoice::all},
+                                        {"surface", SectionChoice::surface},
+                                        {"media", SectionChoice::media}};
+
 struct StatsFlags {
   std::string map;
   std::vector<std::string> against = {"fs264", "legacy"};
-  std::string bands = "10";
+  BandChoice bands = BandChoice::ten;
   std::string truth;
   std::string exact;
-  std::string format = "table";
+  Format format = Format::table;
   std::string exr;
   int exrHeight = 180;
-  std::string section = "all";
+  SectionChoice section = SectionChoice::all;
   ReadFlags read;
   LegacyDecode legacyDecode = LegacyDecode::centre;
   Fs264Encoder encoder = Fs264Encoder::nearest;
@@ -105,12 +111,6 @@ std::vector<std::string> brokenLimits(const StatsReport& r, const Limits& l) {
   return out;
 }
 
-const char* schemeSource(const MapLayout& l, const StatsFlags& f) {
-  return l.schemeFromTrailer     ? "from povcodec trailer"
-         : f.read.from != "auto" ? "from --from"
-                                 : "no trailer: POV-Ray's own format";
-}
-
 std::string excludedText(const StatsReport& r) {
   if (r.excluded.empty()) return "none";
   std::string s;
@@ -123,11 +123,12 @@ std::string excludedText(const StatsReport& r) {
 
 // --- table ----------------------------------------------------------------------------------
 
-void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
+// What was measured against what, and how to read the columns.
+void printTableHead(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   const MapLayout& l = r.layout;
-  out << r.path << ": " << schemeName(l.scheme) << " map (" << schemeSource(l, f) << "), "
+  out << r.path << ": " << schemeName(l.scheme) << " map (" << f.read.schemeSource(l) << "), "
       << r.surface << " surface + " << r.media << " media photons";
-  if (f.section != "all") out << " (--section " << f.section << ")";
+  if (f.section != SectionChoice::all) out << " (--section " << wordOf(kSections, f.section) << ")";
   out << "\n";
   if (r.reference == "truth")
     out << "reference: the exact direction of each photon from " << f.truth
@@ -143,33 +144,35 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   out << "error: angle to the reference in degrees; intr: the scheme's own error for uniform "
          "directions in the band (mean) and its exact worst case (max); bands without photons "
          "are left out here (csv and json list every band)\n";
+}
 
-  for (const ComparisonStats& c : r.comparisons) {
-    out << "\n" << c.comparison.label() << "\n";
-    out << "  lat_lo  lat_hi    photons   mean_deg    rms_deg    max_deg  intr_mean   intr_max"
-           "  codes_avail  codes_used\n";
-    for (size_t b = 0; b < c.bands.size(); ++b) {
-      const BandStats& s = c.bands[b];
-      if (!s.error.photons) continue;  // (csv and json have every band)
-      char line[200];
-      std::snprintf(line, sizeof line, "  %6.1f  %6.1f %10llu %10.4f %10.4f %10.4f",
-                    r.bands[b].loDeg, r.bands[b].hiDeg,
-                    static_cast<unsigned long long>(s.error.photons), s.error.meanDeg(),
-                    s.error.rmsDeg(), s.error.maxDeg);
-      out << line;
-      if (c.intrinsicKnown)
-        std::snprintf(line, sizeof line, " %10.4f %10.4f", s.intrinsic.meanDeg, s.intrinsic.maxDeg);
-      else
-        std::snprintf(line, sizeof line, " %10s %10s", "-", "-");
-      out << line;
-      std::snprintf(line, sizeof line, " %12llu %11llu\n",
-                    static_cast<unsigned long long>(s.codesAvailable),
-                    static_cast<unsigned long long>(s.codesUsed));
-      out << line;
-    }
+// One comparison's bands that hold photons (csv and json have every band).
+void printBandRows(const StatsReport& r, const ComparisonStats& c, std::ostream& out) {
+  out << "\n" << c.comparison.label() << "\n";
+  out << "  lat_lo  lat_hi    photons   mean_deg    rms_deg    max_deg  intr_mean   intr_max"
+         "  codes_avail  codes_used\n";
+  for (size_t b = 0; b < c.bands.size(); ++b) {
+    const BandStats& s = c.bands[b];
+    if (!s.error.photons) continue;
+    char line[200];
+    std::snprintf(line, sizeof line, "  %6.1f  %6.1f %10llu %10.4f %10.4f %10.4f", r.bands[b].loDeg,
+                  r.bands[b].hiDeg, static_cast<unsigned long long>(s.error.photons),
+                  s.error.meanDeg(), s.error.rmsDeg(), s.error.maxDeg);
+    out << line;
+    if (c.intrinsicKnown)
+      std::snprintf(line, sizeof line, " %10.4f %10.4f", s.intrinsic.meanDeg, s.intrinsic.maxDeg);
+    else
+      std::snprintf(line, sizeof line, " %10s %10s", "-", "-");
+    out << line;
+    std::snprintf(line, sizeof line, " %12llu %11llu\n",
+                  static_cast<unsigned long long>(s.codesAvailable),
+                  static_cast<unsigned long long>(s.codesUsed));
+    out << line;
   }
+}
 
-  out << "\nsummary: " << r.measured << " photons measured; excluded: " << excludedText(r) << "\n";
+// Each comparison's overall figures, one line each, labels aligned.
+void printOverall(const StatsReport& r, std::ostream& out) {
   size_t width = 0;
   for (const ComparisonStats& c : r.comparisons)
     width = std::max(width, c.comparison.label().size());
@@ -186,6 +189,11 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
           << fmt("%.4f", c.intrinsic.maxDeg);
     out << "\n";
   }
+}
+
+// The stored codes: how many of the scheme's, their entropy, and those it never writes.
+void printStoredCodes(const StatsReport& r, std::ostream& out) {
+  const MapLayout& l = r.layout;
   const uint64_t defined = codesDefined(l.scheme);
   // Codes the scheme never writes are counted apart, so the share of defined codes stays a share.
   const uint64_t distinctDefined = r.distinctCodes - r.distinctUndefinedCodes;
@@ -211,11 +219,19 @@ void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
                 : "legacy codes POV-Ray never writes (decoded as legacy.h documents)\n");
 }
 
+void printTable(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
+  printTableHead(r, f, out);
+  for (const ComparisonStats& c : r.comparisons) printBandRows(r, c, out);
+  out << "\nsummary: " << r.measured << " photons measured; excluded: " << excludedText(r) << "\n";
+  printOverall(r, out);
+  printStoredCodes(r, out);
+}
+
 // --- csv and json -----------------------------------------------------------------------------
 
 // The photons a comparison's rows cover: one section (exact files), else what --section chose.
 std::string sectionOf(const Comparison& c, const StatsFlags& f) {
-  return c.section.empty() ? f.section : c.section;
+  return c.section.empty() ? wordOf(kSections, f.section) : c.section;
 }
 
 void printCsv(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
@@ -280,12 +296,12 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   j["format_version"] = 1;
   j["map"] = r.path;
   j["scheme"] = schemeName(r.layout.scheme);
-  j["scheme_source"] = schemeSource(r.layout, f);
+  j["scheme_source"] = f.read.schemeSource(r.layout);
   j["reference"] = r.reference;
   j["truth"] = f.truth.empty() ? json(nullptr) : json(f.truth);
   j["exact"] = f.exact.empty() ? json(nullptr) : json(f.exact);
-  j["bands"] = f.bands;
-  j["section"] = f.section;
+  j["bands"] = wordOf(kBandChoices, f.bands);
+  j["section"] = wordOf(kSections, f.section);
   json rows = json::array();
   for (const ComparisonStats& c : r.comparisons)
     for (size_t b = 0; b < c.bands.size(); ++b) {
@@ -334,82 +350,98 @@ void printJson(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
   out << j.dump(2) << "\n";
 }
 
-int run(const StatsFlags& f) {
+// The analysis the flags ask for; false (with the line on err) when a file given cannot be read.
+bool statsOptions(const StatsFlags& f, StatsOptions* o, std::optional<ExactDirections>* exact,
+                  std::ostream& err) {
+  o->read = f.read.options();
+  o->legacyDecode = f.legacyDecode;
+  o->encoder = f.encoder;
+  o->against.clear();
+  for (const std::string& a : f.against) o->against.push_back(kSchemeNames.at(a));
+  o->bands = latitudeBands(f.bands);
+  o->surface = f.section != SectionChoice::media;
+  o->media = f.section != SectionChoice::surface;
+  if (!f.exr.empty()) o->imageHeight = f.exrHeight;
+  if (!f.truth.empty()) {
+    auto model = readTruthFile(f.truth);
+    if (!model) {
+      err << "povcodec: " << model.error().describe() << "\n";
+      return false;
+    }
+    o->truth = *model;
+  }
+  if (!f.exact.empty()) {
+    if (!readExactOption(f.exact, exact, err)) return false;
+    o->exact = &**exact;
+  }
+  return true;
+}
+
+Result<void> writeErrorImage(const StatsReport& report, const StatsFlags& f) {
+  const ErrorImage& img = *report.image;
+  ExrImage exr{img.width, img.height, {}, {}};
+  for (const ImageChannel& c : img.channels) exr.channels.push_back({c.name, c.pixels});
+  exr.attributes = {{"povcodec.map", f.map},
+                    {"povcodec.reference", report.reference},
+                    {"povcodec.content",
+                     "per pixel: each comparison's mean angular error in degrees (0 where no "
+                     "photon), and photon_density in photons per steradian; pixels by the "
+                     "reference direction"},
+                    {"povcodec.projection", kEquirectangularNote}};
+  return writeExr(f.exr, exr, f.output.rules({f.map, f.truth}));
+}
+
+// --fail-above: exit 1 with a line per broken limit, 2 when no comparison has the name given.
+int checkLimits(const StatsReport& report, const Limits& limits, const StatsFlags& f,
+                std::ostream& err) {
+  const auto broken = brokenLimits(report, limits);
+  bool matched = limits.scheme.empty();
+  for (const ComparisonStats& c : report.comparisons)
+    matched |= c.comparison.label() == limits.scheme || c.comparison.scheme == limits.scheme;
+  if (!matched) {
+    err << "povcodec: --fail-above: no comparison is named '" << limits.scheme << "'\n";
+    return kUsage;
+  }
+  for (const auto& line : broken) err << "povcodec: " << f.map << ": " << line << "\n";
+  return broken.empty() ? kOk : kCheckFailed;
+}
+
+int run(const StatsFlags& f, std::ostream& out, std::ostream& err) {
   std::optional<Limits> limits;
   if (!f.failAbove.empty()) {
     std::string why;
     limits = parseLimits(f.failAbove, &why);
     if (!limits) {
-      std::cerr << "povcodec: " << why << "\n";
+      err << "povcodec: " << why << "\n";
       return kUsage;
     }
   }
   StatsOptions o;
-  o.read = f.read.options();
-  o.legacyDecode = f.legacyDecode;
-  o.encoder = f.encoder;
-  o.against.clear();
-  for (const std::string& a : f.against) o.against.push_back(kSchemeNames.at(a));
-  o.bands =
-      f.bands == "rows" ? LatitudeBands::fs264Rows() : LatitudeBands::uniform(std::stod(f.bands));
-  o.surface = f.section != "media";
-  o.media = f.section != "surface";
-  if (!f.exr.empty()) o.imageHeight = f.exrHeight;
-  if (!f.truth.empty()) {
-    auto model = readTruthFile(f.truth);
-    if (!model) {
-      std::cerr << "povcodec: " << model.error().describe() << "\n";
-      return kBadInput;
-    }
-    o.truth = *model;
-  }
   std::optional<ExactDirections> exact;
-  if (!f.exact.empty()) {
-    if (!readExactOption(f.exact, &exact)) return kBadInput;
-    o.exact = &*exact;
-  }
-
+  if (!statsOptions(f, &o, &exact, err)) return kBadInput;
   auto report = mapStats(f.map, o);
   if (!report) {
-    std::cerr << "povcodec: " << report.error().describe() << "\n";
+    err << "povcodec: " << report.error().describe() << "\n";
     return kBadInput;
   }
-  if (f.format == "csv")
-    printCsv(*report, f, std::cout);
-  else if (f.format == "json")
-    printJson(*report, f, std::cout);
-  else
-    printTable(*report, f, std::cout);
-
+  switch (f.format) {
+    case Format::csv:
+      printCsv(*report, f, out);
+      break;
+    case Format::json:
+      printJson(*report, f, out);
+      break;
+    case Format::table:
+      printTable(*report, f, out);
+      break;
+  }
   if (report->image) {
-    const ErrorImage& img = *report->image;
-    ExrImage exr{img.width, img.height, {}, {}};
-    for (const ImageChannel& c : img.channels) exr.channels.push_back({c.name, c.pixels});
-    exr.attributes = {{"povcodec.map", f.map},
-                      {"povcodec.reference", report->reference},
-                      {"povcodec.content",
-                       "per pixel: each comparison's mean angular error in degrees (0 where no "
-                       "photon), and photon_density in photons per steradian; pixels by the "
-                       "reference direction"},
-                      {"povcodec.projection", kEquirectangularNote}};
-    if (auto ok = writeExr(f.exr, exr, f.output.rules({f.map, f.truth})); !ok) {
-      std::cerr << "povcodec: " << ok.error().describe() << "\n";
+    if (auto ok = writeErrorImage(*report, f); !ok) {
+      err << "povcodec: " << ok.error().describe() << "\n";
       return kBadInput;
     }
   }
-  if (limits) {
-    const auto broken = brokenLimits(*report, *limits);
-    bool matched = limits->scheme.empty();
-    for (const ComparisonStats& c : report->comparisons)
-      matched |= c.comparison.label() == limits->scheme || c.comparison.scheme == limits->scheme;
-    if (!matched) {
-      std::cerr << "povcodec: --fail-above: no comparison is named '" << limits->scheme << "'\n";
-      return kUsage;
-    }
-    for (const auto& line : broken) std::cerr << "povcodec: " << f.map << ": " << line << "\n";
-    if (!broken.empty()) return kCheckFailed;
-  }
-  return kOk;
+  return limits ? checkLimits(*report, *limits, f, err) : kOk;
 }
 
 }  // namespace
@@ -426,10 +458,9 @@ Command setupStats(CLI::App& root) {
   app->add_option("--against", f->against, "Schemes to compare (default: fs264 legacy)")
       ->check(CLI::IsMember({"legacy", "fs264", "tuned16", "oct24"}))
       ->expected(1, 2);
-  app->add_option("--bands", f->bands,
-                  "Latitude bands: 10 or 5 degrees, or rows (one per FS264 row)")
-      ->check(CLI::IsMember({"10", "5", "rows"}))
-      ->capture_default_str();
+  addChoice(app, "--bands", f->bands, kBandChoices,
+            "Latitude bands: 10 or 5 degrees, or rows (one per FS264 row)")
+      ->default_str(wordOf(kBandChoices, f->bands));
   app->add_option("--truth", f->truth,
                   "Scene truth file (scenes/NAME.truth.json): compare with each photon's exact "
                   "direction; photons the scene model cannot explain are counted and left out");
@@ -439,11 +470,10 @@ Command setupStats(CLI::App& root) {
                   "media photons apart (labels 'surface ...', 'media ...'); a file of another "
                   "map is refused (exit 3)")
       ->excludes(app->get_option("--truth"));
-  app->add_option("--format", f->format,
-                  "table (for reading), csv (one line per scheme and band) or json; csv and "
-                  "json put nothing but data on stdout")
-      ->check(CLI::IsMember({"table", "csv", "json"}))
-      ->capture_default_str();
+  addChoice(app, "--format", f->format, kFormats,
+            "table (for reading), csv (one line per scheme and band) or json; csv and "
+            "json put nothing but data on stdout")
+      ->default_str(wordOf(kFormats, f->format));
   app->add_option("--exr", f->exr,
                   std::string("Also write an OpenEXR image: per comparison the mean error in "
                               "degrees (LABEL.error_deg), and photon_density (photons per "
@@ -452,9 +482,8 @@ Command setupStats(CLI::App& root) {
   app->add_option("--exr-height", f->exrHeight, "Image height in pixels (width is twice it)")
       ->check(CLI::Range(2, 8192))
       ->capture_default_str();
-  app->add_option("--section", f->section, "Photons to include: all, surface or media")
-      ->check(CLI::IsMember({"all", "surface", "media"}))
-      ->capture_default_str();
+  addChoice(app, "--section", f->section, kSections, "Photons to include: all, surface or media")
+      ->default_str(wordOf(kSections, f->section));
   app->add_option("--fail-above", f->failAbove,
                   "mean=DEG,max=DEG[,scheme=NAME][,scope=bands|all]: exit 1, naming the band and "
                   "figure, when any band's or the overall mean or max error exceeds the limit "
@@ -464,7 +493,7 @@ Command setupStats(CLI::App& root) {
   addLegacyDecode(app, f->legacyDecode);
   addEncoder(app, f->encoder);
   f->output.add(app);
-  return {app, [f] { return run(*f); }};
+  return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 
 }  // namespace povcodec::cli

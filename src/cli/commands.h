@@ -1,10 +1,12 @@
 // Each subcommand lives in its own cmd_NAME.cpp: an options struct, a setupNAME() that registers
-// it with CLI11, and a run function that writes to the streams it is given (so tests can check
-// the exact output). main.cpp lists them.
+// its options with CLI11 (the one place they are named), and a run(const Options&, out, err)
+// that writes to the streams it is given (so tests can check the exact output). main.cpp lists
+// them and passes std::cout and std::cerr.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <ostream>
 
 namespace povcodec::cli {
 
@@ -16,9 +18,11 @@ enum Exit : int {
   kBadInput = 3,     // unreadable, malformed or unwritable file
 };
 
+// What setupNAME() returns: the subcommand, and its run over the options CLI11 fills in when
+// it parses the command line. The data goes to out, messages (one line each) to err.
 struct Command {
   CLI::App* app;
-  std::function<int()> run;
+  std::function<int(std::ostream& out, std::ostream& err)> run;
 };
 
 Command setupConvert(CLI::App& root);

@@ -84,10 +84,10 @@ int main(int argc, char** argv) {
   povcodec::installOutputCleanup();
   recordStdoutErrors();
 
-  // Only the named command registers its options: registering all seven took about a million
-  // instructions (callgrind: `info` of a small map 6.3 million with them, 5.3 without), which a
-  // script converting or checking many maps pays at each. Without a command word (`--help`,
-  // `--version`, nothing), all of them, for the listing.
+  // Only the named command registers its options: registering all seven is a sizeable share of
+  // the work of `info` or `convert` on a small map, which a script converting or checking many
+  // maps pays at each start. Without a command word (`--help`, `--version`, nothing), all of
+  // them, for the listing.
   struct Entry {
     const char* name;
     Command (*setup)(CLI::App&);
@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
     if (!c.app->parsed()) continue;
     int code = kBadInput;
     try {
-      code = c.run();
+      code = c.run(std::cout, std::cerr);
     } catch (const std::bad_alloc&) {
       std::cerr << "povcodec: out of memory\n";
     } catch (const std::exception& e) {  // destructors have removed every temporary file

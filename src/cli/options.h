@@ -7,8 +7,10 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "povcodec/analysis/latitude_bands.h"
 #include "povcodec/analysis/scheme_geometry.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/format/convert.h"
@@ -37,6 +39,57 @@ inline std::vector<std::string> codecNamesOf(const std::vector<std::string>& nam
   return v;
 }
 
+// The words an option takes and the value each names, in the order --help lists them.
+template <typename T>
+using Words = std::vector<std::pair<std::string, T>>;
+
+template <typename T>
+std::string wordOf(const Words<T>& words, T value) {
+  for (const auto& [word, v] : words)
+    if (v == value) return word;
+  return {};
+}
+
+// A word option held as the value it names: CLI11's IsMember checks the word (--help lists
+// "{a,b,c}", a wrong word is "X not in {a,b,c}", as for the options kept as text), then its
+// Transformer turns the word into the value. The default shown is the target's word.
+template <typename T>
+CLI::Option* addChoice(CLI::App* app, const std::string& name, T& target, const Words<T>& words,
+                       const std::string& help) {
+  std::vector<std::string> names;
+  for (const auto& [word, value] : words) names.push_back(word);
+  const CLI::Validator member = CLI::IsMember(names);
+  const CLI::Validator toValue = CLI::Transformer(words);
+  CLI::Validator choice(
+      [member, toValue](std::string& input) {
+        std::string why = member(input);
+        return why.empty() ? toValue(input) : why;
+      },
+      member.get_description());
+  return app->add_option(name, target, help)->transform(choice)->type_name("TEXT");
+}
+
+// --format of stats, compare, render and bench.
+enum class Format { table, csv, json };
+inline const Words<Format> kFormats = {
+    {"table", Format::table}, {"csv", Format::csv}, {"json", Format::json}};
+
+// --bands of stats and compare: 10- or 5-degree bands, or one per FS264 row.
+enum class BandChoice { ten, five, rows };
+inline const Words<BandChoice> kBandChoices = {
+    {"10", BandChoice::ten}, {"5", BandChoice::five}, {"rows", BandChoice::rows}};
+inline LatitudeBands latitudeBands(BandChoice c) {
+  switch (c) {
+    case BandChoice::rows:
+      return LatitudeBands::fs264Rows();
+    case BandChoice::five:
+      return LatitudeBands::uniform(5);
+    case BandChoice::ten:
+      break;
+  }
+  return LatitudeBands::uniform(10);
+}
+
 // --from auto|legacy|fs264|tuned16|oct24 and --endian auto|little|big, filling ReadOptions.
 struct ReadFlags {
   std::string from = "auto";
@@ -58,6 +111,12 @@ struct ReadFlags {
     if (endian == "little") o.endian = Endian::little;
     if (endian == "big") o.endian = Endian::big;
     return o;
+  }
+  // Where a map's scheme came from, as info and stats print it.
+  const char* schemeSource(const MapLayout& l) const {
+    return l.schemeFromTrailer ? "from povcodec trailer"
+           : from != "auto"    ? "from --from"
+                               : "no trailer: POV-Ray's own format";
   }
 };
 

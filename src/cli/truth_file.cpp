@@ -1,8 +1,8 @@
 #include "truth_file.h"
 
 #include <cmath>
-#include <iostream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 
 #include "json_file.h"
 
@@ -43,10 +43,11 @@ Result<SceneModel> readTruthFile(const std::string& path) {
   return model;
 }
 
-bool readExactOption(const std::string& path, std::optional<ExactDirections>* out) {
+bool readExactOption(const std::string& path, std::optional<ExactDirections>* out,
+                     std::ostream& err) {
   auto read = readExactFile(path);
   if (!read) {
-    std::cerr << "povcodec: " << read.error().describe() << "\n";
+    err << "povcodec: " << read.error().describe() << "\n";
     return false;
   }
   *out = std::move(*read);

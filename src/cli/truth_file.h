@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "povcodec/error.h"
@@ -19,7 +20,8 @@ namespace povcodec::cli {
 Result<SceneModel> readTruthFile(const std::string& path);
 
 // --exact FILE of stats, convert and render: reads the exact-direction file into *out, or prints
-// its one-line error and returns false (the command then exits 3).
-bool readExactOption(const std::string& path, std::optional<ExactDirections>* out);
+// its one-line error on err and returns false (the command then exits 3).
+bool readExactOption(const std::string& path, std::optional<ExactDirections>* out,
+                     std::ostream& err);
 
 }  // namespace povcodec::cli
