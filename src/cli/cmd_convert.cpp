@@ -23,7 +23,7 @@ namespace {
 struct ConvertFlags {
   std::vector<std::string> files;
   std::string outDir;
-  std::string to;
+  DirectionScheme to = DirectionScheme::legacy;  // required
   std::string exact;
   ReadFlags read;
   LegacyDecode legacyDecode = LegacyDecode::centre;
@@ -175,7 +175,7 @@ BatchResult convertAll(const Work& work, const ConvertOptions& options, const Co
 int run(const ConvertFlags& f, std::ostream& /*out: the maps' bytes go to their files*/,
         std::ostream& err) {
   ConvertOptions options;
-  options.to = kSchemeNames.at(f.to);
+  options.to = f.to;
   options.read = f.read.options();
   options.legacyDecode = f.legacyDecode;
   options.encoder = f.encoder;
@@ -225,9 +225,7 @@ Command setupConvert(CLI::App& root) {
                 "With -o DIR: write each IN to DIR/IN, creating IN's folders under DIR "
                 "(d1/x.ph and d2/x.ph to DIR/d1/x.ph and DIR/d2/x.ph)");
   app->add_flag("-n,--no-clobber", f->noClobber, "Refuse an existing OUT (exit 3, OUT untouched)");
-  app->add_option("--to", f->to, "Direction scheme to write")
-      ->required()
-      ->check(CLI::IsMember(schemeNames()));
+  addChoice(app, "--to", f->to, kSchemeWords, "Direction scheme to write")->required();
   app->add_option("--exact", f->exact,
                   "Exact-direction file of IN (POV-Ray's save_exact; format in the README): "
                   "write the map a POV-Ray with --to would have stored, every direction a fresh "

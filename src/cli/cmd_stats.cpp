@@ -24,7 +24,7 @@ const Words<SectionChoice> kSections = {{"all", SectionChoice::all},
 
 struct StatsFlags {
   std::string map;
-  std::vector<std::string> against = {"fs264", "legacy"};
+  std::vector<DirectionScheme> against = {DirectionScheme::fs264, DirectionScheme::legacy};
   BandChoice bands = BandChoice::ten;
   std::string truth;
   std::string exact;
@@ -356,8 +356,7 @@ bool statsOptions(const StatsFlags& f, StatsOptions* o, std::optional<ExactDirec
   o->read = f.read.options();
   o->legacyDecode = f.legacyDecode;
   o->encoder = f.encoder;
-  o->against.clear();
-  for (const std::string& a : f.against) o->against.push_back(kSchemeNames.at(a));
+  o->against = f.against;
   o->bands = latitudeBands(f.bands);
   o->surface = f.section != SectionChoice::media;
   o->media = f.section != SectionChoice::surface;
@@ -455,8 +454,8 @@ Command setupStats(CLI::App& root) {
       "intrinsic error), or with --truth or --exact against each photon's exact direction "
       "(stored, transcoded, and a fresh encode of the truth)");
   app->add_option("map", f->map, "Photon map ('-' for standard input)")->required();
-  app->add_option("--against", f->against, "Schemes to compare (default: fs264 legacy)")
-      ->check(CLI::IsMember(schemeNames()))
+  addChoice(app, "--against", f->against, kSchemeWords,
+            "Schemes to compare (default: fs264 legacy)")
       ->expected(1, 2);
   addChoice(app, "--bands", f->bands, kBandChoices,
             "Latitude bands: 10 or 5 degrees, or rows (one per FS264 row)")

@@ -53,10 +53,10 @@ std::string wordOf(const Words<T>& words, T value) {
 
 // A word option held as the value it names: CLI11's IsMember checks the word (--help lists
 // "{a,b,c}", a wrong word is "X not in {a,b,c}", as for the options kept as text), then its
-// Transformer turns the word into the value. The default shown is the target's word.
-template <typename T>
-CLI::Option* addChoice(CLI::App* app, const std::string& name, T& target, const Words<T>& words,
-                       const std::string& help) {
+// Transformer turns the word into the value. Target is T, or a vector of T for a list.
+template <typename Target, typename T>
+CLI::Option* addChoice(CLI::App* app, const std::string& name, Target& target,
+                       const Words<T>& words, const std::string& help) {
   std::vector<std::string> names;
   for (const auto& [word, value] : words) names.push_back(word);
   const CLI::Validator member = CLI::IsMember(names);
@@ -69,6 +69,13 @@ CLI::Option* addChoice(CLI::App* app, const std::string& name, T& target, const 
       member.get_description());
   return app->add_option(name, target, help)->transform(choice)->type_name("TEXT");
 }
+
+// The schemes as option words (--to, --against), in the scheme table's order.
+inline const Words<DirectionScheme> kSchemeWords = [] {
+  Words<DirectionScheme> w;
+  for (const SchemeInfo& s : kSchemes) w.emplace_back(std::string(s.name), s.id);
+  return w;
+}();
 
 // --format of stats, compare, render and bench.
 enum class Format { table, csv, json };

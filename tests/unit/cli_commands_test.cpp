@@ -191,6 +191,17 @@ TEST_F(CommandOnASmallMap, StatsRefusesAnUnknownWordAndTheNumberBehindAWord) {
   EXPECT_EQ(message({"stats", path, "--bands", "7"}), "--bands: 7 not in {10,5,rows}");
   EXPECT_EQ(message({"stats", path, "--format", "0"}), "--format: 0 not in {table,csv,json}");
   EXPECT_EQ(message({"stats", path, "--section", "2"}), "--section: 2 not in {all,surface,media}");
+  EXPECT_EQ(message({"stats", path, "--against", "3"}),
+            "--against: 3 not in {legacy,fs264,tuned16,oct24}");
+}
+
+// --against takes the schemes by the scheme table's names: one comparison per scheme named.
+TEST_F(CommandOnASmallMap, StatsComparesTheSchemesNamed) {
+  const Ran r = run(setupStats, {"stats", path, "--against", "oct24", "tuned16"});
+  EXPECT_NE(r.out.find("\n\noct12-rtn\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n\ntuned16\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("fs264-nearest"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code, kOk);
 }
 
 }  // namespace
