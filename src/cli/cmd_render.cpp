@@ -398,7 +398,8 @@ int run(const RenderFlags& f) {
   o.exactTree = f.gatherTree == "exact";
   const IrradianceImage image = renderIrradiance(*photons, *receiver, o);
 
-  if (auto ok = writeExr(f.exr, toExr(image, f), f.output.rules({f.map, f.truth, f.receiver}));
+  if (auto ok =
+          writeExr(f.exr, toExr(image, f), f.output.rules({f.map, f.truth, f.exact, f.receiver}));
       !ok) {
     std::cerr << "povcodec: " << ok.error().describe() << "\n";
     return kBadInput;
@@ -410,7 +411,7 @@ int run(const RenderFlags& f) {
       return kBadInput;
     }
     if (auto ok = writePng(f.png, preview->width, preview->height, preview->rgb,
-                           f.output.rules({f.map, f.truth, f.receiver}));
+                           f.output.rules({f.map, f.truth, f.exact, f.receiver}));
         !ok) {
       std::cerr << "povcodec: " << ok.error().describe() << "\n";
       return kBadInput;

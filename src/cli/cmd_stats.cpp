@@ -392,7 +392,7 @@ int run(const StatsFlags& f) {
                        "photon), and photon_density in photons per steradian; pixels by the "
                        "reference direction"},
                       {"povcodec.projection", kEquirectangularNote}};
-    if (auto ok = writeExr(f.exr, exr, f.output.rules({f.map, f.truth})); !ok) {
+    if (auto ok = writeExr(f.exr, exr, f.output.rules({f.map, f.truth, f.exact})); !ok) {
       std::cerr << "povcodec: " << ok.error().describe() << "\n";
       return kBadInput;
     }

@@ -280,6 +280,7 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
 
   OutputRules rules;
   rules.inputs = {in};
+  if (options.exact) rules.inputs.push_back(options.exact->path);  // also an input (exact_file.h)
   rules.noClobber = options.noClobber;
   rules.durability = options.durability;
   auto writer = MapWriter::create(out, layout.endian, rules);

@@ -68,7 +68,8 @@ void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legac
                     Fs264Encoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out);
 
 // Converts IN to OUT ("-" for standard input or output). OUT is written atomically
-// (map_writer.h); IN is never modified. OUT naming the same file as IN is refused.
+// (map_writer.h); IN is never modified. OUT naming the same file as IN or as the exact file
+// (ConvertOptions::exact) is refused.
 // On a direct OUT (a pipe, FIFO or device) the last chunk of records is held back until the
 // whole input, trailer and body CRC included, has been read and checked: a conversion that
 // fails leaves a stream whose counts promise more records than follow, which povcodec and

@@ -45,7 +45,7 @@ inline constexpr uint64_t kExactCrcBytes = 4;
 inline constexpr double kExactUnitTolerance = 1e-6;
 
 struct ExactDirections {
-  std::string path;  // the file read, for messages
+  std::string path;  // the file read: for messages, and an input no output may replace
   uint32_t surfaceCount = 0;
   uint32_t mediaCount = 0;
   uint32_t locationCrc = 0;
