@@ -17,11 +17,11 @@
 
 #include "commands.h"
 #include "exr_image.h"
-#include "json_file.h"
 #include "options.h"
 #include "png_image.h"
 #include "povcodec/render/irradiance.h"
 #include "preview.h"
+#include "receiver_file.h"
 #include "truth_file.h"
 
 namespace povcodec::cli {
@@ -47,58 +47,6 @@ struct RenderFlags {
   OutputFlags output;
   ReadFlags read;
 };
-
-// ---- the receiver file
-// ---------------------------------------------------------------------------
-//   {"corner": [x, y, z], "u": [x, y, z], "v": [x, y, z], "normal": [x, y, z],
-//    "bump": {"amplitude": A, "frequency": F}, "description": "..."}
-// "bump" and "description" optional; receiver.h says what each means.
-
-Result<Vec3> vectorAt(const std::string& path, const json& j, const std::string& key) {
-  if (!j.contains(key)) return fail(path, "missing \"" + key + "\"");
-  return jsonVector3(path, j.at(key), key);
-}
-
-Result<double> numberAt(const std::string& path, const json& j, const std::string& key) {
-  if (!j.contains(key)) return fail(path, "missing \"bump." + key + "\"");
-  if (!j.at(key).is_number()) return fail(path, "\"bump." + key + "\" must be a number");
-  return j.at(key).get<double>();
-}
-
-Result<Receiver> readReceiverFile(const std::string& path) {
-  auto parsed = readJsonFile(path, "receiver file");
-  if (!parsed) return povcodec::unexpected(parsed.error());
-  const json& j = *parsed;
-  if (!j.is_object())
-    return fail(path, "a receiver file is a JSON object with \"corner\", \"u\", \"v\", \"normal\"");
-  if (auto ok = jsonOnlyKeys(path, j, "", {"corner", "u", "v", "normal", "bump", "description"});
-      !ok)
-    return povcodec::unexpected(ok.error());
-  Receiver r;
-  const std::pair<const char*, Vec3*> vectors[] = {
-      {"corner", &r.corner}, {"u", &r.u}, {"v", &r.v}, {"normal", &r.normal}};
-  for (const auto& [key, target] : vectors) {
-    auto v = vectorAt(path, j, key);
-    if (!v) return povcodec::unexpected(v.error());
-    *target = *v;
-  }
-  if (j.contains("bump")) {
-    const json& b = j["bump"];
-    if (!b.is_object())
-      return fail(path, "\"bump\" must be an object with \"amplitude\" and \"frequency\"");
-    if (auto ok = jsonOnlyKeys(path, b, " in \"bump\"", {"amplitude", "frequency"}); !ok)
-      return povcodec::unexpected(ok.error());
-    auto a = numberAt(path, b, "amplitude");
-    if (!a) return povcodec::unexpected(a.error());
-    auto f = numberAt(path, b, "frequency");
-    if (!f) return povcodec::unexpected(f.error());
-    r.bump = BumpField{*a, *f};
-  }
-  if (j.contains("description") && !j["description"].is_string())
-    return fail(path, "\"description\" must be a string");
-  if (auto ok = checkReceiver(r); !ok) return fail(path, ok.error().message);
-  return r;
-}
 
 // ---- output
 // --------------------------------------------------------------------------------------
@@ -460,7 +408,9 @@ Command setupRender(CLI::App& root) {
       "Receiver file: {\"corner\": [x,y,z], \"u\": [x,y,z], \"v\": [x,y,z], \"normal\": [x,y,z], "
       "\"bump\": {\"amplitude\": A, \"frequency\": F}}: the rectangle corner + s u + t v (image "
       "rows along u, rows stepping along v), the normal toward the lit side, bump height A "
-      "sin(2 pi F s) sin(2 pi F t) (optional).\n"
+      "sin(2 pi F s) sin(2 pi F t) (optional). Components of corner, u and v and A at most 2e10 "
+      "(POV-Ray's BOUND_HUGE), u, v and the period 1/F at least 1e-10 long (its EPSILON); a "
+      "receiver or truth file is at most 1 MiB.\n"
       "Memory: the surface photons are held in memory, at the peak (the render, with the "
       "kd-tree) 64 + 24 x C bytes a surface photon, C the number of --codecs (112 for the "
       "default two: location 12, flux 8, the truth's and each codec's direction 24 each, "

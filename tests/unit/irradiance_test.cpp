@@ -152,6 +152,31 @@ TEST(Receiver, ChecksGeometry) {
   r = unitFloor();
   r.corner.x = NAN;
   EXPECT_FALSE(checkReceiver(r).has_value());
+  // Lengths within POV-Ray's EPSILON .. BOUND_HUGE (receiver.h), the bounds themselves allowed.
+  r = unitFloor(BumpField{kReceiverMaxCoordinate, 1 / kReceiverMinLength});
+  r.corner = {-kReceiverMaxCoordinate, 0, kReceiverMaxCoordinate};
+  r.u = {kReceiverMaxCoordinate, 0, 0};
+  r.normal = {0, 1e300, 0};  // only a direction
+  EXPECT_TRUE(checkReceiver(r).has_value());
+  r.v = {0, 0, kReceiverMinLength};
+  EXPECT_TRUE(checkReceiver(r).has_value());
+  r.v = {0, 0, 0.99 * kReceiverMinLength};
+  EXPECT_EQ(checkReceiver(r).error().message,
+            "\"v\" is shorter than 1e-10 (POV-Ray's EPSILON, its zero length)");
+  r = unitFloor();
+  r.u = {1e200, 0, 0};
+  EXPECT_EQ(checkReceiver(r).error().message,
+            "\"u\" has a component of magnitude 1e+200; receiver coordinates are at most 2e+10 "
+            "(POV-Ray's BOUND_HUGE)");
+  r = unitFloor();
+  r.corner.z = -2.0001e10;
+  EXPECT_EQ(checkReceiver(r).error().message.rfind(
+                "\"corner\" has a component of magnitude 2.0001e+10;", 0),
+            0u);
+  r = unitFloor(BumpField{-1e308, 1});
+  EXPECT_EQ(checkReceiver(r).error().message.rfind("\"bump.amplitude\" is -1e+308;", 0), 0u);
+  r = unitFloor(BumpField{0.1, 1.01e10});
+  EXPECT_EQ(checkReceiver(r).error().message.rfind("\"bump.frequency\" is 1.01e+10;", 0), 0u);
   // Without a bump the layer normal is the raw one.
   const ReceiverFrame f = receiverFrame(unitFloor());
   const Vec3 N = layerNormal(f, 0.3, 0.7);

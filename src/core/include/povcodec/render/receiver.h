@@ -41,9 +41,19 @@ struct Receiver {
 // Perpendicularity is checked on the unit vectors to this tolerance.
 inline constexpr double kReceiverTolerance = 1e-6;
 
-// Every fault as a one-line message (the Error's path is left empty for the caller to fill):
-// non-finite numbers, zero vectors, u not perpendicular to v, the normal not perpendicular to
-// both, a non-positive or non-finite bump frequency, a non-finite amplitude.
+// The range of a receiver's lengths: every component of corner, u and v and the bump amplitude
+// at most POV-Ray's BOUND_HUGE (2e10, configbackend.h: the half-extent it gives an unbounded
+// object, beyond any finite scene's surfaces), the edges u and v and the bump's period 1/F at
+// least its EPSILON (1e-10, the length it takes for zero). Within them every length, point and
+// slope the renderer forms is finite (the steepest slope 2 pi F A at most about 1.3e21); outside
+// them a receiver renders as nothing (an edge of 1e200 puts every pixel centre at infinity).
+// The normal is only a direction (normalized() scales before squaring): any finite non-zero one.
+inline constexpr double kReceiverMaxCoordinate = 2e10;
+inline constexpr double kReceiverMinLength = 1e-10;
+
+// Every fault as a one-line message naming the field (the Error's path is left empty for the
+// caller to fill): non-finite numbers, a length outside the range above, zero vectors, u not
+// perpendicular to v, the normal not perpendicular to both, a non-positive bump frequency.
 Result<void> checkReceiver(const Receiver& r);
 
 // A checked receiver in the form the renderer evaluates: unit axes and normal, edge lengths.
