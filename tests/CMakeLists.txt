@@ -48,6 +48,25 @@ if(POVCODEC_FUZZ)
            COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
                    sh -c "mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus' && exec '$<TARGET_FILE:map_reader_fuzz>' -max_total_time=20 -rss_limit_mb=512 -malloc_limit_mb=64 -print_final_stats=1 '${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus' '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus'")
   set_tests_properties(fuzz.map_reader PROPERTIES TIMEOUT 120 LABELS fuzz)
+
+  # The exact-direction file reader, and the CLI's JSON readers (truth, receiver), built here
+  # from their src/cli sources. Each runs 10 s from its own seeds (together under the map
+  # reader's 20 s).
+  add_executable(exact_file_fuzz fuzz/exact_file_fuzz.cpp)
+  target_link_libraries(exact_file_fuzz PRIVATE povcodec::core)
+  add_executable(json_reader_fuzz fuzz/json_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/cli/json_file.cpp
+                                  ${PROJECT_SOURCE_DIR}/src/cli/truth_file.cpp
+                                  ${PROJECT_SOURCE_DIR}/src/cli/receiver_file.cpp)
+  target_include_directories(json_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+  target_link_libraries(json_reader_fuzz PRIVATE povcodec::core nlohmann_json::nlohmann_json)
+  foreach(target exact_file json_reader)
+    target_compile_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz.${target}
+             COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+                     sh -c "mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus-${target}' && exec '$<TARGET_FILE:${target}_fuzz>' -max_total_time=10 -rss_limit_mb=512 -malloc_limit_mb=64 -print_final_stats=1 '${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus-${target}' '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${target}_corpus'")
+    set_tests_properties(fuzz.${target} PROPERTIES TIMEOUT 120 LABELS fuzz)
+  endforeach()
 endif()
 
 # A consumer project builds and links against the installed package (find_package(povcodec)).

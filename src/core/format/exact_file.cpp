@@ -90,7 +90,7 @@ Result<ExactDirections> readExactFile(const std::string& path) {
   // The size matches the counts, so the vector is as large as the bytes behind it.
   uint32_t crc = crc32Fast(0, header, sizeof header);
   e.directions.resize(n);
-  std::vector<uint8_t> buffer(kChunkRecords * kExactRecordBytes);
+  std::vector<uint8_t> buffer(std::min<uint64_t>(n, kChunkRecords) * kExactRecordBytes);
   for (uint64_t first = 0; first < n; first += kChunkRecords) {
     const size_t count = static_cast<size_t>(std::min<uint64_t>(kChunkRecords, n - first));
     const size_t bytes = count * kExactRecordBytes;
@@ -145,7 +145,7 @@ Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint
   uint32_t crc = crc32Fast(0, header, sizeof header);
   if (auto ok = file->writeAll(header, sizeof header); !ok) return ok;
 
-  std::vector<uint8_t> buffer(kChunkRecords * kExactRecordBytes);
+  std::vector<uint8_t> buffer(std::min<uint64_t>(n, kChunkRecords) * kExactRecordBytes);
   for (uint64_t first = 0; first < n; first += kChunkRecords) {
     const size_t count = static_cast<size_t>(std::min<uint64_t>(kChunkRecords, n - first));
     for (size_t i = 0; i < count; ++i)
