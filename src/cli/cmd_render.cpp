@@ -17,11 +17,11 @@
 
 #include "commands.h"
 #include "exr_image.h"
-#include "json_file.h"
 #include "options.h"
 #include "png_image.h"
 #include "povcodec/render/irradiance.h"
 #include "preview.h"
+#include "receiver_file.h"
 #include "truth_file.h"
 
 namespace povcodec::cli {
@@ -51,50 +51,6 @@ struct RenderFlags {
   OutputFlags output;
   ReadFlags read;
 };
-
-// ---- the receiver file
-// ---------------------------------------------------------------------------
-//   {"corner": [x, y, z], "u": [x, y, z], "v": [x, y, z], "normal": [x, y, z],
-//    "bump": {"amplitude": A, "frequency": F}, "description": "..."}
-// "bump" and "description" optional; receiver.h says what each means.
-
-Result<Vec3> vectorAt(const std::string& path, const json& j, const std::string& key) {
-  if (!j.contains(key)) return fail(path, "missing \"" + key + "\"");
-  return jsonVector3(path, j.at(key), key);
-}
-
-Result<double> numberAt(const std::string& path, const json& j, const std::string& key) {
-  if (!j.contains(key)) return fail(path, "missing \"bump." + key + "\"");
-  if (!j.at(key).is_number()) return fail(path, "\"bump." + key + "\" must be a number");
-  return j.at(key).get<double>();
-}
-
-Result<Receiver> readReceiverFile(const std::string& path) {
-  POVCODEC_ASSIGN_OR_RETURN(const json j, readJsonFile(path, "receiver file"));
-  if (!j.is_object())
-    return fail(path, "a receiver file is a JSON object with \"corner\", \"u\", \"v\", \"normal\"");
-  POVCODEC_RETURN_IF_ERROR(
-      jsonOnlyKeys(path, j, "", {"corner", "u", "v", "normal", "bump", "description"}));
-  Receiver r;
-  const std::pair<const char*, Vec3*> vectors[] = {
-      {"corner", &r.corner}, {"u", &r.u}, {"v", &r.v}, {"normal", &r.normal}};
-  for (const auto& [key, target] : vectors) {
-    POVCODEC_ASSIGN_OR_RETURN(*target, vectorAt(path, j, key));
-  }
-  if (j.contains("bump")) {
-    const json& b = j["bump"];
-    if (!b.is_object())
-      return fail(path, "\"bump\" must be an object with \"amplitude\" and \"frequency\"");
-    POVCODEC_RETURN_IF_ERROR(jsonOnlyKeys(path, b, " in \"bump\"", {"amplitude", "frequency"}));
-    POVCODEC_ASSIGN_OR_RETURN(const double amplitude, numberAt(path, b, "amplitude"));
-    POVCODEC_ASSIGN_OR_RETURN(const double frequency, numberAt(path, b, "frequency"));
-    r.bump = BumpField{amplitude, frequency};
-  }
-  if (j.contains("description") && !j["description"].is_string())
-    return fail(path, "\"description\" must be a string");
-  if (auto ok = checkReceiver(r); !ok) return fail(path, ok.error().message);
-  return r;
-}
 
 // ---- output
 // --------------------------------------------------------------------------------------
@@ -388,7 +344,7 @@ Result<void> fitsInMemory(const RenderFlags& f, const MapLayout& layout, size_t 
 
 // The EXR, and the PNG preview when asked for; false (with the line on err) when one fails.
 bool writeImages(const RenderFlags& f, const IrradianceImage& image, std::ostream& err) {
-  const OutputRules rules = f.output.rules({f.map, f.truth, f.receiver});
+  const OutputRules rules = f.output.rules({f.map, f.truth, f.exact, f.receiver});
   if (auto ok = writeExr(f.exr, toExr(image, f), rules); !ok) {
     err << "povcodec: " << ok.error().describe() << "\n";
     return false;
@@ -478,7 +434,9 @@ constexpr const char* kRenderFooter =
     "Receiver file: {\"corner\": [x,y,z], \"u\": [x,y,z], \"v\": [x,y,z], \"normal\": [x,y,z], "
     "\"bump\": {\"amplitude\": A, \"frequency\": F}}: the rectangle corner + s u + t v (image "
     "rows along u, rows stepping along v), the normal toward the lit side, bump height A "
-    "sin(2 pi F s) sin(2 pi F t) (optional).\n"
+    "sin(2 pi F s) sin(2 pi F t) (optional). Components of corner, u and v and A at most 2e10 "
+    "(POV-Ray's BOUND_HUGE), u, v and the period 1/F at least 1e-10 long (its EPSILON); a "
+    "receiver or truth file is at most 1 MiB.\n"
     "Memory: the surface photons are held in memory, at the peak (the render, with the "
     "kd-tree) 64 + 24 x C bytes a surface photon, C the number of --codecs (112 for the "
     "default two: location 12, flux 8, the truth's and each codec's direction 24 each, "

@@ -387,7 +387,7 @@ Result<void> writeErrorImage(const StatsReport& report, const StatsFlags& f) {
                      "photon), and photon_density in photons per steradian; pixels by the "
                      "reference direction"},
                     {"povcodec.projection", kEquirectangularNote}};
-  return writeExr(f.exr, exr, f.output.rules({f.map, f.truth}));
+  return writeExr(f.exr, exr, f.output.rules({f.map, f.truth, f.exact}));
 }
 
 // --fail-above: exit 1 with a line per broken limit, 2 when no comparison has the name given.

@@ -390,6 +390,7 @@ Result<ConvertReport> convertInOrder(MapReader& reader, MapWriter& writer,
 OutputRules outputRules(const std::string& in, const ConvertOptions& options) {
   OutputRules rules;
   rules.inputs = {in};
+  if (options.exact) rules.inputs.push_back(options.exact->path);  // also an input (exact_file.h)
   rules.noClobber = options.noClobber;
   rules.durability = options.durability;
   return rules;
