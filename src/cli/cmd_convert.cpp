@@ -227,7 +227,7 @@ Command setupConvert(CLI::App& root) {
   app->add_flag("-n,--no-clobber", f->noClobber, "Refuse an existing OUT (exit 3, OUT untouched)");
   addChoice(app, "--to", f->to, kSchemeWords, "Direction scheme to write")->required();
   app->add_option("--exact", f->exact,
-                  "Exact-direction file of IN (POV-Ray's save_exact; format in the README): "
+                  "Exact-direction file of IN (POV-Ray's save_exact; format in docs/format.md): "
                   "write the map a POV-Ray with --to would have stored, every direction a fresh "
                   "encode of the exact one, every other byte of IN as it is; a file of another "
                   "map is refused (exit 3) and OUT not written. IN OUT only");

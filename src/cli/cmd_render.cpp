@@ -425,7 +425,7 @@ constexpr const char* kRenderFooter =
     "finite differences); the automatic radius from evenly spaced samples (POV-Ray's from "
     "std::rand(): give POV-Ray the radius printed to gather the same photons). Checked against "
     "the patched POV-Ray's render of such a receiver: the same pixels to the half floats of its "
-    "OpenEXR file (about 0.03% RMSE; README, render).\n"
+    "OpenEXR file (about 0.03% RMSE; docs/commands.md, render).\n"
     "EXR channels: truth.Y and CODEC.Y (the estimates, luminance), CODEC.error.Y (CODEC.Y - "
     "truth.Y), gather.count, gather.radius.\n"
     "PNG: top row the truth's and each codec's estimate (grey, one scale); bottom row a legend "
@@ -445,7 +445,7 @@ constexpr const char* kRenderFooter =
     "and decoding. Per pixel about 40 + 16 x C bytes. Before the map is read this is checked "
     "against the physical memory and the process's address-space and data limits (ulimit -v, "
     "-d); a map that would not fit is refused (exit 3). 10^8 surface photons with two codecs: "
-    "about 11.2 GB counted, 11.4 GB peak resident measured (README, Performance).\n"
+    "about 11.2 GB counted, 11.4 GB peak resident measured (docs/performance.md).\n"
     "Exit 0 done, 2 bad arguments, 3 unreadable or malformed map, truth, exact-direction or "
     "receiver file, an exact-direction file of another map, a map that would not fit in memory, "
     "or an unwritable output.";
@@ -467,7 +467,7 @@ Command setupRender(CLI::App& root) {
       app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)");
   app->add_option("--exact", f->exact,
                   "Instead of --truth: the map's exact-direction file (POV-Ray's save_exact; "
-                  "format in the README), any scene; a file of another map is refused (exit 3)")
+                  "format in docs/format.md), any scene; a file of another map is refused (exit 3)")
       ->excludes(truthOption);
   app->add_option("--receiver", f->receiver, "Receiver file (JSON; see below)")->required();
   app->add_option("--codecs", f->codecs,

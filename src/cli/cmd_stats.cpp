@@ -463,11 +463,12 @@ Command setupStats(CLI::App& root) {
   app->add_option("--truth", f->truth,
                   "Scene truth file (scenes/NAME.truth.json): compare with each photon's exact "
                   "direction; photons the scene model cannot explain are counted and left out");
-  app->add_option("--exact", f->exact,
-                  "Exact-direction file of this map (POV-Ray's save_exact; format in the "
-                  "README): compare with each photon's exact direction, any scene, surface and "
-                  "media photons apart (labels 'surface ...', 'media ...'); a file of another "
-                  "map is refused (exit 3)")
+  app->add_option(
+         "--exact", f->exact,
+         "Exact-direction file of this map (POV-Ray's save_exact; format in "
+         "docs/format.md): compare with each photon's exact direction, any scene, surface and "
+         "media photons apart (labels 'surface ...', 'media ...'); a file of another "
+         "map is refused (exit 3)")
       ->excludes(app->get_option("--truth"));
   addChoice(app, "--format", f->format, kFormats,
             "table (for reading), csv (one line per scheme and band) or json; csv and "
