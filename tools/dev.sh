@@ -86,5 +86,6 @@ case "${1:-}" in
   docs) docs "${2:-deterministic}" ;;
   packages) printf '%s\n' "${PACKAGES[@]}" ;;
   povray) patched_povray ;;
-  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|povray" >&2; exit 2 ;;
+  povray-master) bash tools/povray/master/build.sh "${@:2}" ;;  # docs/upstream.md; --unpatched
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|povray|povray-master [--unpatched]" >&2; exit 2 ;;
 esac
