@@ -23,8 +23,8 @@
 #     ./configure as the tarball's README says, again only when the configure arguments or the
 #     series' list of new files change (prebuild.sh lists the source files in Makefile.am);
 #  3. make, unless nothing that goes into the binary changed since it was built (a stamp).
-# The configure defaults are POV-Ray's own (-O3 -ffast-math -march=native on x86-64), the same
-# for both trees, so speed comparisons between them are fair.
+# The configure options are POV-Ray's defaults but -march=native (see ARGS), the same for both
+# trees, so speed comparisons between them are fair.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -105,25 +105,35 @@ apply_series() {
 # Files the series adds (prebuild.sh must list them in source/Makefile.am).
 new_files() { patches | xargs -r grep -h -A1 '^--- /dev/null' | sed -n 's|^+++ b/||p' | sort -u; }
 
-# 2. and 3. One build tree: "unpatched" or "patched".
+# 2. and 3. One build tree: "unpatched" or "patched". Both are configured alike (the same
+# COMPILED_BY, so the same config.h), and the patched tree starts as a copy of the built
+# unpatched one, so its first build recompiles only what the series reaches.
+# --disable-optimiz-arch leaves out POV-Ray's -march=native: a cached binary must run on any
+# x86-64 machine that shares the cache (CI), and under valgrind (tools/povray/master/bench.sh
+# callgrind), which does not know AVX-512. The rest are POV-Ray's defaults (-O3 -ffast-math).
+ARGS=("COMPILED_BY=povcodec tools/povray/master/build.sh (POV-Ray master ${COMMIT:0:8})" --disable-optimiz-arch)
 build_tree() {
-  local kind=$1 tree=$cache/build-$1 log=$cache/build-$1.log binary args changed series stamp start
+  local kind=$1 tree=$cache/build-$1 log=$cache/build-$1.log binary setup changed series stamp start
   binary=$tree/unix/povray
-  args="COMPILED_BY=povcodec tools/povray/master/build.sh (POV-Ray master ${COMMIT:0:8}, $kind)"
+  setup="${ARGS[*]}"
   if [[ $kind == patched ]]; then
-    args="$args
+    setup="$setup
 series adds: $(new_files | tr '\n' ' ')"
   fi
-  if ! [[ -f $tree/.configured && $(cat "$tree/.configured") == "$args" ]]; then
+  if ! [[ -f $tree/.configured && $(cat "$tree/.configured") == "$setup" ]]; then
     say "setting up the $kind build tree $tree"
     rm -rf "$tree"
-    cp -a "$src" "$tree"
-    if [[ $kind == patched ]]; then apply_series "$tree" >/dev/null; fi
+    if [[ $kind == patched ]]; then
+      cp -a "$cache/build-unpatched" "$tree"
+      rm -f "$tree/.configured" "$tree/.built"
+      apply_series "$tree" >/dev/null
+    else
+      cp -a "$src" "$tree"
+    fi
     (cd "$tree/unix" && ./prebuild.sh) >"$log" 2>&1 || die "unix/prebuild.sh failed; see $log"
     say "configuring ($kind)"
-    (cd "$tree" && ./configure "$(head -n 1 <<<"$args")") >>"$log" 2>&1 ||
-      die "configure failed; see $log"
-    printf '%s' "$args" >"$tree/.configured"
+    (cd "$tree" && ./configure "${ARGS[@]}") >>"$log" 2>&1 || die "configure failed; see $log"
+    printf '%s' "$setup" >"$tree/.configured"
   fi
   changed= series=
   if [[ $kind == patched ]]; then
@@ -135,7 +145,7 @@ series adds: $(new_files | tr '\n' ' ')"
     return 0
   fi
   if [[ -n $changed ]]; then say "patched files changed: $(echo $changed)"; fi
-  say "building $kind (make -j$(nproc), about 5 minutes on 2 free cores; log: $log)"
+  say "building $kind (make -j$(nproc): unpatched about 5 minutes on 2 free cores, patched then about 2; log: $log)"
   start=$(date +%s)
   if ! make -C "$tree" -j"$(nproc)" >>"$log" 2>&1; then
     grep -E 'error|Error' "$log" | tail -n 20 >&2
