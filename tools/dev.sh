@@ -59,6 +59,16 @@ run_tests() {
   build
   PATCHED_POVRAY=$(patched_povray | tail -n 1)
   export PATCHED_POVRAY
+  # POV-Ray master unpatched and patched (docs/upstream.md) for tests/povray/master_*.sh, which
+  # skip without them: built when its tarball is there (build.sh exits 3 when it is not).
+  local rc=0
+  POVRAY_MASTER_PATCHED=$(bash tools/povray/master/build.sh | tail -n 1) || rc=$?
+  if [[ $rc -eq 0 ]]; then
+    POVRAY_MASTER=$(bash tools/povray/master/build.sh --unpatched | tail -n 1)
+    export POVRAY_MASTER POVRAY_MASTER_PATCHED
+  elif [[ $rc -ne 3 ]]; then
+    exit "$rc"
+  fi
   ctest --preset release -j"$(nproc)"
 }
 

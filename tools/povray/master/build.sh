@@ -13,7 +13,8 @@
 # (Debian: `apt-get build-dep povray`, which tools/povray/build.sh installs for 3.7).
 #
 # The last line on stdout is the binary's path; progress goes to stderr, the compilers' output
-# to povray-master/build-{unpatched,patched}.log in the cache.
+# to povray-master/build-{unpatched,patched}.log in the cache. Exit 3: no tarball (one line
+# says where to put it); any other failure exits 1.
 #
 # Each step is skipped when done, so a second run takes seconds:
 #  1. the tarball, checked against its sha256, unpacked into povray-master/src (pristine);
@@ -58,8 +59,10 @@ die() {
 # 1. The pristine source.
 unpack() {
   [[ -f $cache/src/.complete ]] && return 0
-  [[ -f $tarball ]] ||
-    die "no POV-Ray master tarball at $tarball: put povray-master-d3b2ad17.tar.xz (POV-Ray commit ${COMMIT:0:8}) there or set POVCODEC_POVRAY_MASTER_TARBALL"
+  if [[ ! -f $tarball ]]; then  # exit 3: tools/dev.sh test then runs without master
+    say "no POV-Ray master tarball at $tarball: put povray-master-d3b2ad17.tar.xz (POV-Ray commit ${COMMIT:0:8}) there or set POVCODEC_POVRAY_MASTER_TARBALL"
+    exit 3
+  fi
   [[ $(sha256sum "$tarball" | cut -d' ' -f1) == "$SHA256" ]] ||
     die "$tarball: sha256 is not $SHA256 (not POV-Ray master at ${COMMIT:0:8} as README.md beside it describes)"
   say "unpacking $tarball"
