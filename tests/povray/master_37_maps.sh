@@ -10,6 +10,7 @@ if [[ -z $PATCHED_POVRAY_37 ]]; then
   echo "skipped: no patched POV-Ray 3.7 (export PATCHED_POVRAY=\$(tools/dev.sh povray | tail -n 1))"
   exit 77
 fi
+[[ -x $PATCHED_POVRAY_37 ]] || { echo "FAIL: PATCHED_POVRAY=$PATCHED_POVRAY_37 is not executable" >&2; exit 1; }
 MAX_SCHEME_LEVELS=8
 
 # shoot WHO CODE: the mirror scene shot by WHO (37 or master) with CODE, into $TMP/WHO.CODE.
