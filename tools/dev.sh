@@ -59,6 +59,16 @@ run_tests() {
   build
   PATCHED_POVRAY=$(patched_povray | tail -n 1)
   export PATCHED_POVRAY
+  # POV-Ray master unpatched and patched (docs/upstream.md) for tests/povray/master_*.sh, which
+  # skip without them: built when its tarball is there (build.sh exits 3 when it is not).
+  local rc=0
+  POVRAY_MASTER_PATCHED=$(bash tools/povray/master/build.sh | tail -n 1) || rc=$?
+  if [[ $rc -eq 0 ]]; then
+    POVRAY_MASTER=$(bash tools/povray/master/build.sh --unpatched | tail -n 1)
+    export POVRAY_MASTER POVRAY_MASTER_PATCHED
+  elif [[ $rc -ne 3 ]]; then
+    exit "$rc"
+  fi
   ctest --preset release -j"$(nproc)"
 }
 
@@ -86,5 +96,6 @@ case "${1:-}" in
   docs) docs "${2:-deterministic}" ;;
   packages) printf '%s\n' "${PACKAGES[@]}" ;;
   povray) patched_povray ;;
-  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|povray" >&2; exit 2 ;;
+  povray-master) bash tools/povray/master/build.sh "${@:2}" ;;  # docs/upstream.md; --unpatched
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|povray|povray-master [--unpatched]" >&2; exit 2 ;;
 esac
