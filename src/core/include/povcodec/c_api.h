@@ -117,6 +117,63 @@ struct povcodec_map_facts {
 int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char* message,
                        size_t message_size);
 
+/* ---------------------------------------------------------------------------------------------
+ * Photon files as a renderer saves and loads them (c_api_output.cpp): the same output rules as
+ * every file povcodec writes (io/output_file.h) and a map read once, then checked and loaded
+ * from that one copy. Each function below returns 0 on success; on failure -1 and, when
+ * message is not NULL and message_size > 0, one NUL-terminated line naming the file.
+ * --------------------------------------------------------------------------------------------- */
+
+/* An output file being written: a temporary file in the folder of path's final target (a
+ * symbolic link is written through; a FIFO or a device is written directly), renamed over it by
+ * povcodec_output_commit after fsync. path must not be any of the `input_count` files `inputs`
+ * (same device and inode). NULL on failure (nothing is created). Signals are the renderer's:
+ * the temporary file (".povcodec-XXXXXX.tmp") is removed on every failure and by
+ * povcodec_output_discard, but not when the process is killed; the old file then stays. */
+struct povcodec_output;
+struct povcodec_output* povcodec_output_create(const char* path, const char* const* inputs,
+                                               size_t input_count, char* message,
+                                               size_t message_size);
+
+/* Appends size bytes. On failure the temporary file is already removed; call
+ * povcodec_output_discard to free out. */
+int povcodec_output_write(struct povcodec_output* out, const void* data, size_t size, char* message,
+                          size_t message_size);
+
+/* fsync, close and rename over the target, then its folder's fsync; frees out either way. On
+ * failure the old file (if any) is untouched and the temporary file is gone. */
+int povcodec_output_commit(struct povcodec_output* out, char* message, size_t message_size);
+
+/* Removes the temporary file (a direct output is only closed) and frees out; NULL is allowed. */
+void povcodec_output_discard(struct povcodec_output* out);
+
+/* 1 when a and b are one output: the same existing file (device and inode), or, followed
+ * through their symbolic links, the same name in the same folder (for files not there yet);
+ * else 0. */
+int povcodec_same_output(const char* a, const char* b);
+
+/* A map read whole into memory, once: a regular file, a pipe, /dev/fd/N or a FIFO, as stock
+ * POV-Ray's fopen(path, "rb") reads it. While it waits for data (a FIFO without a writer, a slow
+ * pipe) it calls keep_waiting(context) every 100 ms when keep_waiting is not NULL, and gives up
+ * when that returns 0. The copy is then checked as povcodec_check_map checks a file, and as
+ * `povcodec info` checks it: every kd-tree info byte an axis of POV-Ray's tree (0, 1, 2; POV-Ray
+ * indexes three-element arrays with it) and the tree's structure, every location finite. */
+struct povcodec_map_bytes {
+  unsigned char* data; /* size bytes, malloc'ed: povcodec_free(data) */
+  size_t size;
+  struct povcodec_map_facts facts;
+};
+/* Returns 0 and fills *map, -1 for a map that cannot be read or fails a check (map->data NULL),
+ * -2 when keep_waiting gave up (no message). */
+int povcodec_read_map(const char* path, int (*keep_waiting)(void* context), void* context,
+                      struct povcodec_map_bytes* map, char* message, size_t message_size);
+
+/* povcodec_read_exact (c_api_exact.h) against a map already read by povcodec_read_map, named
+ * map_name in messages: the map is not opened again. */
+int povcodec_read_exact_for(const char* exact_path, const struct povcodec_map_bytes* map,
+                            const char* map_name, double** xyz, uint64_t* surface_count,
+                            uint64_t* media_count, char* message, size_t message_size);
+
 #ifdef __cplusplus
 }
 #endif
