@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -76,6 +77,14 @@ struct Bytes {
     if (p == nullptr) return false;
     data = p;
     capacity = n;
+    // A first touch of a 4 KiB page costs 10 to 14 us on the VMs this is measured on
+    // (working_memory.h): a large buffer asks for huge pages, advice only. (malloc'ed, not
+    // WorkingMemory, so that the caller frees it with povcodec_free.)
+    if (n >= (size_t{1} << 21)) {
+      const uintptr_t first = (reinterpret_cast<uintptr_t>(p) + 4095) & ~uintptr_t{4095};
+      const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + n) & ~uintptr_t{4095};
+      if (end > first) (void)::madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
+    }
     return true;
   }
   unsigned char* release() { return std::exchange(data, nullptr); }

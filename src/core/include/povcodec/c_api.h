@@ -159,7 +159,7 @@ int povcodec_same_output(const char* a, const char* b);
  * `povcodec info` checks it: every kd-tree info byte an axis of POV-Ray's tree (0, 1, 2; POV-Ray
  * indexes three-element arrays with it) and the tree's structure, every location finite. */
 struct povcodec_map_bytes {
-  unsigned char* data; /* size bytes, malloc'ed: povcodec_free(data) */
+  unsigned char* data; /* size bytes, malloc'ed: povcodec_free(data) (c_api_exact.h) */
   size_t size;
   struct povcodec_map_facts facts;
 };
