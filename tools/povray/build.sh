@@ -7,6 +7,12 @@
 # `povray` package stays as it is.
 #
 #   tools/povray/build.sh POVCODEC_BUILD_DIR     (tools/dev.sh povray builds povcodec, then this)
+#   POVCODEC_POVRAY_CONTROL=1 tools/povray/build.sh POVCODEC_BUILD_DIR
+#
+# The second form builds the control for speed comparisons (tools/bench_povray.sh): the same
+# source, configure arguments and flags, without the patches, in its own tree
+# (build-3.7.0.10-unpatched), so that a difference against the patched binary is the patches'
+# code and one against Debian's /usr/bin/povray is the build's.
 #
 # The last line on stdout is the path of the built binary; progress goes to stderr, the
 # compiler's output to povray/build.log in the cache.
@@ -41,13 +47,14 @@ headers=$(cd "$here/../../src/core/include" && pwd)
 VERSION=3.7.0.10
 cache=${POVCODEC_CACHE:-$HOME/.cache/povcodec}/povray
 src=$cache/src/povray-$VERSION   # pristine: apt-get source (Debian's own patches applied)
-tree=$cache/build-$VERSION       # the build tree
+control=${POVCODEC_POVRAY_CONTROL:-}
+tree=$cache/build-$VERSION${control:+-unpatched}  # the build tree
 prefix=$cache/povcodec           # povcodec as the build links it
 binary=$tree/unix/povray
-log=$cache/build.log
+log=$cache/build${control:+-unpatched}.log
 mkdir -p "$cache"
 # One build at a time per cache (a worktree's tests and CI's fresh clone may share it).
-exec 9>"$cache/.lock"
+exec 9>"$cache/.lock${control:+-unpatched}"
 flock 9
 
 say() { echo "povray build: $*" >&2; }
@@ -142,6 +149,7 @@ configure_args() {
 # 5. Applies the series to fresh copies of the files it touches (and restores the files an
 # earlier series touched); copies into the tree only what differs. Prints the changed files.
 apply_patches() {
+  [[ -n $control ]] && return 0  # the control: Debian's source as it is
   local stage f p
   stage=$(mktemp -d)
   local files
@@ -218,8 +226,12 @@ setup_tree
 changed_sources=$(apply_patches)
 [[ -n $povcodec_changed ]] && rm -f "$binary"  # make does not see a library named in LIBS
 
-stamp=$( (cat "$here"/*.patch "$tree/.configured" "$prefix/lib/libpovcodec_core.a" \
-          "$prefix/include/povcodec/c_api.h") | sha256sum | cut -d' ' -f1)
+if [[ -n $control ]]; then
+  stamp=$(sha256sum <"$tree/.configured" | cut -d' ' -f1)
+else
+  stamp=$( (cat "$here"/*.patch "$tree/.configured" "$prefix/lib/libpovcodec_core.a" \
+            "$prefix/include/povcodec/c_api.h") | sha256sum | cut -d' ' -f1)
+fi
 if [[ -x $binary && -f $tree/.built && $(cat "$tree/.built") == "$stamp" ]]; then
   echo "$binary"
   exit 0
