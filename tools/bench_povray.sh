@@ -4,7 +4,10 @@
 # fs264, tuned16 and oct24, side by side in one run: every round shoots and renders each scheme
 # once, in a rotating order, and the tables give medians and the least CPU times and their
 # ratio to legacy, then one line per scheme and phase: "met" or "missed" against the goal of
-# issue 13, within 2% of legacy or faster (ratio of the least CPU times <= 1.02).
+# issue 13, within 2% of legacy or faster (ratio of the least CPU times <= 1.02). Two more
+# entries in every round: "default", the patched binary on the scene without direction_code (as
+# every existing scene), and "stock", Debian's /usr/bin/povray ($STOCK_POVRAY) on the same scene;
+# the goal of issue 27 is default within 2% of stock, shoot and render, by the same measure.
 #
 #   tools/bench_povray.sh [POVRAY] [ROUNDS] [SCENE] [COUNT] [SIZE] [THREADS]
 #
@@ -27,7 +30,8 @@ count=${4:-2750000}
 size=${5:-320x240}
 threads=${6:-1}
 width=${size%x*} height=${size#*x}
-codes=(legacy fs264 tuned16 oct24)
+stock=${STOCK_POVRAY:-/usr/bin/povray}
+codes=(legacy fs264 tuned16 oct24 default stock)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -44,11 +48,16 @@ seconds() {
 }
 
 # run_pov CODE LOAD W H: one render of the scene in $work (LOAD=1: from the saved map).
+# default and stock: no DirectionCode (the scene as every existing one); stock runs $stock.
 run_pov() {
-  local code=$1 load=$2 w=$3 h=$4 pov=$work/$scene.$1.pov
-  printf '#declare DirectionCode = "%s";\n#declare PhotonCount = %d;\n#declare MapFile = "%s.ph";\n#include "%s"\n' \
-    "$code" "$count" "$code" "$PWD/scenes/$scene.pov" >"$pov"
-  if ! (cd "$work" && HOME="$work" POVINI="$work/render.ini" "$povray" "+I$pov" +O"$code.png" \
+  local code=$1 load=$2 w=$3 h=$4 pov=$work/$scene.$1.pov bin=$povray
+  {
+    [[ $code == default || $code == stock ]] || printf '#declare DirectionCode = "%s";\n' "$code"
+    printf '#declare PhotonCount = %d;\n#declare MapFile = "%s.ph";\n#include "%s"\n' \
+      "$count" "$code" "$PWD/scenes/$scene.pov"
+  } >"$pov"
+  [[ $code == stock ]] && bin=$stock
+  if ! (cd "$work" && HOME="$work" POVINI="$work/render.ini" "$bin" "+I$pov" +O"$code.png" \
           +W"$w" +H"$h" +Q9 -A -D +FN +WT"$threads" Declare=LoadMap="$load" \
           >"$work/log" 2>&1); then
     echo "bench_povray: $scene $code failed: $(grep -i error "$work/log" | head -n 3)" >&2
@@ -103,15 +112,18 @@ done
 # Within 2% of legacy or faster: met when the least CPU ratio is (the median's ratio is printed
 # beside it; where the two disagree, the run had slow phases and more rounds decide).
 goal=1.02
-for code in "${codes[@]}"; do
-  [[ $code == legacy ]] && continue
+# verdict CODE BASE: CODE against BASE, shoot and render.
+verdict() {
+  local code=$1 base=$2 phase a b
   for phase in shoot render; do
-    a=$(least 2 "$work/$code.$phase") b=$(least 2 "$work/legacy.$phase")
-    verdict=$(awk -v a="$a" -v b="$b" -v g="$goal" 'BEGIN { print (a / b <= g) ? "met" : "missed" }')
-    echo "$code $phase: $verdict (least CPU ratio $(ratio "$a" "$b"), median $(ratio \
-      "$(median 2 "$work/$code.$phase")" "$(median 2 "$work/legacy.$phase")"), goal <= $goal)"
+    a=$(least 2 "$work/$code.$phase") b=$(least 2 "$work/$base.$phase")
+    echo "$code $phase vs $base: $(awk -v a="$a" -v b="$b" -v g="$goal" 'BEGIN { print (a / b <= g) ? "met" : "missed" }')" \
+      "(least CPU ratio $(ratio "$a" "$b"), median $(ratio "$(median 2 "$work/$code.$phase")" \
+      "$(median 2 "$work/$base.$phase")"), goal <= $goal)"
   done
-done
+}
+for code in fs264 tuned16 oct24; do verdict "$code" legacy; done
+verdict default stock
 for code in "${codes[@]}"; do
   echo "$code shoot (wall cpu): $(tr '\n' ';' <"$work/$code.shoot")  render: $(tr '\n' ';' <"$work/$code.render")"
 done

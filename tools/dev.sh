@@ -21,7 +21,8 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev libpng-dev libcairo2-dev fonts-dejavu-core nlohmann-json3-dev
           libgtest-dev zlib1g-dev libisal-dev python3 python3-matplotlib clang-format clang libclang-rt-14-dev
-          strace)  # strace: tests/cli/convert.sh checks which syncs convert makes
+          strace povray-examples)  # strace: tests/cli/convert.sh checks which syncs convert makes;
+          # povray-examples: tests/povray/patched_impact.sh renders one of POV-Ray's sample scenes
 BUILD=build  # the release preset's binaryDir (CMakePresets.json)
 
 deps() {

@@ -3,25 +3,28 @@
 # per scene, one shoot with the exact directions saved, the four encodings of those same photons,
 # a render of each with the patched POV-Ray, against a render with the exact directions.
 #
-#   tools/render_impact.sh [-o DIR] [-W WIDTH] [-H HEIGHT] [-c PHOTONS] SCENE.pov...
+#   tools/render_impact.sh [-o DIR] [-W WIDTH] [-H HEIGHT] [-c PHOTONS] [-L DIR]... SCENE.pov...
 #
 # Needs $PATCHED_POVRAY (the binary `tools/dev.sh povray` prints last) and povcodec's build:
 # $POVCODEC (default build/povcodec) and $IMAGE_DIFF (default build/tools/image_diff), and for
 # the labelled pictures a Python with matplotlib, $PICTURE_PY (default /usr/bin/python3, Debian's).
-# Defaults: DIR out/impact, 320 x 240; -c sets the PhotonCount hook (scenes that have one).
+# Defaults: DIR out/impact, 320 x 240.
 #
-# Per scene NAME, in DIR/NAME (POV-Ray runs there with no user or system configuration, +WT1 so
-# that the renders repeat exactly, +Q9 -A, linear OpenEXR output +FE):
-#  1. shoot: save_file NAME.ph with save_exact NAME.exact (the map itself is legacy);
+# Per scene NAME, in DIR/NAME (POV-Ray runs there with no user configuration, +WT1 so that the
+# renders repeat exactly, +Q9 -A, linear OpenEXR output +FE). The scene is read as it is: the
+# photon files and the direction code are POV-Ray options of the patched binary (the Photon_*
+# options, docs/povray-options.md), which win over the scene's own photons block, so a scene
+# whose photons block a macro or an include file builds works unchanged.
+#  1. shoot: Photon_Save_File=NAME.ph Photon_Save_Exact=NAME.exact Photon_Direction_Code=legacy;
 #  2. NAME.SCHEME.ph for legacy, fs264, tuned16, oct24: `povcodec convert NAME.ph ... --exact
 #     NAME.exact --to SCHEME`, every direction a fresh encode of the exact one;
 #  3. `povcodec compare NAME.legacy.ph NAME.SCHEME.ph` must find the same counts and, record by
 #     record in order, the same locations, colours (flux) and kd-tree info bytes: the maps
 #     differ only in their directions;
-#  4. SCHEME.exr: a render of each map (load_file); exact.exr and exact2.exr: two renders of
-#     NAME.legacy.ph with load_exact NAME.exact (must be identical, else the noise floor is
-#     reported); off.exr: photons off (the scene followed by global_settings { photons { gather
-#     0, 0 } }, which disables them);
+#  4. SCHEME.exr: a render of each map (Photon_Load_File); exact.exr and exact2.exr: two renders
+#     of NAME.legacy.ph with Photon_Load_Exact=NAME.exact (must be identical, else the noise
+#     floor is reported); off.exr: photons off (off.pov: the scene followed by global_settings {
+#     photons { gather 0, 0 } }, which disables them);
 #  5. table.tsv: image_diff exact.exr off.exr SCHEME.exr... (lit pixels: exact - off > 1e-6 in
 #     some channel; RMSE and max relative to the exact render's mean over them; visible pixels:
 #     >= 2 of 255 levels after gamma 2.2); panels.png: exact, legacy, fs264, tuned16, oct24 side
@@ -30,33 +33,31 @@
 #     stated as a colour bar in percent of the exact render's lit mean (tools/impact_picture.py,
 #     matplotlib; "all zero" in its place when no scheme changed a pixel).
 # Prints a Markdown table of every scene and scheme on stdout; progress on stderr. Exit 0, 1 when
-# a check failed (the maps are not the same photons), 2 usage, 3 a render or tool failed.
+# a check failed (the maps are not the same photons), 2 usage, 3 a render or tool failed (with
+# POV-Ray's own error line, e.g. a scene that includes a file none of the folders holds).
 #
-# The scene's global photons block has to honour these hooks (declared by the wrapper this
-# script writes before including the scene; see scenes/mirror.pov):
-#   #ifndef (MapFile) #declare MapFile = "x.ph"; #end   #ifndef (LoadMap) #declare LoadMap = 0; #end
-#   photons { ... #if (LoadMap) load_file #else save_file #end MapFile
-#             #ifdef (ExactFile) save_exact ExactFile #end
-#             #ifdef (LoadExact) load_exact LoadExact #end }
-# and declare no other global_settings photons block after that one. A scene whose code does
-# not name MapFile gets them added to a copy, DIR/NAME/NAME.hooked.pov, by tools/photons_hooks.py
-# (POV-Ray resets every photon setting at each photons block, so a block appended after the
-# scene could not add them); its own folder stays on the include path (+L).
+# Include files: the folders the installed POV-Ray reads them from (the Library_Path lines of
+# its system povray.ini, $POVRAY_INI, default /etc/povray/3.7/povray.ini: Debian's include
+# folder and those of povray-examples), then each -L DIR, then the scene's own folder.
+# -c PHOTONS declares PhotonCount (Declare=PhotonCount=N) for scenes that read it.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
 out=out/impact W=320 H=240 count=
+libraries=()
 usage() {
-  echo "usage: tools/render_impact.sh [-o DIR] [-W WIDTH] [-H HEIGHT] [-c PHOTONS] SCENE.pov..." >&2
+  echo "usage: tools/render_impact.sh [-o DIR] [-W WIDTH] [-H HEIGHT] [-c PHOTONS] [-L DIR]... SCENE.pov..." >&2
   exit 2
 }
-while getopts "o:W:H:c:" opt; do
+while getopts "o:W:H:c:L:" opt; do
   case $opt in
     o) out=$OPTARG ;;
     W) W=$OPTARG ;;
     H) H=$OPTARG ;;
     c) count=$OPTARG ;;
+    L) [[ -d $OPTARG ]] || { echo "render_impact: -L $OPTARG: no such folder" >&2; exit 2; }
+       libraries+=("$(cd "$OPTARG" && pwd)") ;;
     *) usage ;;
   esac
 done
@@ -82,27 +83,36 @@ fail() {
 }
 SCHEMES=(legacy fs264 tuned16 oct24)
 
-# wrapper DIR FILE SCENE [DECLARATIONS...]: DIR/FILE, which declares the hooks and includes SCENE.
-wrapper() {
-  local dir=$1 file=$2 scene=$3
-  shift 3
-  {
-    [[ -n $count ]] && printf '#declare PhotonCount = %s;\n' "$count"
-    printf '%s\n' "$@"
-    printf '#include "%s"\n' "$scene"
-  } >"$dir/$file"
-}
+# The installed POV-Ray's include folders: Library_Path in its system povray.ini (read when
+# neither POVINI nor a user povray.ini names another; this script sets POVINI to its own).
+system_ini=${POVRAY_INI:-/etc/povray/3.7/povray.ini}
+system_libraries=()
+if [[ -f $system_ini ]]; then
+  while IFS= read -r l; do
+    if [[ -d $l ]]; then system_libraries+=("$l"); fi
+  done < <(sed -n 's/^[[:space:]]*Library_Path[[:space:]]*=[[:space:]]*"\{0,1\}\([^";]*[^";[:space:]]\)"\{0,1\}.*$/\1/Ip' "$system_ini")
+fi
 
-# render DIR POV IMAGE: POV-Ray in DIR, no user or system configuration, log in DIR/IMAGE.log;
-# the scene's own folder ($sceneDir) on the include path.
+# render DIR SCENE IMAGE [OPTION...]: POV-Ray in DIR on SCENE (a path), no user configuration,
+# log in DIR/IMAGE.log; on failure POV-Ray's own error lines are shown.
 render() {
   local dir=$1 pov=$2 image=$3
+  shift 3
   mkdir -p "$dir/.povray/3.7"
   : >"$dir/.povray/3.7/povray.conf"
-  printf '%s\n' Display=Off Verbose=Off Pause_When_Done=Off >"$dir/render.ini"
-  (cd "$dir" && HOME="$dir" POVINI="$dir/render.ini" "$PATCHED_POVRAY" "+I$pov" "+O$image" \
-     "+L$sceneDir" +W"$W" +H"$H" +Q9 -A -D +FE +WT1 >"$image.log" 2>&1) ||
-    fail "POV-Ray failed on $dir/$pov; see $dir/$image.log"
+  {
+    printf '%s\n' Display=Off Verbose=Off Pause_When_Done=Off
+    for l in "${system_libraries[@]}" "${libraries[@]}" "$sceneDir"; do
+      printf 'Library_Path="%s"\n' "$l"
+    done
+  } >"$dir/render.ini"
+  local declare=()
+  [[ -n $count ]] && declare=("Declare=PhotonCount=$count")
+  if ! (cd "$dir" && HOME="$dir" POVINI="$dir/render.ini" "$PATCHED_POVRAY" "+I$pov" "+O$image" \
+          +W"$W" +H"$H" +Q9 -A -D +FE +WT1 "${declare[@]}" "$@" >"$image.log" 2>&1); then
+    grep -E -A2 'Parse Error|Error:|Cannot' "$dir/$image.log" | head -n 6 >&2 || true
+    fail "POV-Ray failed on $pov; see $dir/$image.log"
+  fi
 }
 
 status=0
@@ -116,16 +126,13 @@ for scene in "$@"; do
   mkdir -p "$dir"
   dir=$(cd "$dir" && pwd)
   sceneDir=$(dirname "$abs")
-  if ! "$here/photons_hooks.py" --has-hooks "$abs"; then
-    "$here/photons_hooks.py" "$abs" "$dir/$name.hooked.pov" || exit 3
-    say "$name: no render_impact hooks in the scene: added them to a copy ($name.hooked.pov)"
-    abs=$dir/$name.hooked.pov
+  say "$name: shoot (Photon_Save_File, Photon_Save_Exact)"
+  render "$dir" "$abs" shoot.exr Photon_Save_File="$name.ph" Photon_Save_Exact="$name.exact" \
+    Photon_Direction_Code=legacy
+  if [[ ! -f $dir/$name.ph || ! -f $dir/$name.exact ]]; then
+    grep -A1 'Photon_\* options are ignored\|no photons' "$dir/shoot.exr.log" | head -n 3 >&2 || true
+    fail "$name: the shoot saved no $name.ph or $name.exact; see $dir/shoot.exr.log"
   fi
-
-  say "$name: shoot (save_exact)"
-  wrapper "$dir" shoot.pov "$abs" "#declare MapFile = \"$name.ph\";" "#declare ExactFile = \"$name.exact\";"
-  render "$dir" shoot.pov shoot.exr
-  [[ -f $dir/$name.ph && -f $dir/$name.exact ]] || fail "$name: the shoot saved no $name.ph or $name.exact (does the scene honour MapFile and ExactFile?)"
 
   for s in "${SCHEMES[@]}"; do
     "$POVCODEC" convert -q "$dir/$name.ph" "$dir/$name.$s.ph" --exact "$dir/$name.exact" --to "$s" ||
@@ -146,16 +153,12 @@ PYEOF
 
   for s in "${SCHEMES[@]}"; do
     say "$name: render $s"
-    wrapper "$dir" "$s.pov" "$abs" "#declare MapFile = \"$name.$s.ph\";" "#declare LoadMap = 1;"
-    render "$dir" "$s.pov" "$s.exr"
+    render "$dir" "$abs" "$s.exr" Photon_Load_File="$name.$s.ph"
   done
   say "$name: render exact (twice) and photons off"
-  wrapper "$dir" exact.pov "$abs" "#declare MapFile = \"$name.legacy.ph\";" "#declare LoadMap = 1;" \
-    "#declare LoadExact = \"$name.exact\";"
-  render "$dir" exact.pov exact.exr
-  render "$dir" exact.pov exact2.exr
-  wrapper "$dir" off.pov "$abs" "#declare MapFile = \"$name.legacy.ph\";" "#declare LoadMap = 1;"
-  echo 'global_settings { photons { gather 0, 0 } }' >>"$dir/off.pov"
+  render "$dir" "$abs" exact.exr Photon_Load_File="$name.legacy.ph" Photon_Load_Exact="$name.exact"
+  render "$dir" "$abs" exact2.exr Photon_Load_File="$name.legacy.ph" Photon_Load_Exact="$name.exact"
+  printf '#include "%s"\nglobal_settings { photons { gather 0, 0 } }\n' "$abs" >"$dir/off.pov"
   render "$dir" off.pov off.exr
 
   floor=

@@ -1,6 +1,9 @@
 # load_exact (patch 0005) and tools/render_impact.sh on the mirror scene at 64 x 48, 3000 photons:
 #  - the script runs: same photons in all four maps, the two exact renders identical, a table
-#    row per scheme; on a copy without the hooks it adds them and gives the same table;
+#    row per scheme; a copy of the scene without the hooks gives the same table, unchanged (the
+#    Photon_* options drive it); a scene without photons, or with an include file that is not
+#    there, fails with POV-Ray's own message; POV-Ray's sample phot_met_glass.pov (colors.inc,
+#    glass.inc from the system's include folder) runs unchanged;
 #  - the photons light pixels in the exact render (against photons off);
 #  - load_exact refuses another map's exact file with one error naming it, and without
 #    load_file is a parse error.
@@ -21,33 +24,45 @@ checks=$((checks + 1))
 lit=$(awk -F'\t' '$1 == "legacy.exr" { print $3 }' "$t")
 [[ ${lit:-0} -gt 0 ]] || fail "no lit pixels: $(cat "$t")"
 
-# A scene without the hooks (the mirror scene with its own save_file instead): render_impact adds
-# them to a copy (tools/photons_hooks.py), and the figures are those of the hooked scene.
+# The scene as it is: render_impact drives it through the Photon_* options, so the mirror scene
+# with its own save_file and no hooks gives the same table as with them.
 mkdir -p "$TMP/plain"
 sed -e '/#ifndef (MapFile)/d; /#ifndef (LoadMap)/d; /ExactFile\|LoadExact/d' \
   -e 's/#if (LoadMap) load_file #else save_file #end MapFile/save_file "own.ph"/' \
   "$SRC/scenes/mirror.pov" >"$TMP/plain/mirror.pov"
 checks=$((checks + 1))
-/usr/bin/python3 "$SRC/tools/photons_hooks.py" --has-hooks "$TMP/plain/mirror.pov" &&
-  fail "the plain copy still has hooks"
-checks=$((checks + 1))
-/usr/bin/python3 "$SRC/tools/photons_hooks.py" --has-hooks "$SRC/scenes/mirror.pov" ||
-  fail "photons_hooks.py --has-hooks does not see mirror.pov's hooks"
+grep -q 'MapFile' "$TMP/plain/mirror.pov" && fail "the plain copy still names MapFile"
 expect 0 bash "$SRC/tools/render_impact.sh" -o "$TMP/impact2" -W 64 -H 48 -c 3000 "$TMP/plain/mirror.pov"
-contains "no render_impact hooks in the scene: added them to a copy" "$TMP/err"
 checks=$((checks + 1))
 cmp -s "$t" "$TMP/impact2/mirror/table.tsv" ||
-  fail "hooks added by the script: another table: $(diff "$t" "$TMP/impact2/mirror/table.tsv")"
-# Block comments nest in POV-Ray: a photons block inside a nested comment is not the scene's.
-printf '/* a /* b */ global_settings { photons { fake } } */\nglobal_settings { photons { count 9 } }\n' \
-  >"$TMP/plain/nested.pov"
-expect 0 /usr/bin/python3 "$SRC/tools/photons_hooks.py" "$TMP/plain/nested.pov" "$TMP/plain/nested.hooked.pov"
+  fail "the scene without hooks: another table: $(diff "$t" "$TMP/impact2/mirror/table.tsv")"
 checks=$((checks + 1))
-grep -A1 'count 9' "$TMP/plain/nested.hooked.pov" | grep -q 'render_impact hooks' ||
-  fail "photons_hooks.py put the hooks elsewhere: $(cat "$TMP/plain/nested.hooked.pov")"
+compgen -G "$TMP/impact2/mirror/*.hooked.pov" >/dev/null && fail "render_impact rewrote a copy of the scene"
+
+# A scene without a photons block: POV-Ray's warning and exit 3, nothing saved.
 printf 'global_settings { assumed_gamma 1 }\ncamera { location -5 look_at 0 }\n' >"$TMP/plain/none.pov"
-expect_error 3 "photons_hooks: .*none.pov: no global_settings \{ photons \{ \} \} block in the file itself" \
-  bash "$SRC/tools/render_impact.sh" -o "$TMP/impact3" -W 16 -H 12 "$TMP/plain/none.pov"
+expect 3 bash "$SRC/tools/render_impact.sh" -o "$TMP/impact3" -W 16 -H 12 "$TMP/plain/none.pov"
+contains "the shoot saved no none.ph" "$TMP/err"
+contains "Photon_\* options are ignored" "$TMP/err"
+# An include file none of the folders holds: POV-Ray's own error line, exit 3.
+printf '#include "no_such_file.inc"\n' >"$TMP/plain/missing.pov"
+expect 3 bash "$SRC/tools/render_impact.sh" -o "$TMP/impact4" -W 16 -H 12 "$TMP/plain/missing.pov"
+contains "Parse Error.*no_such_file.inc" "$TMP/err"
+
+# One of POV-Ray's sample scenes (Debian's povray-examples, listed in tools/dev.sh deps), which
+# includes colors.inc and glass.inc from the installed POV-Ray's include folder: it runs
+# unchanged, a row per scheme.
+sample=/usr/share/doc/povray/examples/lights/phot_met_glass.pov
+checks=$((checks + 1))
+if [[ ! -f $sample ]]; then
+  fail "no $sample: install povray-examples (tools/dev.sh deps)"
+else
+  grep -q '#include "colors.inc"' "$sample" || fail "$sample no longer includes colors.inc"
+  expect 0 bash "$SRC/tools/render_impact.sh" -o "$TMP/impact5" -W 32 -H 24 "$sample"
+  checks=$((checks + 1))
+  [[ $(grep -c '^| phot_met_glass | ' "$TMP/out") -eq 4 ]] ||
+    fail "phot_met_glass: not four scheme rows: $(cat "$TMP/out") $(tail -n 5 "$TMP/err")"
+fi
 
 # The labelled picture (tools/impact_picture.py): a PNG; with every error zero it says so in
 # place of a scale, with a scale it draws one; a table without scheme rows is refused.
