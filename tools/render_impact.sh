@@ -110,7 +110,8 @@ render() {
   [[ -n $count ]] && declare=("Declare=PhotonCount=$count")
   if ! (cd "$dir" && HOME="$dir" POVINI="$dir/render.ini" "$PATCHED_POVRAY" "+I$pov" "+O$image" \
           +W"$W" +H"$H" +Q9 -A -D +FE +WT1 "${declare[@]}" "$@" >"$image.log" 2>&1); then
-    grep -E -A2 'Parse Error|Error:|Cannot' "$dir/$image.log" | head -n 6 >&2 || true
+    # POV-Ray's own error sentences, unwrapped (it wraps its messages at 80 columns)
+    tr -s ' \n' '  ' <"$dir/$image.log" | grep -Eo '(Parse|Render|Fatal)? ?Error: ([^.]|\.[^ ])*\.' | head -n 3 >&2 || true
     fail "POV-Ray failed on $pov; see $dir/$image.log"
   fi
 }
@@ -130,7 +131,8 @@ for scene in "$@"; do
   render "$dir" "$abs" shoot.exr Photon_Save_File="$name.ph" Photon_Save_Exact="$name.exact" \
     Photon_Direction_Code=legacy
   if [[ ! -f $dir/$name.ph || ! -f $dir/$name.exact ]]; then
-    grep -A1 'Photon_\* options are ignored\|no photons' "$dir/shoot.exr.log" | head -n 3 >&2 || true
+    tr -s ' \n' '  ' <"$dir/shoot.exr.log" | grep -Eo 'The Photon_\* options are ignored[^.]*\.|no photons[^.]*' |
+      head -n 2 >&2 || true
     fail "$name: the shoot saved no $name.ph or $name.exact; see $dir/shoot.exr.log"
   fi
 

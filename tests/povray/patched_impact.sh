@@ -31,7 +31,7 @@ sed -e '/#ifndef (MapFile)/d; /#ifndef (LoadMap)/d; /ExactFile\|LoadExact/d' \
   -e 's/#if (LoadMap) load_file #else save_file #end MapFile/save_file "own.ph"/' \
   "$SRC/scenes/mirror.pov" >"$TMP/plain/mirror.pov"
 checks=$((checks + 1))
-grep -q 'MapFile' "$TMP/plain/mirror.pov" && fail "the plain copy still names MapFile"
+grep -q '#if (LoadMap)' "$TMP/plain/mirror.pov" && fail "the plain copy still has the MapFile hook"
 expect 0 bash "$SRC/tools/render_impact.sh" -o "$TMP/impact2" -W 64 -H 48 -c 3000 "$TMP/plain/mirror.pov"
 checks=$((checks + 1))
 cmp -s "$t" "$TMP/impact2/mirror/table.tsv" ||

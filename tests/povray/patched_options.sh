@@ -96,8 +96,9 @@ printf 'camera { location <0, 1, -3> look_at 0 }\nlight_source { <2, 4, -3> colo
   >"$d/plain.pov"
 povray_run "$PATCHED_POVRAY" "$d" "$d/plain.pov" Photon_Save_File=x.ph Photon_Direction_Code=fs264 || true
 check_rendered "no photons block" "$d" && {
+  flat_log "$d"  # POV-Ray wraps its warnings at 80 columns
   checks=$((checks + 1))
-  [[ $(grep -c 'The Photon_\* options are ignored' "$d/log") -eq 1 ]] ||
+  [[ $(grep -o 'The Photon_\* options are ignored: the scene has no photons block' "$d/log.flat" | wc -l) -eq 1 ]] ||
     fail "no photons block: not one warning: $(grep -i photon "$d/log" | head -n 5)"
   checks=$((checks + 1))
   [[ -e $d/x.ph ]] && fail "no photons block: x.ph was written"
