@@ -1,20 +1,29 @@
 #!/usr/bin/env bash
-# The project's own setup, build and test entry point (README, "Quick start").
+# The project's own setup, build and test entry point (docs/testing.md).
 #   tools/dev.sh deps    install the Debian packages povcodec needs (as root; apt-get update first)
 #   tools/dev.sh build   deps, then configure and build into build/
 #   tools/dev.sh demo    build, render scenes/ with POV-Ray into out/, convert the glass caustic map to
 #                        FS264 and print its info
 #   tools/dev.sh test    build, then run the whole test suite (CTest)
-#   tools/dev.sh test-all  test, then the suite again under AddressSanitizer + UBSan (clang,
-#                        build-asan/) with a short libFuzzer run of the map reader: what CI runs
+#   tools/dev.sh test-all  test, then (as root) package and tests/install/packages.sh: the
+#                        packages installed, used and removed; then the suite again under
+#                        AddressSanitizer + UBSan (clang, build-asan/) with a short libFuzzer
+#                        run of the map reader: what CI runs
 #   tools/dev.sh docs    build, render scenes/ into out/, remake docs/'s deterministic files
 #                        (tools/docs.sh); `docs all` also the timing-dependent bench.csv/png
-#   tools/dev.sh packages  print the Debian packages deps installs, one a line (the README's
+#   tools/dev.sh packages  print the Debian packages deps installs, one a line (docs/testing.md's
 #                        list; tests/cli/docs.sh checks that they agree)
+#   tools/dev.sh package  build, then the Debian packages into dist/ (packaging/make-debs.sh):
+#                        povcodec, povcodec-dev and povray-povcodec, the patched POV-Ray
+#                        ($PATCHED_POVRAY, else the one `povray` builds or finds built)
 #   tools/dev.sh povray  build, then the patched POV-Ray (tools/povray/build.sh: Debian's source
 #                        package, cached under $POVCODEC_CACHE, default ~/.cache/povcodec); the
 #                        last line printed is the binary's path. test and test-all build it too
 #                        and run tests/povray/patched_*.sh with it ($PATCHED_POVRAY).
+#   tools/dev.sh povray-master [--unpatched]  POV-Ray master from its tarball, unpatched and with
+#                        the upstream series tools/povray/master/ (docs/upstream.md); the last
+#                        line is the patched (or --unpatched) binary. test builds both for
+#                        tests/povray/master_*.sh when the tarball is there.
 # Each step is idempotent and quick when everything is already in place.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,6 +32,9 @@ PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev libpng-de
           libgtest-dev zlib1g-dev libisal-dev python3 python3-matplotlib clang-format clang libclang-rt-14-dev
           strace povray-examples)  # strace: tests/cli/convert.sh checks which syncs convert makes;
           # povray-examples: tests/povray/patched_impact.sh renders one of POV-Ray's sample scenes
+# help2man makes the man pages at build time, man-db renders them in their test; bash-completion,
+# dpkg-dev (dpkg-shlibdeps) and lintian: tools/dev.sh package and its test.
+PACKAGES+=(help2man man-db bash-completion dpkg-dev lintian)
 BUILD=build  # the release preset's binaryDir (CMakePresets.json)
 
 deps() {
@@ -73,6 +85,13 @@ run_tests() {
   ctest --preset release -j"$(nproc)"
 }
 
+package() {
+  build
+  local povray=${PATCHED_POVRAY:-}
+  [[ -n $povray ]] || povray=$(patched_povray | tail -n 1)
+  bash packaging/make-debs.sh "$BUILD" "$povray" dist
+}
+
 docs() {
   build
   mkdir -p out
@@ -83,6 +102,8 @@ docs() {
 
 run_all_tests() {
   run_tests
+  package >/dev/null
+  bash tests/install/packages.sh dist
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j"$(nproc)"
   ctest --preset asan -j"$(nproc)"
@@ -97,6 +118,7 @@ case "${1:-}" in
   docs) docs "${2:-deterministic}" ;;
   packages) printf '%s\n' "${PACKAGES[@]}" ;;
   povray) patched_povray ;;
+  package) package ;;
   povray-master) bash tools/povray/master/build.sh "${@:2}" ;;  # docs/upstream.md; --unpatched
-  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|povray|povray-master [--unpatched]" >&2; exit 2 ;;
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|package|povray|povray-master [--unpatched]" >&2; exit 2 ;;
 esac
