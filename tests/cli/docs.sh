@@ -62,13 +62,11 @@ if grep -nE -- '(^|[ `])[-+]GA([ `]|$)' "$SRC/README.md" "$SRC"/docs/*.md >"$TMP
 fi
 checks=$((checks + 1))
 
-# Every relative link of the README and docs/ names a file that is there. Pending: a page that
-# another branch writes (render-impact.md: horizon); drop it from this list once it is merged.
-pending=" docs/render-impact.md "
+# Every relative link of the README and docs/ names a file that is there.
 for page in "$SRC/README.md" "$SRC"/docs/*.md; do
   { grep -oE '\]\([^)#]+' "$page" || true; } | sed 's/^](//' | { grep -vE '^[a-z]+:' || true; } | while IFS= read -r target; do
     file=$(realpath -m "$(dirname "$page")/$target")
-    [[ -e $file || $pending == *" ${file#"$SRC"/} "* ]] || echo "${page#"$SRC"/}: $target"
+    [[ -e $file ]] || echo "${page#"$SRC"/}: $target"
   done
 done >"$TMP/links"
 [[ -s $TMP/links ]] && fail "links to nothing: $(head -n 5 "$TMP/links" | tr '\n' ' ')"
