@@ -20,13 +20,18 @@
 #                        package, cached under $POVCODEC_CACHE, default ~/.cache/povcodec); the
 #                        last line printed is the binary's path. test and test-all build it too
 #                        and run tests/povray/patched_*.sh with it ($PATCHED_POVRAY).
+#   tools/dev.sh povray-master [--unpatched]  POV-Ray master from its tarball, unpatched and with
+#                        the upstream series tools/povray/master/ (docs/upstream.md); the last
+#                        line is the patched (or --unpatched) binary. test builds both for
+#                        tests/povray/master_*.sh when the tarball is there.
 # Each step is idempotent and quick when everything is already in place.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make pkg-config povray libcli11-dev libopenexr-dev libpng-dev libcairo2-dev fonts-dejavu-core nlohmann-json3-dev
           libgtest-dev zlib1g-dev libisal-dev python3 python3-matplotlib clang-format clang libclang-rt-14-dev
-          strace)  # strace: tests/cli/convert.sh checks which syncs convert makes
+          strace povray-examples)  # strace: tests/cli/convert.sh checks which syncs convert makes;
+          # povray-examples: tests/povray/patched_impact.sh renders one of POV-Ray's sample scenes
 # help2man makes the man pages at build time, man-db renders them in their test; bash-completion,
 # dpkg-dev (dpkg-shlibdeps) and lintian: tools/dev.sh package and its test.
 PACKAGES+=(help2man man-db bash-completion dpkg-dev lintian)
@@ -67,6 +72,16 @@ run_tests() {
   build
   PATCHED_POVRAY=$(patched_povray | tail -n 1)
   export PATCHED_POVRAY
+  # POV-Ray master unpatched and patched (docs/upstream.md) for tests/povray/master_*.sh, which
+  # skip without them: built when its tarball is there (build.sh exits 3 when it is not).
+  local rc=0
+  POVRAY_MASTER_PATCHED=$(bash tools/povray/master/build.sh | tail -n 1) || rc=$?
+  if [[ $rc -eq 0 ]]; then
+    POVRAY_MASTER=$(bash tools/povray/master/build.sh --unpatched | tail -n 1)
+    export POVRAY_MASTER POVRAY_MASTER_PATCHED
+  elif [[ $rc -ne 3 ]]; then
+    exit "$rc"
+  fi
   ctest --preset release -j"$(nproc)"
 }
 
@@ -104,5 +119,6 @@ case "${1:-}" in
   packages) printf '%s\n' "${PACKAGES[@]}" ;;
   povray) patched_povray ;;
   package) package ;;
-  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|package|povray" >&2; exit 2 ;;
+  povray-master) bash tools/povray/master/build.sh "${@:2}" ;;  # docs/upstream.md; --unpatched
+  *) echo "usage: tools/dev.sh deps|build|demo|test|test-all|docs [all]|packages|package|povray|povray-master [--unpatched]" >&2; exit 2 ;;
 esac
