@@ -36,7 +36,7 @@ for extra in "" -march=native; do
     g++ $flags $extra -c "$SRC/tools/povray/master/codes_pov.cpp" -o "$TMP/codes_pov.o") 2>"$TMP/cc.err" ||
     { fail "compiling the patched tree's codec: $(head -c 800 "$TMP/cc.err")"; continue; }
   checks=$((checks + 1))
-  g++ -std=c++2b -O2 -I"$SRC/src/core/include" "$SRC/tools/povray/master/codes_check.cpp" \
+  g++ -std=c++2b -O2 -I"$SRC/src/core/include" -I"$SRC/src/core/codecs" "$SRC/tools/povray/master/codes_check.cpp" \
     "$TMP/photondirection.o" "$TMP/codes_pov.o" "$lib" -lz $(pkg-config --libs libisal) -pthread \
     -o "$TMP/codes_check" 2>"$TMP/cc.err" ||
     { fail "building codes_check: $(head -c 800 "$TMP/cc.err")"; continue; }

@@ -16,6 +16,7 @@
 #include "povcodec/codecs/fs264.h"
 #include "povcodec/codecs/octahedral.h"
 #include "povcodec/vec3.h"
+#include "ring_code_private.h"  // the rows of FS264's ring code (private to povcodec, src/core/codecs)
 
 extern "C" {
 unsigned int pov_fs264_encode(double x, double y, double z);
