@@ -20,6 +20,12 @@ for d in "$(dirname "$POVCODEC")" "$(dirname "$POVCODEC")/../.."; do
   [[ -f $d/src/core/libpovcodec_core.a ]] && lib=$(cd "$d" && pwd)/src/core/libpovcodec_core.a && break
 done
 [[ -n $lib ]] || { echo "FAIL: no src/core/libpovcodec_core.a in the build tree of $POVCODEC" >&2; exit 1; }
+# A sanitizer build's library needs its runtime, which POV-Ray's g++ flags do not link: the
+# release suite holds the codes against povcodec's; here there is nothing to add.
+if grep -q __asan_ "$lib"; then
+  echo "skipped: $lib is a sanitizer build (the release suite runs this test)"
+  exit 77
+fi
 
 # The compiler flags the tree's source/Makefile compiles POV-Ray's files with.
 flags=$(make -s --no-print-directory -C "$tree/source" -f Makefile -f - print-pov-flags <<'MAKEEOF'
