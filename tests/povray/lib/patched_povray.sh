@@ -98,4 +98,9 @@ PYEOF
 
 # flat_log DIR: DIR/log as one line, whitespace runs as one space (POV-Ray wraps its messages
 # at 80 columns), written to DIR/log.flat.
-flat_log() { tr -s ' \n' '  ' <"$1/log" >"$1/log.flat"; }
+# POV-Ray's console cuts a long message into lines of exactly 80 characters, inside words too
+# (where depends on the scene's path): those lines are joined to the next as they were, the
+# rest of the line breaks and runs of spaces become one space.
+flat_log() {
+  awk '{ if (length($0) == 80) printf "%s", $0; else print }' "$1/log" | tr -s ' \n' '  ' >"$1/log.flat"
+}
