@@ -14,14 +14,6 @@ source "$SRC/tests/povray/lib/patched_povray.sh"
 
 mirror=$SRC/scenes/mirror.pov
 # scheme_of MAP: the scheme povcodec info reads in MAP.
-# contains_wrapped TEXT DIR: TEXT in DIR/log however POV-Ray's console wrapped it (it cuts lines
-# at 80 columns, inside words too, so where depends on the scene's path): spaces and line breaks
-# left out of both.
-contains_wrapped() {
-  tr -d ' \n' <"$2/log" >"$2/log.joined"
-  checks=$((checks + 1))
-  grep -Fq -- "$(tr -d ' ' <<<"$1")" "$2/log.joined" || fail "$2/log has no '$1': $(head -c 600 "$2/log.flat")"
-}
 scheme_of() { "$POVCODEC" info --json "$1" | "$PY" -c 'import json,sys; print(json.load(sys.stdin)[0]["scheme"])'; }
 
 for code in fs264 oct24; do
@@ -30,7 +22,7 @@ for code in fs264 oct24; do
     Photon_Save_Exact=opt.exact || true
   check_rendered "$code shoot" "$d" || continue
   flat_log "$d"
-  contains_wrapped "Photon_Save_File=opt.ph overrides the scene's save_file \"mirror.ph\"" "$d"
+  contains "Photon_Save_File=opt.ph overrides the scene's save_file \"mirror.ph\"" "$d/log.flat"
   checks=$((checks + 1))
   [[ -e $d/mirror.ph ]] && fail "$code: the scene's own save_file was written too"
   checks=$((checks + 1))
@@ -51,7 +43,7 @@ povray_run "$PATCHED_POVRAY" "$d" "$(scene mirror tuned16)" Photon_Direction_Cod
   Photon_Save_File=opt.ph Photon_Save_Exact=opt.exact || true
 check_rendered "conflicting direction_code" "$d" && {
   flat_log "$d"
-  contains_wrapped "Photon_Direction_Code=fs264 overrides the scene's direction_code \"tuned16\"" "$d"
+  contains "Photon_Direction_Code=fs264 overrides the scene's direction_code \"tuned16\"" "$d/log.flat"
   checks=$((checks + 1))
   cmp -s "$d/opt.ph" "$TMP/fs264/opt.ph" || fail "scene tuned16 + option fs264: not the fs264 map"
 }
@@ -95,7 +87,7 @@ set -e
 checks=$((checks + 1))
 [[ $code -ne 0 ]] || fail "Photon_Save_File with Photon_Load_File exited 0"
 flat_log "$d"
-contains_wrapped "Photon_Save_File and Photon_Load_File cannot both be given" "$d"
+contains "Photon_Save_File and Photon_Load_File cannot both be given" "$d/log.flat"
 
 # No photons block: one warning, nothing saved, the image rendered.
 d=$TMP/nophotons
@@ -104,9 +96,9 @@ printf 'camera { location <0, 1, -3> look_at 0 }\nlight_source { <2, 4, -3> colo
   >"$d/plain.pov"
 povray_run "$PATCHED_POVRAY" "$d" "$d/plain.pov" Photon_Save_File=x.ph Photon_Direction_Code=fs264 || true
 check_rendered "no photons block" "$d" && {
-  tr -d ' \n' <"$d/log" >"$d/log.joined"  # POV-Ray wraps its warnings at 80 columns
+  flat_log "$d"  # POV-Ray wraps its warnings at 80 columns
   checks=$((checks + 1))
-  [[ $(grep -o 'ThePhoton_\*optionsareignored:thescenehasnophotonsblock' "$d/log.joined" | wc -l) -eq 1 ]] ||
+  [[ $(grep -o 'The Photon_\* options are ignored: the scene has no photons block' "$d/log.flat" | wc -l) -eq 1 ]] ||
     fail "no photons block: not one warning: $(grep -i photon "$d/log" | head -n 5)"
   checks=$((checks + 1))
   [[ -e $d/x.ph ]] && fail "no photons block: x.ph was written"
