@@ -7,12 +7,14 @@
 #include <cstring>
 #include <ext/stdio_sync_filebuf.h>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "help.h"
 #include "povcodec/io/output_file.h"
 
 namespace {
@@ -75,9 +77,14 @@ int checkStandardOutput(int code) {
 
 int main(int argc, char** argv) {
   using namespace povcodec::cli;
-  CLI::App app{"povcodec: convert and analyse POV-Ray photon maps (legacy and FS264 directions)",
-               "povcodec"};
-  app.set_version_flag("--version", std::string("povcodec ") + POVCODEC_VERSION);
+  CLI::App app{
+      "Convert and analyse POV-Ray photon maps (legacy, FS264, tuned16 and oct24 "
+      "directions).",
+      "povcodec"};
+  // Before the commands are added: each takes its parent's formatter.
+  app.formatter(std::make_shared<HelpFormatter>(helpWidth()));
+  app.set_help_flag("-h,--help", "Print this help and exit");
+  app.set_version_flag("-V,--version", std::string("povcodec ") + POVCODEC_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);
   // Before any thread starts: temporary output files are removed on SIGINT, SIGTERM, ...
@@ -104,13 +111,23 @@ int main(int argc, char** argv) {
       throw std::logic_error(std::string("command table names '") + e.name + "', setup '" +
                              commands.back().app->get_name() + "'");
   };
+  // `povcodec help CMD` is `povcodec CMD --help` (as git's); `povcodec help` the listing.
+  std::vector<char*> args(argv, argv + argc);
+  static char helpFlag[] = "--help";
+  if (args.size() > 1 && std::strcmp(args[1], "help") == 0) {
+    args.erase(args.begin() + 1);
+    if (args.size() > 2) args.resize(2);
+    args.push_back(helpFlag);
+  }
+  argc = static_cast<int>(args.size());
+  argv = args.data();
   if (argc > 1 && argv[1][0] != '-') {
     const Entry* named = nullptr;
     for (const Entry& e : kCommands)
       if (std::strcmp(e.name, argv[1]) == 0) named = &e;
     // CLI11 would only say that a subcommand is required; name the word it did not know.
     if (!named) {
-      std::cerr << "povcodec: unknown command '" << argv[1] << "' (see povcodec --help)\n";
+      std::cerr << "povcodec: " << unknownCommandMessage(argv[1]) << "\n";
       return kUsage;
     }
     add(*named);
@@ -122,8 +139,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return checkStandardOutput(app.exit(e));  // --help or --version: on stdout, exit 0
   } catch (const CLI::ParseError& e) {
-    // One line on stderr, then the exit code every subcommand uses for usage errors.
-    std::cerr << "povcodec: " << e.what() << " (see povcodec --help)\n";
+    // One line on stderr naming the mistake, then the exit code every command uses for usage
+    // errors.
+    std::cerr << "povcodec: " << usageMessage(app, e) << "\n";
     return kUsage;
   }
   for (const auto& c : commands) {
