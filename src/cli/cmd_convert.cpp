@@ -33,6 +33,7 @@ struct ConvertFlags {
   bool noSync = false;
   bool noClobber = false;
   bool keepPaths = false;
+  bool trailer = false;
 };
 
 std::string describe(const std::string& in, const std::string& out, const ConvertReport& r,
@@ -70,6 +71,7 @@ int run(const ConvertFlags& f) {
   options.encoder = f.encoder;
   options.durability = f.noSync ? Durability::none : Durability::sync;
   options.noClobber = f.noClobber;
+  options.legacyTrailer = f.trailer;
 
   // Pairs of (input, output).
   std::vector<std::pair<std::string, std::string>> work;
@@ -219,6 +221,10 @@ Command setupConvert(CLI::App& root) {
                 "Do not wait for OUT to reach the disk (no fsync). Faster; OUT still appears "
                 "whole or not at all to other programs, but an operating system crash soon "
                 "after can leave it empty or damaged. For batches followed by one `sync`.");
+  app->add_flag("--trailer", f->trailer,
+                "With --to legacy: end OUT with povcodec's trailer (its body CRC lets povcodec "
+                "check the map). Without it a legacy OUT is POV-Ray's own bytes; every other "
+                "scheme always has the trailer");
   app->add_flag("-q,--quiet", f->quiet, "No per-file report on stderr (errors are still printed)");
   return {app, [f] { return run(*f); }};
 }

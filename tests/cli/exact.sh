@@ -95,13 +95,13 @@ contains "^media stored legacy-edge$" "$TMP/out"
 grep -q "^surface " "$TMP/out" && fail "--section media still reports surface rows"
 
 # convert --exact --to legacy: the map POV-Ray stored, byte for byte in theta and phi for every
-# photon (>= 99.99% required), bytes 0-16 untouched, then povcodec's trailer.
+# photon (>= 99.99% required), bytes 0-16 untouched, and no trailer (POV-Ray's own layout).
 expect 0 "$POVCODEC" convert "$MIRROR" "$TMP/legacy.ph" --exact "$TMP/mirror.synthetic.exact" --to legacy
 contains "exact directions of .*mirror.synthetic.exact -> legacy, [0-9]+ surface \+ 0 media photons" "$TMP/err"
 "$PY" - "$MIRROR" "$TMP/legacy.ph" <<'PYEOF' || fail "convert --exact --to legacy bytes"
 import struct, sys
 a, b = (open(f, "rb").read() for f in sys.argv[1:3])
-assert len(b) == len(a) + 32 and b[len(a):len(a) + 8] == b"PVCODEC\0"
+assert len(b) == len(a) and b"PVCODEC\0" not in b[-32:]
 n = struct.unpack_from("<i", a, 0)[0]
 assert a[:4] == b[:4] and a[4 + 20 * n:len(a)] == b[4 + 20 * n:len(a)]
 same = 0

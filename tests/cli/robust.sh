@@ -221,7 +221,7 @@ expect_error 3 "pass --from fs264" sh -c "\"$POVCODEC\" compare fs.ph - <fs.ph"
 expect_error 2 "A and B cannot both be standard input" sh -c "\"$POVCODEC\" compare - - <m.ph"
 
 # 12. A map with a trailer on a pipe: the label says where the scheme came from.
-"$POVCODEC" convert m.ph leg.ph --to legacy -q
+"$POVCODEC" convert m.ph leg.ph --to legacy --trailer -q
 expect 0 sh -c "\"$POVCODEC\" info - <leg.ph"
 contains "scheme: legacy \(from povcodec trailer\)" "$TMP/out"
 expect 0 sh -c "\"$POVCODEC\" stats - <leg.ph"

@@ -103,7 +103,7 @@ done
 [[ ${#scenes[@]} -ge 6 ]] || fail "expected the fixture's six scene maps in $SCENE_MAPS, found ${#scenes[@]}"
 
 # Maps to render, per scene: orig (the fixture's), back (legacy -> FS264 -> legacy), trailer
-# (legacy -> legacy: the original plus povcodec's trailer) and zero (the control).
+# (legacy -> legacy --trailer: the original plus povcodec's trailer) and zero (the control).
 for name in "${scenes[@]}"; do
   orig=$SCENE_MAPS/$name.ph
   d=$TMP/$name
@@ -118,11 +118,15 @@ for name in "${scenes[@]}"; do
     fail "$name: legacy -> fs264 -> legacy: $changed"
     rm -f "$d/back.ph"
   fi
-  expect 0 "$POVCODEC" convert "$orig" "$d/trailer.ph" --to legacy -q
+  # legacy -> legacy is POV-Ray's own bytes; with --trailer, those bytes and the trailer.
+  expect 0 "$POVCODEC" convert "$orig" "$d/same.ph" --to legacy -q
+  checks=$((checks + 1))
+  cmp -s "$orig" "$d/same.ph" || fail "$name: legacy -> legacy is not byte for byte the original"
+  expect 0 "$POVCODEC" convert "$orig" "$d/trailer.ph" --to legacy --trailer -q
   checks=$((checks + 1))
   if ! cmp -s "$orig" <(head -c "$(stat -c %s "$orig")" "$d/trailer.ph") ||
      [[ $(stat -c %s "$d/trailer.ph") -ne $(($(stat -c %s "$orig") + 32)) ]]; then
-    fail "$name: legacy -> legacy is not the original map plus a 32-byte trailer"
+    fail "$name: legacy -> legacy --trailer is not the original map plus a 32-byte trailer"
     rm -f "$d/trailer.ph"
   fi
   zero_directions "$orig" "$d/zero.ph"

@@ -81,7 +81,7 @@ uint64_t translateInPlace(const Lookup& lookup, std::span<PhotonRecord> records)
 // count, the media count in the part where the media section starts (with no media photon, at
 // the end of the last).
 Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer, const Lookup& lookup,
-                                     ConvertReport report) {
+                                     ConvertReport report, bool trailer) {
   constexpr int kWorkers = 2;
   const MapLayout& layout = reader.layout();
   const uint64_t s = layout.surfaceCount, m = *layout.mediaCount, split = (s + m) / 2;
@@ -119,7 +119,8 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer, const
     report.surface += t.surface;
     report.media += t.media;
   }
-  if (auto ok = writer.finishParts(report.to, parts); !ok) return povcodec::unexpected(ok.error());
+  if (auto ok = writer.finishParts(report.to, parts, trailer); !ok)
+    return povcodec::unexpected(ok.error());
   return report;
 }
 
@@ -276,7 +277,8 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   auto writer = MapWriter::create(out, layout.endian, rules);
   if (!writer) return povcodec::unexpected(writer.error());
   if (!match && !table.empty() && reader->readsInParallel(2) && writer->writesInParts())
-    return convertInParts(*reader, *writer, lookup, report);
+    return convertInParts(*reader, *writer, lookup, report,
+                          report.to != DirectionScheme::legacy || options.legacyTrailer);
   // Declared after the writer and the buffers: destroyed (joined) first, so no task outlives
   // what it writes from or to, whichever way this function returns.
   WriteBehind behind;
@@ -350,7 +352,8 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
     // An empty media section produced no chunk: its count still has to be written.
     if (report.media == 0) behind.post([&] { return writer->beginSection(Section::media, 0); });
     const DirectionScheme to = report.to;
-    behind.post([&, to] { return writer->finish(to); });
+    const bool trailer = to != DirectionScheme::legacy || options.legacyTrailer;
+    behind.post([&, to, trailer] { return writer->finish(to, trailer); });
   }
   if (auto ok = behind.drain(); !ok) {
     Error e = ok.error();

@@ -142,7 +142,8 @@ Result<void> MapWriter::Part::put(std::span<const PhotonRecord> records) {
   return put(records.data(), records.size() * kRecordBytes);
 }
 
-Result<void> MapWriter::finishParts(DirectionScheme scheme, std::span<const Part> parts) {
+Result<void> MapWriter::finishParts(DirectionScheme scheme, std::span<const Part> parts,
+                                    bool trailer) {
   if (!writesInParts() || parts.empty() || parts.front().begin() != 0)
     return fail(out_.name(), "internal error: a body in parts written out of order");
   uint32_t crc = 0;
@@ -161,7 +162,7 @@ Result<void> MapWriter::finishParts(DirectionScheme scheme, std::span<const Part
   sectionsBegun_ = 2;
   remaining_ = 0;
   startWriteback(true);
-  return finish(scheme);
+  return finish(scheme, trailer);
 }
 
 Result<void> MapWriter::write(std::span<const PhotonRecord> records) {
@@ -171,16 +172,20 @@ Result<void> MapWriter::write(std::span<const PhotonRecord> records) {
   return put(records.data(), records.size() * kRecordBytes);
 }
 
-Result<void> MapWriter::finish(DirectionScheme scheme) {
+Result<void> MapWriter::finish(DirectionScheme scheme, bool trailer) {
   if (finished_ || sectionsBegun_ != 2 || remaining_ != 0)
     return fail(out_.name(), "internal error: map finished before both sections were complete");
-  Trailer t;
-  t.scheme = scheme;
-  t.tableChecksum = schemeTableChecksum(scheme);
-  t.bodyCrc = bodyCrc_;
-  t.endian = endian_;
-  const auto bytes = serializeTrailer(t);
-  if (auto ok = put(bytes.data(), bytes.size()); !ok) return ok;
+  if (!trailer && scheme != DirectionScheme::legacy)
+    return fail(out_.name(), "internal error: only a legacy map can go without its trailer");
+  if (trailer) {
+    Trailer t;
+    t.scheme = scheme;
+    t.tableChecksum = schemeTableChecksum(scheme);
+    t.bodyCrc = bodyCrc_;
+    t.endian = endian_;
+    const auto bytes = serializeTrailer(t);
+    if (auto ok = put(bytes.data(), bytes.size()); !ok) return ok;
+  }
   if (auto ok = flushPending(); !ok) return ok;
   if (auto ok = out_.commit(); !ok) return ok;
   finished_ = true;

@@ -32,6 +32,10 @@ struct ConvertOptions {
   Fs264Encoder encoder = Fs264Encoder::nearest;      // how FS264 codes are made
   Durability durability = Durability::sync;          // wait for the disk (map_writer.h)
   bool noClobber = false;                            // refuse an existing OUT (output_file.h)
+  // A legacy OUT ends where POV-Ray's own map ends: no trailer, since a map without one is
+  // read as legacy, so legacy -> fs264 -> legacy can give back POV-Ray's bytes. True keeps the
+  // trailer (and its body CRC) on a legacy OUT too; every other scheme always has it.
+  bool legacyTrailer = false;
   // Set: every direction is a fresh encode of the photon's exact direction from this file
   // (what a POV-Ray with `to` would have stored), not a transcode of the stored code. The file
   // must belong to IN (counts, location CRC: exact_file.h), else OUT is not written.

@@ -39,9 +39,10 @@ class MapWriter {
   // Sections in order: surface then media; exactly `count` records must follow each.
   Result<void> beginSection(Section s, uint64_t count);
   Result<void> write(std::span<const PhotonRecord> records);
-  // Appends the trailer naming `scheme`, flushes, syncs (unless Durability::none) and puts
-  // the file in place.
-  Result<void> finish(DirectionScheme scheme);
+  // Appends the trailer naming `scheme` (unless `trailer` is false: a map as POV-Ray writes
+  // it, which readers take as legacy), flushes, syncs (unless Durability::none) and puts the
+  // file in place.
+  Result<void> finish(DirectionScheme scheme, bool trailer = true);
 
   const std::string& path() const { return out_.name(); }
 
@@ -66,7 +67,8 @@ class MapWriter {
   };
   bool writesInParts() const { return !out_.direct() && sectionsBegun_ == 0 && written_ == 0; }
   Part part(uint64_t at) const;
-  Result<void> finishParts(DirectionScheme scheme, std::span<const Part> parts);
+  Result<void> finishParts(DirectionScheme scheme, std::span<const Part> parts,
+                           bool trailer = true);
 
  private:
   explicit MapWriter(OutputFile out) : out_(std::move(out)) {}
