@@ -17,8 +17,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 povcodec=${POVCODEC:-build/povcodec}
 tolerance=${TOLERANCE:-0.02}
-# A transcoded direction moves by at most legacy's worst case plus FS264's (exact, degrees).
-max_transcode_angle=2.5732
 
 if [[ ${1:-} == --write-baseline ]]; then
   maps=$2
@@ -66,7 +64,9 @@ mkdir -p "$out/fs264"
 "$povcodec" convert "$maps"/*.ph -o "$out/fs264" --to fs264 -q || exit 3
 for map in "$maps"/*.ph; do
   name=$(basename "$map")
-  if ! "$povcodec" compare "$map" "$out/fs264/$name" --max-angle "$max_transcode_angle" >/dev/null; then
+  # compare's default tolerance: the two schemes' exact worst cases together, the furthest a
+  # conversion can move a direction.
+  if ! "$povcodec" compare "$map" "$out/fs264/$name" >/dev/null; then
     echo "regression: $name: conversion changed more than directions, or moved one too far" >&2
     status=1
   fi

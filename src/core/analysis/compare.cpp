@@ -1,5 +1,6 @@
 #include "povcodec/analysis/compare.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "povcodec/codec.h"
@@ -14,7 +15,23 @@ const DirectionCodec& decoderFor(DirectionScheme s, LegacyDecode how) {
   return *findCodec(coderName(s, how, Fs264Encoder::nearest));
 }
 
+// A scheme's worst case: its coder's with this legacy decode, the larger of the two encoders'.
+double worstCaseDeg(DirectionScheme s, LegacyDecode legacyDecode) {
+  double deg = 0;
+  for (RingEncoder e : {RingEncoder::nearest, RingEncoder::rounding})
+    deg = std::max(deg, findCodec(schemeCoder(s, legacyDecode, e))->maxError().maxDeg);
+  return deg;
+}
+
 }  // namespace
+
+ReencodeTolerance reencodeTolerance(DirectionScheme a, DirectionScheme b, LegacyDecode legacyDecode) {
+  ReencodeTolerance t;
+  t.aDeg = worstCaseDeg(a, legacyDecode);
+  t.bDeg = worstCaseDeg(b, legacyDecode);
+  t.deg = t.aDeg + t.bDeg;
+  return t;
+}
 
 Result<CompareReport> compareMaps(const std::string& a, const std::string& b,
                                   const CompareOptions& options) {

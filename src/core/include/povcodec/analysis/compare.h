@@ -37,6 +37,16 @@ struct CompareReport {
   ErrorFigures overall;
 };
 
+// The largest angle a re-encode between schemes a and b can move a direction: the sum of the two
+// schemes' exact worst cases (each coder's maxError, from its cell geometry; a ring-code scheme
+// by the larger of its encoders', so a map converted with either is within it). What compare
+// allows by default between a map and a conversion of it.
+struct ReencodeTolerance {
+  double deg = 0;
+  double aDeg = 0, bDeg = 0;  // the two worst cases, a's and b's
+};
+ReencodeTolerance reencodeTolerance(DirectionScheme a, DirectionScheme b, LegacyDecode legacyDecode);
+
 Result<CompareReport> compareMaps(const std::string& a, const std::string& b,
                                   const CompareOptions& options);
 
