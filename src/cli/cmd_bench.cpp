@@ -251,7 +251,9 @@ Command setupBench(CLI::App& root) {
       ->check(CLI::IsMember({"uniform", "poles", "equator", "all"}))
       ->capture_default_str();
   addChoice(app, "--format", f->format, kFormats,
-            "Output: table (for people), csv or json (data only)")
+            "Output: text (for people), csv or json (data only); table, the old name of text, is "
+            "still accepted",
+            kFormatAliases)
       ->default_str(wordOf(kFormats, f->format));
   app->add_flag("--stability", f->stability,
                 "Run the adversarial-input matrix instead (exit 1 if any cell fails)");

@@ -15,8 +15,22 @@ namespace {
 struct InfoFlags {
   std::vector<std::string> maps;
   ReadFlags read;
-  bool json = false;
+  Format format = Format::table;
 };
+
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& v) {
+  if (v.find_first_of(",\"\n\r") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// One CSV row per map, in the order given; a map that could not be read has its path, its
+// error and exit code, and every other field empty (no data is empty, never 0).
+constexpr const char* kCsvHeader =
+    "path,scheme,scheme_source,byte_order,file_size,trailer,surface,media,distinct_codes,"
+    "codes_defined,kd_tree_ok,error,exit_code";
 
 std::string num(double v) {
   char b[32];
@@ -124,24 +138,61 @@ bool checkKdTree(std::ostream& err, const std::string& path, const MapInfo& info
   return false;
 }
 
+std::string csvRow(const std::string& path, const MapInfo& info, const InfoFlags& f, int code) {
+  const MapLayout& l = info.layout;
+  const bool kdOk = info.surface.kdTree.ok() && info.media.kdTree.ok();
+  std::string row = csvField(path);
+  for (const std::string& v :
+       {std::string(schemeName(l.scheme)), std::string(f.read.schemeSource(l)),
+        std::string(endianName(l.endian)), std::to_string(info.fileSize),
+        std::string(l.trailer ? "true" : "false"), std::to_string(info.surface.count),
+        std::to_string(info.media.count), std::to_string(info.distinctCodes),
+        std::to_string(codesDefined(l.scheme)), std::string(kdOk ? "true" : "false"), std::string(),
+        std::to_string(code)})
+    row += "," + csvField(v);
+  return row;
+}
+
 int run(const InfoFlags& f, std::ostream& out, std::ostream& err) {
   int exit = kOk;
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  if (f.format == Format::csv) out << kCsvHeader << "\n";
   for (const auto& path : f.maps) {
     auto info = mapInfo(path, f.read.options());
     if (!info) {
       err << "povcodec: " << info.error().describe() << "\n";
       exit = kBadInput;
+      // The machine formats carry every input: a failed one with its error and exit code.
+      if (f.format == Format::json)
+        all.push_back({{"format_version", 1},
+                       {"path", path},
+                       {"error", info.error().describe()},
+                       {"exit_code", static_cast<int>(kBadInput)}});
+      if (f.format == Format::csv)
+        out << csvField(path) << ",,,,,,,,,,," << csvField(info.error().describe()) << ","
+            << kBadInput << "\n";
       continue;
     }
-    if (f.json)
-      all.push_back(infoJson(path, *info, f));
-    else
-      printInfo(out, path, *info, f);
+    if (f.format == Format::table) printInfo(out, path, *info, f);  // the report, then the lines
     for (const auto& w : info->warnings) err << "povcodec: " << path << ": warning: " << w << "\n";
-    if (!checkKdTree(err, path, *info) && exit == kOk) exit = kCheckFailed;
+    const bool treeOk = checkKdTree(err, path, *info);
+    if (!treeOk && exit == kOk) exit = kCheckFailed;
+    const int code = treeOk ? kOk : kCheckFailed;
+    switch (f.format) {
+      case Format::json: {
+        auto j = infoJson(path, *info, f);
+        j["exit_code"] = code;
+        all.push_back(std::move(j));
+        break;
+      }
+      case Format::csv:
+        out << csvRow(path, *info, f, code) << "\n";
+        break;
+      case Format::table:
+        break;
+    }
   }
-  if (f.json) out << all.dump(2) << "\n";
+  if (f.format == Format::json) out << all.dump(2) << "\n";
   return exit;
 }
 
@@ -159,7 +210,16 @@ Command setupInfo(CLI::App& root) {
       "byte above 2 is no axis, so it also fails the kd-tree check.");
   app->add_option("maps", f->maps, "Photon maps ('-' for standard input)")->required();
   f->read.add(app);
-  app->add_flag("--json", f->json, "JSON on stdout (an array, one object per map)");
+  addChoice(app, "--format", f->format, kFormats,
+            "Output: text (for people), csv (a row per map, with its path) or json (an array, "
+            "an object per map); csv and json carry every map, one that could not be read "
+            "with its error and exit code. The old spelling --json still works, for one "
+            "release",
+            kFormatAliases)
+      ->default_str(wordOf(kFormats, f->format));
+  app->add_flag_callback(
+         "--json", [f] { f->format = Format::json; }, "Same as --format json")
+      ->group("");
   return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 

@@ -506,12 +506,16 @@ Command setupRender(CLI::App& root) {
   app->footer(kRenderFooter);
   app->add_option("map", f->map, "Photon map (POV-Ray's, or converted by povcodec)")->required();
   auto* truthOption =
-      app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)");
+      app->add_option("--truth", f->truth, "The scene's truth file (scenes/NAME.truth.json)")
+          ->type_name("FILE");
   app->add_option("--exact", f->exact,
                   "Instead of --truth: the map's exact-direction file (POV-Ray's save_exact; "
                   "format in the README), any scene; a file of another map is refused (exit 3)")
-      ->excludes(truthOption);
-  app->add_option("--receiver", f->receiver, "Receiver file (JSON; see below)")->required();
+      ->excludes(truthOption)
+      ->type_name("FILE");
+  app->add_option("--receiver", f->receiver, "Receiver file (JSON; see below)")
+      ->required()
+      ->type_name("FILE");
   app->add_option("--codecs", f->codecs,
                   "Codecs to compare, comma-separated registry names, or a map scheme's name for "
                   "its coder (oct24: oct12-rtn)")
@@ -520,9 +524,13 @@ Command setupRender(CLI::App& root) {
   app->add_option("--size", f->size,
                   "Image size WxH in pixels (default: 200 along the receiver's longer edge, "
                   "square pixels)");
-  app->add_option("--exr", f->exr, "Output EXR")->required();
-  app->add_option("--png", f->png, "Also write the side-by-side preview here (PNG)");
-  addChoice(app, "--format", f->format, kFormats, "Output format of the table")
+  app->add_option("--exr", f->exr, "Output EXR")->required()->type_name("FILE");
+  app->add_option("--png", f->png, "Also write the side-by-side preview here (PNG)")
+      ->type_name("FILE");
+  addChoice(app, "--format", f->format, kFormats,
+            "Output of the table: text (for people), csv or json (data only); table, the "
+            "old name of text, is still accepted",
+            kFormatAliases)
       ->default_str(wordOf(kFormats, f->format));
   app->add_option("--threads", f->threads,
                   "Threads (0: every core); the images do not depend on it")

@@ -2,6 +2,7 @@
 // cells are not in rows, 1-degree latitude strips) with each row's exact worst case, mean error
 // and cell area, and how much of the scheme's code space it uses.
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "commands.h"
@@ -17,7 +18,7 @@ namespace {
 
 struct SchemeFlags {
   std::string scheme;
-  bool csv = false;
+  Format format = Format::table;
   std::string exr;
   int exrHeight = 900;
   OutputFlags output;
@@ -40,10 +41,42 @@ std::string fmt(const char* f, double v) {
 
 constexpr double kDeg2PerSr = kDegPerRad * kDegPerRad;
 
+void printJson(const std::vector<const CoderGeometry*>& g, const SchemeFlags& f,
+               std::ostream& out) {
+  const CoderGeometry& first = *g[0];
+  nlohmann::ordered_json j;
+  j["format_version"] = 1;
+  j["scheme"] = f.scheme;
+  j["codes_defined"] = first.codesDefined;
+  j["code_space"] = codeSpaceSize(first.scheme);
+  j["rows_are_latitude_strips"] = first.rowsAreLatitudeStrips;
+  j["coders"] = nlohmann::ordered_json::array();
+  for (const CoderGeometry* c : g)
+    j["coders"].push_back(
+        {{"codec", c->codec}, {"max_deg", c->maxErrorDeg}, {"mean_deg", c->meanErrorDeg}});
+  j["rows"] = nlohmann::ordered_json::array();
+  for (size_t r = 0; r < first.rows.size(); ++r) {
+    const RowGeometry& row = first.rows[r];
+    nlohmann::ordered_json o = {{"row", row.row},
+                                {"row_code", row.rowCode},
+                                {"lat_deg", row.latDeg},
+                                {"lat_lo_deg", row.latLoDeg},
+                                {"lat_hi_deg", row.latHiDeg},
+                                {"lng_count", row.lngCount},
+                                {"lat_base", row.latBase},
+                                {"cell_area_deg2", row.cellAreaSr * kDeg2PerSr}};
+    for (const CoderGeometry* c : g)
+      o[c->codec] = {{"max_deg", c->rows[r].maxErrorDeg}, {"mean_deg", c->rows[r].meanErrorDeg}};
+    j["rows"].push_back(std::move(o));
+  }
+  out << j.dump(2) << "\n";
+}
+
 void printTable(const std::vector<const CoderGeometry*>& g, const SchemeFlags& f,
                 std::ostream& out) {
   const CoderGeometry& first = *g[0];
-  if (f.csv) {
+  const bool csv = f.format == Format::csv;
+  if (csv) {
     out << "row,row_code,lat_deg,lat_lo_deg,lat_hi_deg,lng_count,lat_base,cell_area_deg2";
     for (const CoderGeometry* c : g)
       out << "," << c->codec << "_max_deg," << c->codec << "_mean_deg";
@@ -91,13 +124,13 @@ void printTable(const std::vector<const CoderGeometry*>& g, const SchemeFlags& f
     char b[160];
     std::snprintf(
         b, sizeof b,
-        f.csv ? "%d,%d,%.6f,%.6f,%.6f,%u,%u,%.6f" : "%5d %5d %9.4f %9.4f %9.4f %10u %9u %10.5f",
+        csv ? "%d,%d,%.6f,%.6f,%.6f,%u,%u,%.6f" : "%5d %5d %9.4f %9.4f %9.4f %10u %9u %10.5f",
         row.row, row.rowCode, row.latDeg, row.latLoDeg, row.latHiDeg, row.lngCount, row.latBase,
         row.cellAreaSr * kDeg2PerSr);
     out << b;
     for (const CoderGeometry* c : g) {
       const RowGeometry& cr = c->rows[r];
-      std::snprintf(b, sizeof b, f.csv ? ",%.6f,%.6f" : " %9.5f %9.5f", cr.maxErrorDeg,
+      std::snprintf(b, sizeof b, csv ? ",%.6f,%.6f" : " %9.5f %9.5f", cr.maxErrorDeg,
                     cr.meanErrorDeg);
       out << b;
     }
@@ -118,7 +151,10 @@ int run(const SchemeFlags& f, std::ostream& out, std::ostream& err) {
     geometry.push_back(g);
     codecs.push_back(c);
   }
-  printTable(geometry, f, out);
+  if (f.format == Format::json)
+    printJson(geometry, f, out);
+  else
+    printTable(geometry, f, out);
   if (!f.exr.empty()) {
     const ErrorImage img = intrinsicErrorImage(codecs, f.exrHeight);
     ExrImage exr{img.width, img.height, {}, {}};
@@ -147,12 +183,20 @@ Command setupScheme(CLI::App& root) {
       "1-degree latitude strips, exact max, sampled mean)");
   app->add_option("scheme", f->scheme, "legacy, fs264, tuned16 or oct24")
       ->required()
-      ->check(CLI::IsMember(schemeNames()));
-  app->add_flag("--csv", f->csv, "CSV on stdout (one line per row) instead of the table");
+      ->transform(CLI::IsMember(schemeNames(), CLI::ignore_case));
+  addChoice(app, "--format", f->format, kFormats,
+            "Output: text (for people), csv (one line per row) or json (data only). The old "
+            "spelling --csv still works, for one release",
+            kFormatAliases)
+      ->default_str(wordOf(kFormats, f->format));
+  app->add_flag_callback(
+         "--csv", [f] { f->format = Format::csv; }, "Same as --format csv")
+      ->group("");
   app->add_option("--exr", f->exr,
                   std::string("Also write the intrinsic error over the sphere as an OpenEXR "
                               "image, one float channel per coder (CODER.error_deg). ") +
-                      kEquirectangularNote);
+                      kEquirectangularNote)
+      ->type_name("FILE");
   app->add_option("--exr-height", f->exrHeight, "Image height in pixels (width is twice it)")
       ->check(CLI::Range(2, 8192))
       ->capture_default_str();

@@ -462,22 +462,26 @@ Command setupStats(CLI::App& root) {
       ->default_str(wordOf(kBandChoices, f->bands));
   app->add_option("--truth", f->truth,
                   "Scene truth file (scenes/NAME.truth.json): compare with each photon's exact "
-                  "direction; photons the scene model cannot explain are counted and left out");
+                  "direction; photons the scene model cannot explain are counted and left out")
+      ->type_name("FILE");
   app->add_option("--exact", f->exact,
                   "Exact-direction file of this map (POV-Ray's save_exact; format in the "
                   "README): compare with each photon's exact direction, any scene, surface and "
                   "media photons apart (labels 'surface ...', 'media ...'); a file of another "
                   "map is refused (exit 3)")
-      ->excludes(app->get_option("--truth"));
+      ->excludes(app->get_option("--truth"))
+      ->type_name("FILE");
   addChoice(app, "--format", f->format, kFormats,
-            "table (for reading), csv (one line per scheme and band) or json; csv and "
-            "json put nothing but data on stdout")
+            "text (for reading), csv (one line per scheme and band) or json; csv and "
+            "json put nothing but data on stdout; table, the old name of text, is still accepted",
+            kFormatAliases)
       ->default_str(wordOf(kFormats, f->format));
   app->add_option("--exr", f->exr,
                   std::string("Also write an OpenEXR image: per comparison the mean error in "
                               "degrees (LABEL.error_deg), and photon_density (photons per "
                               "steradian), pixels by the reference direction. ") +
-                      kEquirectangularNote);
+                      kEquirectangularNote)
+      ->type_name("FILE");
   app->add_option("--exr-height", f->exrHeight, "Image height in pixels (width is twice it)")
       ->check(CLI::Range(2, 8192))
       ->capture_default_str();

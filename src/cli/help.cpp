@@ -26,7 +26,7 @@ const std::vector<CommandHelp>& commandHelp() {
        {"[OPTIONS] MAP..."},
        {{"maps", "MAP"}},
        {{"povcodec info scene.ph", "what the map holds and how its directions are coded"},
-        {"povcodec info --json maps/*.ph", "one JSON object per map"}}},
+        {"povcodec info --format json maps/*.ph", "one JSON object per map, failed ones too"}}},
       {"compare",
        "Compare two maps of the same photons (a map and its conversion)",
        {"[OPTIONS] A B"},
@@ -40,7 +40,7 @@ const std::vector<CommandHelp>& commandHelp() {
        {"[OPTIONS] SCHEME"},
        {{"scheme", "SCHEME"}},
        {{"povcodec scheme fs264", "FS264's rows, worst-case and mean error"},
-        {"povcodec scheme legacy --csv", "legacy's rows as CSV"}}},
+        {"povcodec scheme legacy --format csv", "legacy's rows as CSV"}}},
       {"stats",
        "Angular error and code use of a map's directions by latitude",
        {"[OPTIONS] MAP"},
@@ -58,12 +58,12 @@ const std::vector<CommandHelp>& commandHelp() {
         {"povcodec bench --stability", "the adversarial-input matrix"}}},
       {"render",
        "Estimate the photon light on a receiver with each codec",
-       {"[OPTIONS] MAP"},
+       {"[OPTIONS] --truth FILE --receiver FILE --exr FILE MAP"},
        {{"map", "MAP"}},
-       {{"povcodec render scene.ph --truth scenes/mirror.truth.json",
-         "how far each codec moves the light on the receiver"},
-        {"povcodec render scene.ph --truth scenes/mirror.truth.json --png out.png",
-         "the pictures side by side"}}},
+       {{"povcodec render m.ph --truth t.json --receiver r.json --exr m.exr",
+         "how far each codec moves the light (t.json, r.json: scenes/mirror.*.json)"},
+        {"povcodec render m.ph --exact m.exact --receiver r.json --exr m.exr --png m.png",
+         "from POV-Ray's exact directions, with the pictures side by side"}}},
   };
   return kHelp;
 }
@@ -410,6 +410,11 @@ std::string usageMessage(const CLI::App& root, const CLI::ParseError& error) {
       const std::string option = "--" + o->get_lnames().front();
       const std::string words = valueName(*o);
       const bool choice = words.find('|') != std::string::npos;
+      // A validator of ours says why in words ("'nan' is not a finite number >= 0"): kept.
+      const std::size_t why = what.find(": ");
+      if (!choice && why != std::string::npos && what.find('{') == std::string::npos &&
+          what.find("->") == std::string::npos && what.find("Check") == std::string::npos)
+        return "invalid value for " + option + ": " + what.substr(why + 2) + seeHelp;
       return "invalid value" + (value.empty() ? std::string() : " '" + value + "'") + " for " +
              option + " (" + (choice ? "choose " : "expected ") + words + ")" + seeHelp;
     }

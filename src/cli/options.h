@@ -51,22 +51,28 @@ std::string wordOf(const Words<T>& words, T value) {
   return {};
 }
 
-// A word option held as the value it names: CLI11's IsMember checks the word (--help lists
-// "{a,b,c}", a wrong word is "X not in {a,b,c}", as for the options kept as text), then its
-// Transformer turns the word into the value. Target is T, or a vector of T for a list.
+// A word option held as the value it names: CLI11's IsMember checks the word, in any case
+// (FS264 as the README spells it), then its Transformer turns the word into the value. --help
+// lists the words (help.cpp reads them from the description "{a,b,c}"); `hidden` words are
+// accepted too but not listed (an old spelling kept for a release). Target is T, or a vector of
+// T for a list.
 template <typename Target, typename T>
 CLI::Option* addChoice(CLI::App* app, const std::string& name, Target& target,
-                       const Words<T>& words, const std::string& help) {
-  std::vector<std::string> names;
-  for (const auto& [word, value] : words) names.push_back(word);
-  const CLI::Validator member = CLI::IsMember(names);
-  const CLI::Validator toValue = CLI::Transformer(words);
+                       const Words<T>& words, const std::string& help,
+                       const Words<T>& hidden = {}) {
+  std::vector<std::string> names, shown;
+  Words<T> all = words;
+  all.insert(all.end(), hidden.begin(), hidden.end());
+  for (const auto& [word, value] : all) names.push_back(word);
+  for (const auto& [word, value] : words) shown.push_back(word);
+  const CLI::Validator member = CLI::IsMember(names, CLI::ignore_case);
+  const CLI::Validator toValue = CLI::Transformer(all, CLI::ignore_case);
   CLI::Validator choice(
       [member, toValue](std::string& input) {
         std::string why = member(input);
         return why.empty() ? toValue(input) : why;
       },
-      member.get_description());
+      CLI::IsMember(shown).get_description());
   return app->add_option(name, target, help)->transform(choice)->type_name("TEXT");
 }
 
@@ -77,10 +83,12 @@ inline const Words<DirectionScheme> kSchemeWords = [] {
   return w;
 }();
 
-// --format of stats, compare, render and bench.
+// --format of stats, compare, render and bench: text (for a person; "table", its old name, still
+// accepted), csv or json.
 enum class Format { table, csv, json };
 inline const Words<Format> kFormats = {
-    {"table", Format::table}, {"csv", Format::csv}, {"json", Format::json}};
+    {"text", Format::table}, {"csv", Format::csv}, {"json", Format::json}};
+inline const Words<Format> kFormatAliases = {{"table", Format::table}};
 
 // --bands of stats and compare: 10- or 5-degree bands, or one per FS264 row.
 enum class BandChoice { ten, five, rows };
@@ -106,11 +114,11 @@ struct ReadFlags {
     app->add_option("--from", from,
                     "Direction scheme of the input: auto reads povcodec's trailer (a map without "
                     "one is legacy); a scheme named here overrides it")
-        ->check(CLI::IsMember(schemeNames({"auto"})))
+        ->transform(CLI::IsMember(schemeNames({"auto"}), CLI::ignore_case))
         ->capture_default_str();
     app->add_option("--endian", endian,
                     "Byte order of the input: auto recognises a big-endian map by its counts")
-        ->check(CLI::IsMember({"auto", "little", "big"}))
+        ->transform(CLI::IsMember({"auto", "little", "big"}, CLI::ignore_case))
         ->capture_default_str();
   }
   ReadOptions options() const {

@@ -189,7 +189,7 @@ TEST_F(CommandOnASmallMap, StatsRefusesAnUnknownWordAndTheNumberBehindAWord) {
     return std::string("(accepted)");
   };
   EXPECT_EQ(message({"stats", path, "--bands", "7"}), "--bands: 7 not in {10,5,rows}");
-  EXPECT_EQ(message({"stats", path, "--format", "0"}), "--format: 0 not in {table,csv,json}");
+  EXPECT_EQ(message({"stats", path, "--format", "0"}), "--format: 0 not in {text,csv,json,table}");
   EXPECT_EQ(message({"stats", path, "--section", "2"}), "--section: 2 not in {all,surface,media}");
   EXPECT_EQ(message({"stats", path, "--against", "3"}),
             "--against: 3 not in {legacy,fs264,tuned16,oct24}");
