@@ -82,11 +82,6 @@ int planWork(const ConvertFlags& f, Work* work, std::ostream& err) {
     err << "povcodec: --exact belongs to one map: convert IN OUT --exact FILE\n";
     return kUsage;
   } else {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(f.outDir, ec)) {
-      err << "povcodec: " << f.outDir << ": output folder does not exist\n";
-      return kBadInput;
-    }
     for (const auto& in : f.files) {
       if (in == "-") {
         err << "povcodec: -: standard input cannot be converted into a folder\n";
@@ -96,6 +91,15 @@ int planWork(const ConvertFlags& f, Work* work, std::ostream& err) {
     BatchPlan plan = planBatch(f.files, f.outDir, f.keepPaths);
     for (const std::string& line : plan.clashes) err << "povcodec: " << line << "\n";
     if (!plan.clashes.empty()) return kUsage;
+    // DIR is made as mkdir -p makes it (its parents too; an existing folder is fine), once the
+    // batch is known to be runnable.
+    std::error_code ec;
+    std::filesystem::create_directories(f.outDir, ec);
+    if (ec || !std::filesystem::is_directory(f.outDir, ec)) {
+      err << "povcodec: " << f.outDir << ": cannot create the output folder: "
+          << (ec ? ec.message() : std::string("a file of that name is in the way")) << "\n";
+      return kBadInput;
+    }
     for (auto& job : plan.jobs) work->emplace_back(std::move(job.in), std::move(job.out));
   }
   if (f.keepPaths && f.outDir.empty()) {
@@ -119,16 +123,16 @@ Result<ConvertReport> convertOne(const std::string& in, const std::string& out,
   }
 }
 
-// What a batch leaves: a line per file in the order given (an error line starts "error: "),
-// and the schemes the converted maps were read from.
+// What a batch leaves: the schemes the converted maps were read from, and whether one failed.
 struct BatchResult {
-  std::vector<std::string> lines;
   std::set<DirectionScheme> sources;
   bool anyFailed = false;
 };
 
 // Converts every pair on up to f.jobs threads (default one per core); each file succeeds or
-// fails on its own. A progress bar on err when it is a terminal and there is more than one.
+// fails on its own. Each file's line goes to err in the order given, as soon as every file
+// before it is done, so a batch that is killed has logged what it finished. A progress bar on
+// err when it is a terminal and there is more than one.
 BatchResult convertAll(const Work& work, const ConvertOptions& options, const ConvertFlags& f,
                        std::ostream& err) {
   const unsigned threads = std::max(
@@ -137,7 +141,8 @@ BatchResult convertAll(const Work& work, const ConvertOptions& options, const Co
   std::atomic<size_t> nextJob{0};
   size_t done = 0;
   BatchResult result;
-  result.lines.resize(work.size());
+  std::vector<std::optional<std::string>> lines(work.size());  // unset: not finished
+  size_t printed = 0;
   std::mutex io;
   auto worker = [&] {
     for (size_t j; (j = nextJob++) < work.size();) {
@@ -145,13 +150,16 @@ BatchResult convertAll(const Work& work, const ConvertOptions& options, const Co
       const Result<ConvertReport> r = convertOne(in, out, options, f.keepPaths);
       std::lock_guard lock(io);
       if (r) {
-        result.lines[j] = describe(in, out, *r, f.exact);
+        lines[j] = f.quiet ? std::string() : "povcodec: " + describe(in, out, *r, f.exact) + "\n";
         if (!r->fromExact) result.sources.insert(r->from);  // exact directions: no note
       } else {
         result.anyFailed = true;
-        result.lines[j] = "error: " + r.error().describe();
+        lines[j] = "povcodec: " + r.error().describe() + "\n";  // printed even with -q
       }
       ++done;
+      if (progress && printed < work.size() && lines[printed]) err << "\r\033[K";
+      for (; printed < work.size() && lines[printed]; ++printed) err << *lines[printed];
+      err << std::flush;
       if (progress) {
         const int width = 40;
         const int filled = static_cast<int>(width * done / work.size());
@@ -192,13 +200,6 @@ int run(const ConvertFlags& f, std::ostream& /*out: the maps' bytes go to their 
     options.exact = &*exact;
   }
   const BatchResult result = convertAll(work, options, f, err);
-  // Reports in the order the files were given, whatever order the threads finished in.
-  for (const auto& line : result.lines) {
-    if (line.rfind("error: ", 0) == 0)
-      err << "povcodec: " << line.substr(7) << "\n";
-    else if (!f.quiet)
-      err << "povcodec: " << line << "\n";
-  }
   if (const std::string note = precisionNote(result.sources, options.to); !note.empty())
     err << "povcodec: " << note << "\n";
   return result.anyFailed ? kBadInput : kOk;
@@ -220,9 +221,11 @@ Command setupConvert(CLI::App& root) {
       "FIFO or device is written directly. An OUT that is the input is refused.");
   app->add_option("files", f->files, "IN OUT, or the inputs when -o DIR is given")->required();
   app->add_option("-o,--output-dir", f->outDir,
-                  "Write each IN to DIR/basename(IN); a batch in which two inputs would be "
-                  "written to one file, or an output is an input, is refused before any work "
-                  "(exit 2)");
+                  "Write each IN to DIR/basename(IN), creating DIR and its parents as mkdir -p "
+                  "does; a batch in which two inputs would be written to one file, or an output "
+                  "is an input, is refused before any work (exit 2). Each map's line is printed "
+                  "in the order of the inputs, as soon as every map before it is done")
+      ->type_name("DIR");
   app->add_flag("--keep-paths", f->keepPaths,
                 "With -o DIR: write each IN to DIR/IN, creating IN's folders under DIR "
                 "(d1/x.ph and d2/x.ph to DIR/d1/x.ph and DIR/d2/x.ph)");
@@ -232,7 +235,8 @@ Command setupConvert(CLI::App& root) {
                   "Exact-direction file of IN (POV-Ray's save_exact; format in the README): "
                   "write the map a POV-Ray with --to would have stored, every direction a fresh "
                   "encode of the exact one, every other byte of IN as it is; a file of another "
-                  "map is refused (exit 3) and OUT not written. IN OUT only");
+                  "map is refused (exit 3) and OUT not written. IN OUT only")
+      ->type_name("FILE");
   f->read.add(app);
   addLegacyDecode(app, f->legacyDecode);
   addEncoder(app, f->encoder);

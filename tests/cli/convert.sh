@@ -168,6 +168,31 @@ expect 3 "$POVCODEC" convert "$TMP/a.ph" "$TMP/short.ph" "$TMP/b.ph" -o "$TMP/ba
   fail "batch: good files not all converted, or the bad one left output: $(ls "$TMP/batch")"
 contains "^povcodec: $TMP/short.ph: byte 0: " "$TMP/err"
 cmp -s "$TMP/batch/a.ph" "$TMP/fs.ph" || fail "batch output differs from single conversion"
-expect_error 3 "output folder does not exist" "$POVCODEC" convert "$TMP/a.ph" -o "$TMP/nodir" --to fs264
+# -o DIR makes DIR and its parents, as mkdir -p (issue 26: it used to fail); a file in the way is
+# an error naming DIR.
+expect 0 "$POVCODEC" convert "$TMP/a.ph" -o "$TMP/new/deeper" --to fs264 -q
+cmp -s "$TMP/new/deeper/a.ph" "$TMP/fs.ph" || fail "-o into a new folder: $(ls -R "$TMP/new")"
+: >"$TMP/plain"
+expect_error 3 "^povcodec: $TMP/plain/sub: cannot create the output folder: " \
+  "$POVCODEC" convert "$TMP/a.ph" -o "$TMP/plain/sub" --to fs264
+# A refused batch creates nothing.
+expect 2 "$POVCODEC" convert "$TMP/a.ph" "$TMP/a.ph" -o "$TMP/never" --to fs264
+[[ ! -e "$TMP/never" ]] || fail "a refused batch created its output folder"
+# A batch's line appears as soon as its map is done, not when the batch ends: the second input
+# is a FIFO nobody writes to yet, and the first map's line must already be on stderr.
+mkfifo "$TMP/later.ph"
+"$POVCODEC" convert "$TMP/a.ph" "$TMP/later.ph" -o "$TMP/streamed" --to fs264 -j 1 2>"$TMP/stream.err" &
+batch=$!
+for _ in $(seq 100); do grep -q "a.ph -> " "$TMP/stream.err" && break; sleep 0.1; done
+checks=$((checks + 1))
+grep -q "a.ph -> " "$TMP/stream.err" || fail "the first map's line waited for the batch: $(cat "$TMP/stream.err")"
+cat "$MAP" >"$TMP/later.ph"
+wait "$batch" || fail "the streamed batch failed: $(cat "$TMP/stream.err")"
+rm -f "$TMP/later.ph"
+# Lines in input order, each as soon as every earlier map is done (a killed batch has logged
+# what it finished): with one job, the order of the inputs.
+expect 0 "$POVCODEC" convert "$TMP/b.ph" "$TMP/a.ph" -o "$TMP/ordered" --to fs264 -j 1
+[[ $(grep -c . "$TMP/err") -eq 2 ]] && head -1 "$TMP/err" | grep -q "b.ph -> " &&
+  sed -n 2p "$TMP/err" | grep -q "a.ph -> " || fail "batch lines not in input order: $(cat "$TMP/err")"
 
 finish
