@@ -31,8 +31,8 @@ for sub in convert info compare scheme stats bench render; do
   synopsis "$sub" >"$TMP/synopsis"
   grep -q "^povcodec $sub" "$TMP/synopsis" || { fail "README: no synopsis block for $sub"; continue; }
   "$POVCODEC" "$sub" --help >"$TMP/help"
-  # Option lines of CLI11's help: "  -j,--jobs UINT ..." or "  --to TEXT ...".
-  grep -oE '^  -[^ ]+' "$TMP/help" | sed 's/^  //' | while IFS= read -r names; do
+  # Option lines of the help (src/cli/help.cpp): "  -j, --jobs N ..." or "  --to legacy|...".
+  grep -oE '^  -[A-Za-z0-9-]+(, --[a-z0-9-]+)?' "$TMP/help" | sed 's/^  //; s/, /,/' | while IFS= read -r names; do
     [[ $names == -h,--help ]] && continue
     found=0
     IFS=, read -ra each <<<"$names"
