@@ -1,10 +1,11 @@
 # Stock POV-Ray (3.7, Debian) loading maps that povcodec wrote, for every scene the fixture
 # rendered:
 #  - legacy -> FS264 -> legacy keeps every byte of the map except the direction bytes (17-19 of
-#    each record) and appends povcodec's 32-byte trailer; POV-Ray loads it (load_file) and
+#    each record), with no trailer (a legacy map is POV-Ray's bytes); POV-Ray loads it (load_file) and
 #    renders, within a small difference of the render from the original map (the directions
 #    went through FS264 and back).
-#  - legacy -> legacy is the original map plus the trailer; POV-Ray renders it pixel-identical.
+#  - legacy -> legacy is the original map byte for byte; with --trailer, the original map plus
+#    the trailer, which POV-Ray renders pixel-identical.
 #  - Control: the same render with every direction zeroed differs clearly, so the comparisons
 #    above see the directions.
 source "$SRC/tests/lib.sh"
@@ -58,16 +59,15 @@ print(sum(1 for v in d if v), max(d), "%.4f" % (sum(d) / len(d)))
 PYEOF
 }
 
-# same_but_directions ORIG OUT: OUT is ORIG with only bytes 17-19 of records changed, plus a
-# 32-byte povcodec trailer. Prints how many records' direction bytes changed.
+# same_but_directions ORIG OUT: OUT is ORIG with only bytes 17-19 of records changed, and no
+# trailer. Prints how many records' direction bytes changed.
 same_but_directions() {
   "$PY" - "$1" "$2" <<'PYEOF'
 import struct, sys
 a, b = (open(p, "rb").read() for p in sys.argv[1:3])
 def fail(msg):
     print(msg); sys.exit(1)
-if len(b) != len(a) + 32: fail("size %d, expected %d + 32" % (len(b), len(a)))
-if b[len(a):len(a) + 8] != b"PVCODEC\0": fail("no povcodec trailer after the media section")
+if len(b) != len(a): fail("size %d, expected %d (no trailer)" % (len(b), len(a)))
 s = struct.unpack_from("<i", a, 0)[0]
 m = struct.unpack_from("<i", a, 4 + 20 * s)[0]
 starts = [4 + 20 * i for i in range(s)] + [8 + 20 * s + 20 * i for i in range(m)]

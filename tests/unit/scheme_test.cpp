@@ -115,29 +115,30 @@ std::string helpOf(const std::string& command) {
   return text;
 }
 
-// Every option of the povcodec tool that takes a scheme offers every row: its --help line lists
-// the name among the choices.
+// Every option of the povcodec tool that takes a scheme offers every row: its --help line (the
+// first that starts with it: the option's own, not a description naming it) lists the name among
+// the choices, "--to legacy|fs264|tuned16|oct24" (src/cli/help.cpp).
 TEST(SchemeTable, EverySchemeOptionOfTheToolOffersEveryRow) {
   const struct {
     const char* command;
     const char* option;  // as the help line starts, after the indent
   } options[] = {{"convert", "--to"},     {"convert", "--from"},   {"stats", "--against"},
                  {"info", "--from"},      {"render", "--from"},    {"compare", "--from "},
-                 {"compare", "--from-a"}, {"compare", "--from-b"}, {"scheme", "scheme"}};
+                 {"compare", "--from-a"}, {"compare", "--from-b"}, {"scheme", "SCHEME"}};
   for (const auto& o : options) {
     const std::string help = helpOf(o.command);
     std::string line;
     for (size_t at = 0; at < help.size();) {
       const size_t end = std::min(help.find('\n', at), help.size());
       const std::string l = help.substr(at, end - at);
-      if (l.find_first_not_of(' ') != std::string::npos &&
+      if (line.empty() && l.find_first_not_of(' ') != std::string::npos &&
           l.substr(l.find_first_not_of(' ')).starts_with(o.option))
         line = l;
       at = end + 1;
     }
     ASSERT_FALSE(line.empty()) << "povcodec " << o.command << " --help has no " << o.option;
     for (const SchemeInfo& s : kSchemes)
-      EXPECT_TRUE(std::regex_search(line, std::regex("[{,]" + std::string(s.name) + "[,}-]")))
+      EXPECT_TRUE(std::regex_search(line, std::regex("[ |,]" + std::string(s.name) + "([|, .]|$)")))
           << "povcodec " << o.command << " " << o.option << " does not offer " << s.name << ": "
           << line;
   }
