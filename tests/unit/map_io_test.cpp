@@ -605,6 +605,7 @@ TEST(MapReader, ReadAllOnTwoWorkersMatchesNext) {
     test::writeBytes(dir.file("in.ph"), test::syntheticMapBytes(s, m));
     ConvertOptions o;
     o.to = DirectionScheme::legacy;  // the same records, with a trailer and its body CRC
+    o.legacyTrailer = true;
     ASSERT_TRUE(convertMap(dir.file("in.ph"), dir.file("t.ph"), o));
     for (const char* name : {"in.ph", "t.ph"}) {
       const auto want = readAll(dir.file(name));
