@@ -243,7 +243,8 @@ Command setupBench(CLI::App& root) {
   app->add_option("--codecs", f->codecs,
                   "Comma-separated codec names (default: all; --list), or a map scheme's name for "
                   "its coder (oct24: oct12-rtn)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->type_name("NAME,...");
   app->add_option("--count", f->count, "Directions per set for the error statistics")
       ->check(CLI::Range(size_t(1), size_t(100000000)))
       ->capture_default_str();
@@ -251,7 +252,9 @@ Command setupBench(CLI::App& root) {
       ->check(CLI::IsMember({"uniform", "poles", "equator", "all"}))
       ->capture_default_str();
   addChoice(app, "--format", f->format, kFormats,
-            "Output: table (for people), csv or json (data only)")
+            "Output: text (for people), csv or json (data only); table, the old name of text, is "
+            "still accepted",
+            kFormatAliases)
       ->default_str(wordOf(kFormats, f->format));
   app->add_flag("--stability", f->stability,
                 "Run the adversarial-input matrix instead (exit 1 if any cell fails)");

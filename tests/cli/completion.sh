@@ -26,8 +26,8 @@ lacks() { grep -qxF -- "$1" "$TMP/offered" && fail "$2: '$1' offered"; return 0;
 
 complete -p povcodec | grep -q -- '-F _povcodec' || fail "the script does not register _povcodec for povcodec"
 
-# The commands: exactly the Subcommands of --help, and those starting with what is typed.
-"$POVCODEC" --help | awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 }' >"$TMP/commands"
+# The commands: exactly the Commands of --help, and those starting with what is typed.
+"$POVCODEC" --help | awk '/^[A-Za-z].*:$/ { on = ($0 ~ /^Commands:/); next } on && /^  [a-z]/ { print $1 }' >"$TMP/commands"
 [[ $(wc -l <"$TMP/commands") -ge 7 ]] || fail "povcodec --help lists $(wc -l <"$TMP/commands") commands"
 offers ""
 same_as "$TMP/commands" "povcodec <TAB>"
@@ -40,7 +40,7 @@ same_as "$TMP/top" "povcodec --<TAB>"
 
 # Each command's options: every name its --help lists, and nothing else.
 while IFS= read -r cmd; do
-  "$POVCODEC" "$cmd" --help | grep -oE '^  -[^ ]+' | sed 's/^  //' | tr ',' '\n' >"$TMP/options"
+  "$POVCODEC" "$cmd" --help | grep -oE '^  -[^ ,]+(, -[^ ,]+)*' | sed 's/^  //; s/, /\n/g' >"$TMP/options"
   offers "$cmd" -
   same_as "$TMP/options" "povcodec $cmd -<TAB>"
 done <"$TMP/commands"
@@ -62,7 +62,7 @@ printf '%s\n' auto legacy fs264 tuned16 oct24 >"$TMP/from"
 same_as "$TMP/from" "info --from <TAB>"
 offers scheme ""
 same_as "$TMP/schemes" "scheme <TAB>"
-# ENUM choices ({centre->1,edge->0}): the names only.
+# A choice of words (centre|edge), as for the schemes.
 offers stats m.ph --legacy-decode ""
 printf '%s\n' centre edge >"$TMP/decode"
 same_as "$TMP/decode" "stats --legacy-decode <TAB>"

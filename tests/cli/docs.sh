@@ -29,7 +29,7 @@ synopsis() {
     on && /^```/ { if (inblock) exit; inblock = 1; next }
     inblock' "$SRC/docs/commands.md"
 }
-"$POVCODEC" --help | awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 }' >"$TMP/commands"
+"$POVCODEC" --help | awk '/^[A-Za-z].*:$/ { on = ($0 ~ /^Commands:/); next } on && /^  [a-z]/ { print $1 }' >"$TMP/commands"
 [[ $(wc -l <"$TMP/commands") -ge 7 ]] || fail "povcodec --help lists $(wc -l <"$TMP/commands") commands"
 while IFS= read -r sub; do
   # The README's line for it, linking its section.
@@ -38,8 +38,8 @@ while IFS= read -r sub; do
   synopsis "$sub" >"$TMP/synopsis"
   grep -q "^povcodec $sub" "$TMP/synopsis" || { fail "docs/commands.md: no synopsis block for $sub"; continue; }
   "$POVCODEC" "$sub" --help >"$TMP/help"
-  # Option lines of CLI11's help: "  -j,--jobs UINT ..." or "  --to TEXT ...".
-  grep -oE '^  -[^ ]+' "$TMP/help" | sed 's/^  //' | while IFS= read -r names; do
+  # Option lines of the help (src/cli/help.cpp): "  -j, --jobs N ..." or "  --to legacy|...".
+  grep -oE '^  -[A-Za-z0-9-]+(, --[a-z0-9-]+)?' "$TMP/help" | sed 's/^  //; s/, /,/' | while IFS= read -r names; do
     [[ $names == -h,--help ]] && continue
     found=0
     IFS=, read -ra each <<<"$names"

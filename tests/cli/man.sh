@@ -6,21 +6,21 @@ source "$SRC/tests/lib.sh"
 man_dir=$(dirname "$POVCODEC")/man
 [[ -f $man_dir/povcodec.1 ]] || { fail "no $man_dir/povcodec.1: the build makes the man pages"; finish; exit 1; }
 
-"$POVCODEC" --help | awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 }' >"$TMP/commands"
+"$POVCODEC" --help | awk '/^[A-Za-z].*:$/ { on = ($0 ~ /^Commands:/); next } on && /^  [a-z]/ { print $1 }' >"$TMP/commands"
 { echo povcodec.1; sed 's/.*/povcodec-&.1/' "$TMP/commands"; } | sort >"$TMP/want-pages"
 (cd "$man_dir" && ls -- *.1) | sort >"$TMP/pages"
 cmp -s "$TMP/want-pages" "$TMP/pages" ||
   fail "man pages $(tr '\n' ' ' <"$TMP/pages")are not povcodec's and its commands' $(tr '\n' ' ' <"$TMP/want-pages")"
 checks=$((checks + 1))
 
-# The option names of a --help (CLI11's "  -o,--output-dir TEXT ..." lines), one a line.
-help_options() { grep -oE '^  -[^ ]+' | sed 's/^  //' | tr ',' '\n' | sort -u; }
+# The option names of a --help (its "  -o, --output-dir DIR ..." lines), one a line.
+help_options() { grep -oE '^  -[^ ,]+(, -[^ ,]+)*' | sed 's/^  //; s/, /\n/g' | sort -u; }
 # The option names of a page: the tags of its .TP paragraphs that start with a dash, roff's
 # escapes (\fB, \fR, \- ...) removed.
 page_options() {
   awk 'tag { print; tag = 0 } /^\.TP/ { tag = 1 }' "$1" |
-    sed -e 's/\\f[BIRP]//g' -e 's/\\[/,]//g' -e 's/\\-/-/g' | awk '{ print $1 }' |
-    tr ',' '\n' | grep -E '^-' | sort -u
+    sed -e 's/\\f[BIRP]//g' -e 's/\\[/,]//g' -e 's/\\-/-/g' |
+    awk '{ for (i = 1; i <= NF; i++) if ($i ~ /^-/) { sub(/,$/, "", $i); print $i } }' | sort -u
 }
 # same_options PAGE WHAT: the page's options are exactly those of --help on stdin.
 same_options() {

@@ -1,10 +1,11 @@
 # Stock POV-Ray (3.7, Debian) loading maps that povcodec wrote, for every scene the fixture
 # rendered:
 #  - legacy -> FS264 -> legacy keeps every byte of the map except the direction bytes (17-19 of
-#    each record) and appends povcodec's 32-byte trailer; POV-Ray loads it (load_file) and
+#    each record), with no trailer (a legacy map is POV-Ray's bytes); POV-Ray loads it (load_file) and
 #    renders, within a small difference of the render from the original map (the directions
 #    went through FS264 and back).
-#  - legacy -> legacy is the original map plus the trailer; POV-Ray renders it pixel-identical.
+#  - legacy -> legacy is the original map byte for byte; with --trailer, the original map plus
+#    the trailer, which POV-Ray renders pixel-identical.
 #  - Control: the same render with every direction zeroed differs clearly, so the comparisons
 #    above see the directions.
 source "$SRC/tests/lib.sh"
@@ -58,16 +59,15 @@ print(sum(1 for v in d if v), max(d), "%.4f" % (sum(d) / len(d)))
 PYEOF
 }
 
-# same_but_directions ORIG OUT: OUT is ORIG with only bytes 17-19 of records changed, plus a
-# 32-byte povcodec trailer. Prints how many records' direction bytes changed.
+# same_but_directions ORIG OUT: OUT is ORIG with only bytes 17-19 of records changed, and no
+# trailer. Prints how many records' direction bytes changed.
 same_but_directions() {
   "$PY" - "$1" "$2" <<'PYEOF'
 import struct, sys
 a, b = (open(p, "rb").read() for p in sys.argv[1:3])
 def fail(msg):
     print(msg); sys.exit(1)
-if len(b) != len(a) + 32: fail("size %d, expected %d + 32" % (len(b), len(a)))
-if b[len(a):len(a) + 8] != b"PVCODEC\0": fail("no povcodec trailer after the media section")
+if len(b) != len(a): fail("size %d, expected %d (no trailer)" % (len(b), len(a)))
 s = struct.unpack_from("<i", a, 0)[0]
 m = struct.unpack_from("<i", a, 4 + 20 * s)[0]
 starts = [4 + 20 * i for i in range(s)] + [8 + 20 * s + 20 * i for i in range(m)]
@@ -103,7 +103,7 @@ done
 [[ ${#scenes[@]} -ge 6 ]] || fail "expected the fixture's six scene maps in $SCENE_MAPS, found ${#scenes[@]}"
 
 # Maps to render, per scene: orig (the fixture's), back (legacy -> FS264 -> legacy), trailer
-# (legacy -> legacy: the original plus povcodec's trailer) and zero (the control).
+# (legacy -> legacy --trailer: the original plus povcodec's trailer) and zero (the control).
 for name in "${scenes[@]}"; do
   orig=$SCENE_MAPS/$name.ph
   d=$TMP/$name
@@ -118,11 +118,15 @@ for name in "${scenes[@]}"; do
     fail "$name: legacy -> fs264 -> legacy: $changed"
     rm -f "$d/back.ph"
   fi
-  expect 0 "$POVCODEC" convert "$orig" "$d/trailer.ph" --to legacy -q
+  # legacy -> legacy is POV-Ray's own bytes; with --trailer, those bytes and the trailer.
+  expect 0 "$POVCODEC" convert "$orig" "$d/same.ph" --to legacy -q
+  checks=$((checks + 1))
+  cmp -s "$orig" "$d/same.ph" || fail "$name: legacy -> legacy is not byte for byte the original"
+  expect 0 "$POVCODEC" convert "$orig" "$d/trailer.ph" --to legacy --trailer -q
   checks=$((checks + 1))
   if ! cmp -s "$orig" <(head -c "$(stat -c %s "$orig")" "$d/trailer.ph") ||
      [[ $(stat -c %s "$d/trailer.ph") -ne $(($(stat -c %s "$orig") + 32)) ]]; then
-    fail "$name: legacy -> legacy is not the original map plus a 32-byte trailer"
+    fail "$name: legacy -> legacy --trailer is not the original map plus a 32-byte trailer"
     rm -f "$d/trailer.ph"
   fi
   zero_directions "$orig" "$d/zero.ph"

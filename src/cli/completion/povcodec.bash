@@ -1,32 +1,31 @@
 # bash completion for povcodec (installed as share/bash-completion/completions/povcodec).
 # Everything it offers is read, at each completion, from the --help of the povcodec being
 # completed (the word typed, so ./build/povcodec completes from that build): the commands from
-# `povcodec --help`, a command's options and their choices from `povcodec CMD --help` (CLI11's
-# `--to TEXT:{legacy,fs264,...}`), so it cannot drift from the options it completes. A value
+# `povcodec --help`, a command's options and their choices from `povcodec CMD --help`
+# (`--to legacy|fs264|...`), so it cannot drift from the options it completes. A value
 # without choices, and every other word, completes as a file name.
 
 # Prints the option names of the help text on stdin, one a line; with an option name as $1,
 # prints instead the choices of that option's value ("-" for a flag, nothing for a free value).
 _povcodec_options() {
-  local want=${1-} line names rest n choices
+  local want=${1-} line names value n
   while IFS= read -r line; do
-    # CLI11's option lines: two spaces, the names ("-o,--output-dir"), then one space and the
-    # value's type, or two or more spaces and the description (a flag).
-    [[ $line =~ ^\ \ (-[^\ ]+)(.*)$ ]] || continue
-    names=${BASH_REMATCH[1]} rest=${BASH_REMATCH[2]}
+    # The option lines: two spaces, the names ("-o, --output-dir"), then one space and the
+    # value's name (FILE, N, or its choices "text|csv|json"), or two or more spaces and the
+    # description, or the end of the line (a flag).
+    [[ $line =~ ^\ \ (-[^\ ,]+(,\ -[^\ ,]+)*)(\ ([^\ ]+))? ]] || continue
+    names=${BASH_REMATCH[1]//,/} value=${BASH_REMATCH[4]}
     if [[ -z $want ]]; then
-      printf '%s\n' ${names//,/ }
+      printf '%s\n' $names
       continue
     fi
-    for n in ${names//,/ }; do
+    for n in $names; do
       [[ $n == "$want" ]] || continue
-      if [[ ! $rest =~ ^\ [A-Z] ]]; then
+      if [[ -z $value ]]; then
         echo -
-      elif [[ $rest =~ \{([^}]*)\} ]]; then
-        # {a,b} or ENUM's {centre->1,edge->0}: the names before any "->".
-        choices=${BASH_REMATCH[1]}
-        choices=$(printf '%s\n' ${choices//,/ } | sed 's/->.*//')
-        printf '%s\n' $choices
+      elif [[ $value == *\|* ]]; then
+        value=${value%...}  # a repeatable choice ("legacy|fs264...")
+        printf '%s\n' ${value//|/ }
       fi
       return 0
     done
@@ -56,8 +55,8 @@ _povcodec() {
     if [[ $cur == -* ]]; then
       mapfile -t COMPREPLY < <(compgen -W "$(_povcodec_options <<<"$help")" -- "$cur")
     else
-      # The command names: the two-space-indented words of the Subcommands section.
-      values=$(awk '/^[A-Za-z].*:$/ { on = ($0 ~ /^Subcommands:/); next }
+      # The command names: the two-space-indented words of the Commands section.
+      values=$(awk '/^[A-Za-z].*:$/ { on = ($0 ~ /^Commands:/); next }
                     on && /^  [a-z]/ { print $1 }' <<<"$help")
       mapfile -t COMPREPLY < <(compgen -W "$values" -- "$cur")
     fi
@@ -88,10 +87,12 @@ _povcodec() {
     mapfile -t COMPREPLY < <(compgen -W "$(_povcodec_options <<<"$help")" -- "$cur")
     return 0
   fi
-  # A positional with choices (scheme NAME): its "Positionals:" line, as for an option.
-  values=$(awk '/^Positionals:/ { on = 1; next } /^[A-Za-z].*:$/ { on = 0 }
-                on && /^  [a-z]/ && match($0, /\{[^}]*\}/) { print substr($0, RSTART + 1, RLENGTH - 2) }' \
-             <<<"$help" | tr ',' '\n')
+  # A positional with choices (scheme SCHEME): its "Arguments:" line lists them in words
+  # ("legacy, fs264, tuned16 or oct24").
+  values=$(awk '/^Arguments:/ { on = 1; next } /^[A-Za-z].*:$/ { on = 0 }
+                on && /^  [A-Z]/ { sub(/^  [^ ]+ +/, "")
+                  if ($0 ~ /^[a-z0-9]+(, [a-z0-9]+)* or [a-z0-9]+$/) { gsub(/,| or/, ""); print } }' \
+             <<<"$help" | tr ' ' '\n')
   if [[ -n $values ]]; then
     mapfile -t COMPREPLY < <(compgen -W "$values" -- "$cur")
     return 0

@@ -15,9 +15,9 @@ trap 'rm -rf "$tmp"' EXIT
 version=$("$povcodec" --version | sed -n '1s/^povcodec //p')
 [[ -n $version ]] || { echo "make_man_pages.sh: $povcodec --version printed no version" >&2; exit 1; }
 
-# "NAME  description" lines of the Subcommands section (continuation lines are indented more).
+# "NAME  description" lines of the Commands section (continuation lines are indented more).
 "$povcodec" --help >"$tmp/help"
-awk '/^[A-Za-z].*:$/ { on = ($0 ~ /^Subcommands:/); next }
+awk '/^[A-Za-z].*:$/ { on = ($0 ~ /^Commands:/); next }
      on && /^  [a-z]/ { name = $1; sub(/^  [a-z]+ +/, ""); print name "\t" $0 }' "$tmp/help" >"$tmp/commands"
 [[ -s $tmp/commands ]] || { echo "make_man_pages.sh: $povcodec --help lists no commands" >&2; exit 1; }
 
@@ -36,7 +36,12 @@ spaced() {
   awk 'NR == FNR { if (match($0, /^          +[^ ]/) && (col == 0 || RLENGTH - 1 < col)) col = RLENGTH - 1; next }
        /^  -/ && col && length($0) > col && substr($0, col, 1) == " " && substr($0, col - 1, 1) != " " {
          $0 = substr($0, 1, col) " " substr($0, col + 1) }
-       { print }' "$1" "$1"
+       { print }' "$1" "$1" |
+    # A second usage line ("       povcodec CMD ...") as help2man's "  or:" continuation, so it
+    # joins the SYNOPSIS instead of starting the DESCRIPTION.
+    awk 'NR == 1 && /^Usage:/ { usage = 1; print; next }
+         usage && /^       povcodec / { sub(/^       /, "   or: "); print; next }
+         { usage = 0; print }'
 }
 
 # The commands' pages: help2man runs a wrapper named povcodec-CMD that prints its --help.
@@ -59,7 +64,8 @@ done <"$tmp/commands"
   echo ".BR povray-povcodec (1),"
   echo ".BR povray (1)"
 } >"$tmp/povcodec.h2m"
-top=$(sed -n '1s/^povcodec: //p' "$tmp/help")
+# The description: the first paragraph after the usage lines, joined.
+top=$(awk '/^$/ { if (seen) exit; started = 1; next } started { printf "%s%s", seen ? " " : "", $0; seen = 1 }' "$tmp/help")
 mkdir "$tmp/top"
 spaced "$tmp/help" >"$tmp/help.spaced"
 printf '#!/bin/sh\ncat "%s"\n' "$tmp/help.spaced" >"$tmp/top/povcodec"

@@ -145,7 +145,8 @@ class RecordTranslator {
 // gain. The split is readAll's: part 0 from the surface count, the media count in the part
 // where the media section starts (with no media photon, at the end of the last).
 Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
-                                     const RecordTranslator& translator, ConvertReport report) {
+                                     const RecordTranslator& translator, bool trailer,
+                                     ConvertReport report) {
   constexpr int kWorkers = 2;
   const MapLayout& layout = reader.layout();
   const uint64_t s = layout.surfaceCount, m = *layout.mediaCount, split = (s + m) / 2;
@@ -179,7 +180,7 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
     report.surface += t.surface;
     report.media += t.media;
   }
-  POVCODEC_RETURN_IF_ERROR(writer.finishParts(report.to, parts));
+  POVCODEC_RETURN_IF_ERROR(writer.finishParts(report.to, parts, trailer));
   return report;
 }
 
@@ -338,8 +339,9 @@ class ChunkBuffers {
 // The one loop: read a chunk, translate it, hand its write to the thread behind, while the next
 // chunk is read into another buffer. `out` names OUT in a task's internal error.
 Result<ConvertReport> convertInOrder(MapReader& reader, MapWriter& writer,
-                                     const RecordTranslator& translator, ExactMatch* match,
-                                     const std::string& out, ConvertReport report) {
+                                     const RecordTranslator& translator, bool trailer,
+                                     ExactMatch* match, const std::string& out,
+                                     ConvertReport report) {
   const MapLayout& layout = reader.layout();
   ChunkBuffers buffers;
   // Declared after the buffers (and the writer, the caller's): destroyed (joined) first, so no
@@ -377,7 +379,7 @@ Result<ConvertReport> convertInOrder(MapReader& reader, MapWriter& writer,
     if (report.media == 0)
       behind.post([&writer] { return writer.beginSection(Section::media, 0); });
     const DirectionScheme to = report.to;
-    behind.post([&writer, to] { return writer.finish(to); });
+    behind.post([&writer, to, trailer] { return writer.finish(to, trailer); });
   }
   if (auto ok = behind.drain(); !ok) {
     Error e = ok.error();
@@ -417,9 +419,12 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
   }
   POVCODEC_ASSIGN_OR_RETURN(MapWriter writer,
                             MapWriter::create(out, layout.endian, outputRules(in, options)));
+  // A legacy OUT goes without the trailer unless asked (ConvertOptions::legacyTrailer).
+  const bool trailer = report.to != DirectionScheme::legacy || options.legacyTrailer;
   if (!match && translator.byTable() && reader.readsInParallel(2) && writer.writesInParts())
-    return convertInParts(reader, writer, translator, report);
-  return convertInOrder(reader, writer, translator, match ? &*match : nullptr, out, report);
+    return convertInParts(reader, writer, translator, trailer, report);
+  return convertInOrder(reader, writer, translator, trailer, match ? &*match : nullptr, out,
+                        report);
 }
 
 }  // namespace povcodec
