@@ -3,9 +3,9 @@
 
 #include <atomic>
 #include <filesystem>
-#include <iostream>
 #include <mutex>
 #include <optional>
+#include <ostream>
 #include <set>
 #include <system_error>
 #include <thread>
@@ -23,7 +23,7 @@ namespace {
 struct ConvertFlags {
   std::vector<std::string> files;
   std::string outDir;
-  std::string to;
+  DirectionScheme to = DirectionScheme::legacy;  // required
   std::string exact;
   ReadFlags read;
   LegacyDecode legacyDecode = LegacyDecode::centre;
@@ -33,6 +33,7 @@ struct ConvertFlags {
   bool noSync = false;
   bool noClobber = false;
   bool keepPaths = false;
+  bool trailer = false;
 };
 
 std::string describe(const std::string& in, const std::string& out, const ConvertReport& r,
@@ -62,98 +63,108 @@ std::string precisionNote(const std::set<DirectionScheme>& sources, DirectionSch
          " is for maps shot by a POV-Ray patched for it, or written with convert --exact)";
 }
 
-int run(const ConvertFlags& f) {
-  ConvertOptions options;
-  options.to = kSchemeNames.at(f.to);
-  options.read = f.read.options();
-  options.legacyDecode = f.legacyDecode;
-  options.encoder = f.encoder;
-  options.durability = f.noSync ? Durability::none : Durability::sync;
-  options.noClobber = f.noClobber;
+using Work = std::vector<std::pair<std::string, std::string>>;  // (input, output)
 
-  // Pairs of (input, output).
-  std::vector<std::pair<std::string, std::string>> work;
+// The (input, output) pairs of IN OUT, or of IN... -o DIR; kOk, or the exit code of a refusal
+// (one line on err each; a batch with a clash is refused whole, before any work).
+int planWork(const ConvertFlags& f, Work* work, std::ostream& err) {
   if (f.outDir.empty()) {
     if (f.files.size() != 2) {
-      std::cerr
-          << "povcodec: convert takes IN OUT, or IN... -o DIR (see povcodec convert --help)\n";
+      err << "povcodec: convert takes IN OUT, or IN... -o DIR (see povcodec convert --help)\n";
       return kUsage;
     }
     if (f.files[1].empty()) {
-      std::cerr << "povcodec: OUT is an empty name (see povcodec convert --help)\n";
+      err << "povcodec: OUT is an empty name (see povcodec convert --help)\n";
       return kUsage;
     }
-    work.emplace_back(f.files[0], f.files[1]);
+    work->emplace_back(f.files[0], f.files[1]);
   } else if (!f.exact.empty()) {
-    std::cerr << "povcodec: --exact belongs to one map: convert IN OUT --exact FILE\n";
+    err << "povcodec: --exact belongs to one map: convert IN OUT --exact FILE\n";
     return kUsage;
   } else {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(f.outDir, ec)) {
-      std::cerr << "povcodec: " << f.outDir << ": output folder does not exist\n";
-      return kBadInput;
-    }
     for (const auto& in : f.files) {
       if (in == "-") {
-        std::cerr << "povcodec: -: standard input cannot be converted into a folder\n";
+        err << "povcodec: -: standard input cannot be converted into a folder\n";
         return kUsage;
       }
     }
-    // Before any work: a batch with two inputs for one output, or an output over an input,
-    // is refused whole (nothing written).
     BatchPlan plan = planBatch(f.files, f.outDir, f.keepPaths);
-    for (const std::string& line : plan.clashes) std::cerr << "povcodec: " << line << "\n";
+    for (const std::string& line : plan.clashes) err << "povcodec: " << line << "\n";
     if (!plan.clashes.empty()) return kUsage;
-    for (auto& job : plan.jobs) work.emplace_back(std::move(job.in), std::move(job.out));
+    // DIR is made as mkdir -p makes it (its parents too; an existing folder is fine), once the
+    // batch is known to be runnable.
+    std::error_code ec;
+    std::filesystem::create_directories(f.outDir, ec);
+    if (ec || !std::filesystem::is_directory(f.outDir, ec)) {
+      err << "povcodec: " << f.outDir << ": cannot create the output folder: "
+          << (ec ? ec.message() : std::string("a file of that name is in the way")) << "\n";
+      return kBadInput;
+    }
+    for (auto& job : plan.jobs) work->emplace_back(std::move(job.in), std::move(job.out));
   }
   if (f.keepPaths && f.outDir.empty()) {
-    std::cerr << "povcodec: --keep-paths needs -o DIR\n";
+    err << "povcodec: --keep-paths needs -o DIR\n";
     return kUsage;
   }
+  return kOk;
+}
 
-  std::optional<ExactDirections> exact;
-  if (!f.exact.empty()) {
-    if (!readExactOption(f.exact, &exact)) return kBadInput;
-    options.exact = &*exact;
+// One file's conversion; an exception (out of memory) fails this file, not the batch.
+Result<ConvertReport> convertOne(const std::string& in, const std::string& out,
+                                 const ConvertOptions& options, bool keepPaths) {
+  try {
+    std::error_code ec;
+    const auto parent = std::filesystem::path(out).parent_path();
+    if (keepPaths && !parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (ec) return fail(parent.string(), "cannot create the folder: " + ec.message());
+    return convertMap(in, out, options);
+  } catch (const std::exception& e) {
+    return fail(out, std::string("internal error: ") + e.what());
   }
+}
 
-  // Batch conversions run on every core; each file succeeds or fails on its own.
+// What a batch leaves: the schemes the converted maps were read from, and whether one failed.
+struct BatchResult {
+  std::set<DirectionScheme> sources;
+  bool anyFailed = false;
+};
+
+// Converts every pair on up to f.jobs threads (default one per core); each file succeeds or
+// fails on its own. Each file's line goes to err in the order given, as soon as every file
+// before it is done, so a batch that is killed has logged what it finished. A progress bar on
+// err when it is a terminal and there is more than one.
+BatchResult convertAll(const Work& work, const ConvertOptions& options, const ConvertFlags& f,
+                       std::ostream& err) {
   const unsigned threads = std::max(
       1u, std::min<unsigned>(f.jobs ? f.jobs : std::thread::hardware_concurrency(), work.size()));
   const bool progress = work.size() > 1 && !f.quiet && ::isatty(STDERR_FILENO);
   std::atomic<size_t> nextJob{0};
-  std::atomic<size_t> done{0};
-  std::atomic<bool> anyFailed{false};
-  std::vector<std::string> lines(work.size());
-  std::set<DirectionScheme> sources;  // of the maps converted
+  size_t done = 0;
+  BatchResult result;
+  std::vector<std::optional<std::string>> lines(work.size());  // unset: not finished
+  size_t printed = 0;
   std::mutex io;
   auto worker = [&] {
     for (size_t j; (j = nextJob++) < work.size();) {
       const auto& [in, out] = work[j];
-      Result<ConvertReport> r = fail(out, "not converted");
-      try {
-        std::error_code ec;
-        const auto parent = std::filesystem::path(out).parent_path();
-        if (f.keepPaths && !parent.empty()) std::filesystem::create_directories(parent, ec);
-        r = ec ? fail(parent.string(), "cannot create the folder: " + ec.message())
-               : convertMap(in, out, options);
-      } catch (const std::exception& e) {  // out of memory: this file fails, not the batch
-        r = fail(out, std::string("internal error: ") + e.what());
-      }
+      const Result<ConvertReport> r = convertOne(in, out, options, f.keepPaths);
       std::lock_guard lock(io);
       if (r) {
-        lines[j] = describe(in, out, *r, f.exact);
-        if (!r->fromExact) sources.insert(r->from);  // exact directions: no note
+        lines[j] = f.quiet ? std::string() : "povcodec: " + describe(in, out, *r, f.exact) + "\n";
+        if (!r->fromExact) result.sources.insert(r->from);  // exact directions: no note
       } else {
-        anyFailed = true;
-        lines[j] = "error: " + r.error().describe();
+        result.anyFailed = true;
+        lines[j] = "povcodec: " + r.error().describe() + "\n";  // printed even with -q
       }
       ++done;
+      if (progress && printed < work.size() && lines[printed]) err << "\r\033[K";
+      for (; printed < work.size() && lines[printed]; ++printed) err << *lines[printed];
+      err << std::flush;
       if (progress) {
         const int width = 40;
         const int filled = static_cast<int>(width * done / work.size());
-        std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
-                  << done << "/" << work.size() << std::flush;
+        err << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done
+            << "/" << work.size() << std::flush;
       }
     }
   };
@@ -166,17 +177,32 @@ int run(const ConvertFlags& f) {
   }
   worker();
   for (auto& t : pool) t.join();
-  if (progress) std::cerr << "\r\033[K";
-  // Reports in the order the files were given, whatever order the threads finished in.
-  for (const auto& line : lines) {
-    if (line.rfind("error: ", 0) == 0)
-      std::cerr << "povcodec: " << line.substr(7) << "\n";
-    else if (!f.quiet)
-      std::cerr << "povcodec: " << line << "\n";
+  if (progress) err << "\r\033[K";
+  return result;
+}
+
+int run(const ConvertFlags& f, std::ostream& /*out: the maps' bytes go to their files*/,
+        std::ostream& err) {
+  ConvertOptions options;
+  options.to = f.to;
+  options.read = f.read.options();
+  options.legacyDecode = f.legacyDecode;
+  options.encoder = f.encoder;
+  options.durability = f.noSync ? Durability::none : Durability::sync;
+  options.noClobber = f.noClobber;
+  options.legacyTrailer = f.trailer;
+
+  Work work;
+  if (const int refused = planWork(f, &work, err); refused != kOk) return refused;
+  std::optional<ExactDirections> exact;
+  if (!f.exact.empty()) {
+    if (!readExactOption(f.exact, &exact, err)) return kBadInput;
+    options.exact = &*exact;
   }
-  if (const std::string note = precisionNote(sources, options.to); !note.empty())
-    std::cerr << "povcodec: " << note << "\n";
-  return anyFailed ? kBadInput : kOk;
+  const BatchResult result = convertAll(work, options, f, err);
+  if (const std::string note = precisionNote(result.sources, options.to); !note.empty())
+    err << "povcodec: " << note << "\n";
+  return result.anyFailed ? kBadInput : kOk;
 }
 
 }  // namespace
@@ -195,21 +221,22 @@ Command setupConvert(CLI::App& root) {
       "FIFO or device is written directly. An OUT that is the input is refused.");
   app->add_option("files", f->files, "IN OUT, or the inputs when -o DIR is given")->required();
   app->add_option("-o,--output-dir", f->outDir,
-                  "Write each IN to DIR/basename(IN); a batch in which two inputs would be "
-                  "written to one file, or an output is an input, is refused before any work "
-                  "(exit 2)");
+                  "Write each IN to DIR/basename(IN), creating DIR and its parents as mkdir -p "
+                  "does; a batch in which two inputs would be written to one file, or an output "
+                  "is an input, is refused before any work (exit 2). Each map's line is printed "
+                  "in the order of the inputs, as soon as every map before it is done")
+      ->type_name("DIR");
   app->add_flag("--keep-paths", f->keepPaths,
                 "With -o DIR: write each IN to DIR/IN, creating IN's folders under DIR "
                 "(d1/x.ph and d2/x.ph to DIR/d1/x.ph and DIR/d2/x.ph)");
   app->add_flag("-n,--no-clobber", f->noClobber, "Refuse an existing OUT (exit 3, OUT untouched)");
-  app->add_option("--to", f->to, "Direction scheme to write")
-      ->required()
-      ->check(CLI::IsMember(schemeNames()));
+  addChoice(app, "--to", f->to, kSchemeWords, "Direction scheme to write")->required();
   app->add_option("--exact", f->exact,
-                  "Exact-direction file of IN (POV-Ray's save_exact; format in the README): "
+                  "Exact-direction file of IN (POV-Ray's save_exact; format in docs/format.md): "
                   "write the map a POV-Ray with --to would have stored, every direction a fresh "
                   "encode of the exact one, every other byte of IN as it is; a file of another "
-                  "map is refused (exit 3) and OUT not written. IN OUT only");
+                  "map is refused (exit 3) and OUT not written. IN OUT only")
+      ->type_name("FILE");
   f->read.add(app);
   addLegacyDecode(app, f->legacyDecode);
   addEncoder(app, f->encoder);
@@ -219,8 +246,12 @@ Command setupConvert(CLI::App& root) {
                 "Do not wait for OUT to reach the disk (no fsync). Faster; OUT still appears "
                 "whole or not at all to other programs, but an operating system crash soon "
                 "after can leave it empty or damaged. For batches followed by one `sync`.");
+  app->add_flag("--trailer", f->trailer,
+                "With --to legacy: end OUT with povcodec's trailer (its body CRC lets povcodec "
+                "check the map). Without it a legacy OUT is POV-Ray's own bytes; every other "
+                "scheme always has the trailer");
   app->add_flag("-q,--quiet", f->quiet, "No per-file report on stderr (errors are still printed)");
-  return {app, [f] { return run(*f); }};
+  return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 
 }  // namespace povcodec::cli

@@ -1,7 +1,7 @@
 // povcodec info: what a map holds (scheme, counts, size, bounds, flux, kd-tree, codes).
 #include <cstdio>
-#include <iostream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 
 #include "commands.h"
 #include "options.h"
@@ -15,8 +15,22 @@ namespace {
 struct InfoFlags {
   std::vector<std::string> maps;
   ReadFlags read;
-  bool json = false;
+  Format format = Format::table;
 };
+
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& v) {
+  if (v.find_first_of(",\"\n\r") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// One CSV row per map, in the order given; a map that could not be read has its path, its
+// error and exit code, and every other field empty (no data is empty, never 0).
+constexpr const char* kCsvHeader =
+    "path,scheme,scheme_source,byte_order,file_size,trailer,surface,media,distinct_codes,"
+    "codes_defined,kd_tree_ok,error,exit_code";
 
 std::string num(double v) {
   char b[32];
@@ -71,71 +85,114 @@ nlohmann::ordered_json sectionJson(const SectionInfo& s) {
   return j;
 }
 
-int run(const InfoFlags& f) {
+nlohmann::ordered_json infoJson(const std::string& path, const MapInfo& info, const InfoFlags& f) {
+  const MapLayout& l = info.layout;
+  nlohmann::ordered_json j;
+  j["format_version"] = 1;
+  j["path"] = path;
+  j["scheme"] = schemeName(l.scheme);
+  j["scheme_source"] = f.read.schemeSource(l);
+  j["byte_order"] = endianName(l.endian);
+  j["file_size"] = info.fileSize;
+  j["trailer"] = l.trailer.has_value();
+  j["surface"] = sectionJson(info.surface);
+  j["media"] = sectionJson(info.media);
+  j["distinct_codes"] = info.distinctCodes;
+  j["distinct_undefined_codes"] = info.distinctUndefinedCodes;
+  j["codes_defined"] = codesDefined(l.scheme);
+  j["warnings"] = info.warnings;
+  return j;
+}
+
+void printInfo(std::ostream& out, const std::string& path, const MapInfo& info,
+               const InfoFlags& f) {
+  const MapLayout& l = info.layout;
+  out << path << "\n";
+  out << "  scheme: " << schemeName(l.scheme) << " (" << f.read.schemeSource(l) << ")\n";
+  out << "  byte order: " << endianName(l.endian) << "-endian\n";
+  out << "  file size: " << info.fileSize << " bytes\n";
+  printSection(out, "surface", info.surface);
+  printSection(out, "media", info.media);
+  // Of the codes the scheme defines; legacy codes POV-Ray never writes are counted apart
+  // (they are not among the defined ones, and would take the share past 100%).
+  const uint64_t defined = info.distinctCodes - info.distinctUndefinedCodes;
+  const double pct = 100.0 * defined / codesDefined(l.scheme);
+  out << "  distinct direction codes: " << defined << " of " << codesDefined(l.scheme)
+      << " defined (" << num(pct) << "%)";
+  if (info.distinctUndefinedCodes)
+    out << ", and " << info.distinctUndefinedCodes << " distinct codes POV-Ray never writes";
+  out << "\n";
+}
+
+// The kd-tree line is a check (README, exit codes): a record order POV-Ray's loader would take
+// as its tree but that is not the tree it builds fails, after the report. True when it held.
+bool checkKdTree(std::ostream& err, const std::string& path, const MapInfo& info) {
+  std::string notTree;
+  for (const auto* s : {&info.surface, &info.media})
+    if (!s->kdTree.ok())
+      notTree +=
+          std::string(notTree.empty() ? "" : " and ") + (s == &info.surface ? "surface" : "media");
+  if (notTree.empty()) return true;
+  err << "povcodec: " << path << ": kd-tree check failed: the " << notTree
+      << " record order is not the tree POV-Ray builds (its loader does not rebuild it)\n";
+  return false;
+}
+
+std::string csvRow(const std::string& path, const MapInfo& info, const InfoFlags& f, int code) {
+  const MapLayout& l = info.layout;
+  const bool kdOk = info.surface.kdTree.ok() && info.media.kdTree.ok();
+  std::string row = csvField(path);
+  for (const std::string& v :
+       {std::string(schemeName(l.scheme)), std::string(f.read.schemeSource(l)),
+        std::string(endianName(l.endian)), std::to_string(info.fileSize),
+        std::string(l.trailer ? "true" : "false"), std::to_string(info.surface.count),
+        std::to_string(info.media.count), std::to_string(info.distinctCodes),
+        std::to_string(codesDefined(l.scheme)), std::string(kdOk ? "true" : "false"), std::string(),
+        std::to_string(code)})
+    row += "," + csvField(v);
+  return row;
+}
+
+int run(const InfoFlags& f, std::ostream& out, std::ostream& err) {
   int exit = kOk;
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  if (f.format == Format::csv) out << kCsvHeader << "\n";
   for (const auto& path : f.maps) {
     auto info = mapInfo(path, f.read.options());
     if (!info) {
-      std::cerr << "povcodec: " << info.error().describe() << "\n";
+      err << "povcodec: " << info.error().describe() << "\n";
       exit = kBadInput;
+      // The machine formats carry every input: a failed one with its error and exit code.
+      if (f.format == Format::json)
+        all.push_back({{"format_version", 1},
+                       {"path", path},
+                       {"error", info.error().describe()},
+                       {"exit_code", static_cast<int>(kBadInput)}});
+      if (f.format == Format::csv)
+        out << csvField(path) << ",,,,,,,,,,," << csvField(info.error().describe()) << ","
+            << kBadInput << "\n";
       continue;
     }
-    const MapLayout& l = info->layout;
-    const char* schemeSource = l.schemeFromTrailer     ? "from povcodec trailer"
-                               : f.read.from != "auto" ? "from --from"
-                                                       : "no trailer: POV-Ray's own format";
-    if (f.json) {
-      nlohmann::ordered_json j;
-      j["format_version"] = 1;
-      j["path"] = path;
-      j["scheme"] = schemeName(l.scheme);
-      j["scheme_source"] = schemeSource;
-      j["byte_order"] = endianName(l.endian);
-      j["file_size"] = info->fileSize;
-      j["trailer"] = l.trailer.has_value();
-      j["surface"] = sectionJson(info->surface);
-      j["media"] = sectionJson(info->media);
-      j["distinct_codes"] = info->distinctCodes;
-      j["distinct_undefined_codes"] = info->distinctUndefinedCodes;
-      j["codes_defined"] = codesDefined(l.scheme);
-      j["warnings"] = info->warnings;
-      all.push_back(j);
-    } else {
-      std::cout << path << "\n";
-      std::cout << "  scheme: " << schemeName(l.scheme) << " (" << schemeSource << ")\n";
-      std::cout << "  byte order: " << endianName(l.endian) << "-endian\n";
-      std::cout << "  file size: " << info->fileSize << " bytes\n";
-      printSection(std::cout, "surface", info->surface);
-      printSection(std::cout, "media", info->media);
-      // Of the codes the scheme defines; legacy codes POV-Ray never writes are counted apart
-      // (they are not among the defined ones, and would take the share past 100%).
-      const uint64_t defined = info->distinctCodes - info->distinctUndefinedCodes;
-      const double pct = 100.0 * defined / codesDefined(l.scheme);
-      std::cout << "  distinct direction codes: " << defined << " of " << codesDefined(l.scheme)
-                << " defined (" << num(pct) << "%)";
-      if (info->distinctUndefinedCodes)
-        std::cout << ", and " << info->distinctUndefinedCodes
-                  << " distinct codes POV-Ray never writes";
-      std::cout << "\n";
-    }
-    for (const auto& w : info->warnings)
-      std::cerr << "povcodec: " << path << ": warning: " << w << "\n";
-    // The kd-tree line is a check (README, exit codes): a record order POV-Ray's loader would
-    // take as its tree but that is not the tree it builds is exit 1, after the report.
-    std::string notTree;
-    for (const auto* s : {&info->surface, &info->media})
-      if (!s->kdTree.ok())
-        notTree += std::string(notTree.empty() ? "" : " and ") +
-                   (s == &info->surface ? "surface" : "media");
-    if (!notTree.empty()) {
-      std::cerr << "povcodec: " << path << ": kd-tree check failed: the " << notTree
-                << " record order is not the tree POV-Ray builds (its loader does not rebuild "
-                   "it)\n";
-      if (exit == kOk) exit = kCheckFailed;
+    if (f.format == Format::table) printInfo(out, path, *info, f);  // the report, then the lines
+    for (const auto& w : info->warnings) err << "povcodec: " << path << ": warning: " << w << "\n";
+    const bool treeOk = checkKdTree(err, path, *info);
+    if (!treeOk && exit == kOk) exit = kCheckFailed;
+    const int code = treeOk ? kOk : kCheckFailed;
+    switch (f.format) {
+      case Format::json: {
+        auto j = infoJson(path, *info, f);
+        j["exit_code"] = code;
+        all.push_back(std::move(j));
+        break;
+      }
+      case Format::csv:
+        out << csvRow(path, *info, f, code) << "\n";
+        break;
+      case Format::table:
+        break;
     }
   }
-  if (f.json) std::cout << all.dump(2) << "\n";
+  if (f.format == Format::json) out << all.dump(2) << "\n";
   return exit;
 }
 
@@ -153,8 +210,17 @@ Command setupInfo(CLI::App& root) {
       "byte above 2 is no axis, so it also fails the kd-tree check.");
   app->add_option("maps", f->maps, "Photon maps ('-' for standard input)")->required();
   f->read.add(app);
-  app->add_flag("--json", f->json, "JSON on stdout (an array, one object per map)");
-  return {app, [f] { return run(*f); }};
+  addChoice(app, "--format", f->format, kFormats,
+            "Output: text (for people), csv (a row per map, with its path) or json (an array, "
+            "an object per map); csv and json carry every map, one that could not be read "
+            "with its error and exit code. The old spelling --json still works, for one "
+            "release",
+            kFormatAliases)
+      ->default_str(wordOf(kFormats, f->format));
+  app->add_flag_callback(
+         "--json", [f] { f->format = Format::json; }, "Same as --format json")
+      ->group("");
+  return {app, [f](std::ostream& out, std::ostream& err) { return run(*f, out, err); }};
 }
 
 }  // namespace povcodec::cli

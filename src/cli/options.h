@@ -7,8 +7,10 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "povcodec/analysis/latitude_bands.h"
 #include "povcodec/analysis/scheme_geometry.h"
 #include "povcodec/codecs/legacy.h"
 #include "povcodec/format/convert.h"
@@ -38,6 +40,72 @@ inline std::vector<std::string> codecNamesOf(const std::vector<std::string>& nam
   return v;
 }
 
+// The words an option takes and the value each names, in the order --help lists them.
+template <typename T>
+using Words = std::vector<std::pair<std::string, T>>;
+
+template <typename T>
+std::string wordOf(const Words<T>& words, T value) {
+  for (const auto& [word, v] : words)
+    if (v == value) return word;
+  return {};
+}
+
+// A word option held as the value it names: CLI11's IsMember checks the word, in any case
+// (FS264 as the README spells it), then its Transformer turns the word into the value. --help
+// lists the words (help.cpp reads them from the description "{a,b,c}"); `hidden` words are
+// accepted too but not listed (an old spelling kept for a release). Target is T, or a vector of
+// T for a list.
+template <typename Target, typename T>
+CLI::Option* addChoice(CLI::App* app, const std::string& name, Target& target,
+                       const Words<T>& words, const std::string& help,
+                       const Words<T>& hidden = {}) {
+  std::vector<std::string> names, shown;
+  Words<T> all = words;
+  all.insert(all.end(), hidden.begin(), hidden.end());
+  for (const auto& [word, value] : all) names.push_back(word);
+  for (const auto& [word, value] : words) shown.push_back(word);
+  const CLI::Validator member = CLI::IsMember(names, CLI::ignore_case);
+  const CLI::Validator toValue = CLI::Transformer(all, CLI::ignore_case);
+  CLI::Validator choice(
+      [member, toValue](std::string& input) {
+        std::string why = member(input);
+        return why.empty() ? toValue(input) : why;
+      },
+      CLI::IsMember(shown).get_description());
+  return app->add_option(name, target, help)->transform(choice)->type_name("TEXT");
+}
+
+// The schemes as option words (--to, --against), in schemeNames' order.
+inline const Words<DirectionScheme> kSchemeWords = [] {
+  Words<DirectionScheme> w;
+  for (const std::string& name : schemeNames()) w.emplace_back(name, findScheme(name)->id);
+  return w;
+}();
+
+// --format of stats, compare, render and bench: text (for a person; "table", its old name, still
+// accepted), csv or json.
+enum class Format { table, csv, json };
+inline const Words<Format> kFormats = {
+    {"text", Format::table}, {"csv", Format::csv}, {"json", Format::json}};
+inline const Words<Format> kFormatAliases = {{"table", Format::table}};
+
+// --bands of stats and compare: 10- or 5-degree bands, or one per FS264 row.
+enum class BandChoice { ten, five, rows };
+inline const Words<BandChoice> kBandChoices = {
+    {"10", BandChoice::ten}, {"5", BandChoice::five}, {"rows", BandChoice::rows}};
+inline LatitudeBands latitudeBands(BandChoice c) {
+  switch (c) {
+    case BandChoice::rows:
+      return LatitudeBands::fs264Rows();
+    case BandChoice::five:
+      return LatitudeBands::uniform(5);
+    case BandChoice::ten:
+      break;
+  }
+  return LatitudeBands::uniform(10);
+}
+
 // --from auto|legacy|fs264|tuned16|oct24 and --endian auto|little|big, filling ReadOptions.
 struct ReadFlags {
   std::string from = "auto";
@@ -46,11 +114,11 @@ struct ReadFlags {
     app->add_option("--from", from,
                     "Direction scheme of the input: auto reads povcodec's trailer (a map without "
                     "one is legacy); a scheme named here overrides it")
-        ->check(CLI::IsMember(schemeNames({"auto"})))
+        ->transform(CLI::IsMember(schemeNames({"auto"}), CLI::ignore_case))
         ->capture_default_str();
     app->add_option("--endian", endian,
                     "Byte order of the input: auto recognises a big-endian map by its counts")
-        ->check(CLI::IsMember({"auto", "little", "big"}))
+        ->transform(CLI::IsMember({"auto", "little", "big"}, CLI::ignore_case))
         ->capture_default_str();
   }
   ReadOptions options() const {
@@ -59,6 +127,12 @@ struct ReadFlags {
     if (endian == "little") o.endian = Endian::little;
     if (endian == "big") o.endian = Endian::big;
     return o;
+  }
+  // Where a map's scheme came from, as info and stats print it.
+  const char* schemeSource(const MapLayout& l) const {
+    return l.schemeFromTrailer ? "from povcodec trailer"
+           : from != "auto"    ? "from --from"
+                               : "no trailer: POV-Ray's own format";
   }
 };
 

@@ -14,7 +14,9 @@ bool parseScheme(std::string_view name, DirectionScheme* out) {
 }
 
 std::vector<std::string> schemeNames(std::vector<std::string> first) {
-  for (const SchemeInfo& s : kSchemes) first.emplace_back(s.name);
+  for (bool current : {true, false})
+    for (const SchemeInfo& s : kSchemes)
+      if (s.current == current) first.emplace_back(s.name);
   return first;
 }
 

@@ -32,6 +32,10 @@ struct ConvertOptions {
   Fs264Encoder encoder = Fs264Encoder::nearest;      // how FS264 codes are made
   Durability durability = Durability::sync;          // wait for the disk (map_writer.h)
   bool noClobber = false;                            // refuse an existing OUT (output_file.h)
+  // A legacy OUT ends where POV-Ray's own map ends: no trailer, since a map without one is
+  // read as legacy, so legacy -> fs264 -> legacy can give back POV-Ray's bytes. True keeps the
+  // trailer (and its body CRC) on a legacy OUT too; every other scheme always has it.
+  bool legacyTrailer = false;
   // Set: every direction is a fresh encode of the photon's exact direction from this file
   // (what a POV-Ray with `to` would have stored), not a transcode of the stored code. The file
   // must belong to IN (counts, location CRC: exact_file.h), else OUT is not written.
@@ -69,7 +73,8 @@ void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legac
                     Fs264Encoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out);
 
 // Converts IN to OUT ("-" for standard input or output). OUT is written atomically
-// (map_writer.h); IN is never modified. OUT naming the same file as IN is refused.
+// (map_writer.h); IN is never modified. OUT naming the same file as IN or as the exact file
+// (ConvertOptions::exact) is refused.
 // On a direct OUT (a pipe, FIFO or device) the last chunk of records is held back until the
 // whole input, trailer and body CRC included, has been read and checked: a conversion that
 // fails leaves a stream whose counts promise more records than follow, which povcodec and

@@ -19,9 +19,4 @@ uint32_t crc32Update(uint32_t crc, const void* data, uint64_t size);
 // checksummed apart chain in file order.
 uint32_t crc32Combine(uint32_t crcA, uint32_t crcB, uint64_t bytesB);
 
-// crc32Update's earlier name (tests/unit/map_io_test.cpp still spells it so).
-inline uint32_t crc32Fast(uint32_t crc, const void* data, uint64_t size) {
-  return crc32Update(crc, data, size);
-}
-
 }  // namespace povcodec

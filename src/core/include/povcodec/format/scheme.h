@@ -128,7 +128,8 @@ constexpr const SchemeInfo* findScheme(std::string_view name) {
 std::string_view schemeName(DirectionScheme s);  // "unknown" for an id no row has
 bool parseScheme(std::string_view name, DirectionScheme* out);
 
-// Every scheme's name in id order, after `first` (e.g. "auto"): an option's choices.
+// Every scheme's name after `first` (e.g. "auto"): an option's choices. In id order, the
+// superseded ones (tuned16-v1) last.
 std::vector<std::string> schemeNames(std::vector<std::string> first = {});
 
 // The coder (a codec registry name) that reads and writes scheme `s`, given how legacy codes are
