@@ -51,7 +51,11 @@
 //     half a row gap of the horizon to exactly horizontal, which POV-Ray's gather then drops
 //     from a floor: issue 28). The two rows astride the equator are mirror images, lined up
 //     (rectangular cells): the search starts from a pair (a, n0), n0 = 400 .. 560 codes, at the
-//     highest a keeping their strip's worst case <= R, and at 97% and 94% of it. With
+//     highest a keeping their strip's worst case <= R, and at 97% and 94% of it; the next row
+//     goes to 3a, so that row 0 sits in the middle of its latitude cell [0, 2a], as FS264's
+//     first row does (0.4 degrees in 0 .. 0.8): a row below the middle decodes the directions
+//     just above the horizon too flat, and POV-Ray weighs a photon grazing a floor by about its
+//     elevation (docs/render-impact.md). With
 //     --equator-row it searches as it did for the first tuned16 table (tuned16-v1, kept for
 //     reading old maps): a row on the equator of 400 .. 470 codes (even: the total is then even).
 //     Beam width 4: the 4 best partial tables with distinct last rows go on at each step.
@@ -559,6 +563,16 @@ class BeamSearch {
     return c;
   }
 
+  // Without an equator row, the row after the first pair (a, -a) goes to 3a: row 0's cell is
+  // then [0, 2a] with its code in the middle, as FS264's first rows sit in theirs (half a row
+  // height above the equator). A row below the middle of its cell decodes the directions just
+  // above the horizon too flat, and POV-Ray's gather, weighing a floor photon by its cosine
+  // to the normal, renders them too dark (docs/render-impact.md, the horizon scene).
+  std::optional<double> pinnedLatitude(const Partial& p) const {
+    if (equatorRow_ || p.rows.size() != 1) return std::nullopt;
+    return 3 * p.rows[0].lat;
+  }
+
   // The largest feasible latitude for the next row (n, off), or nullopt: from 2R above down in
   // steps of R/10 to the first feasible one, then bisection.
   std::optional<double> highestLatitude(const Partial& p, uint32_t n, double off) const {
@@ -584,13 +598,14 @@ class BeamSearch {
   // The feasible child of (n, off) with the lowest score: golden section on
   // [base + 0.55 (top - base), top], top the highest feasible latitude.
   std::optional<Partial> bestChild(const Partial& p, uint32_t n, double off) const {
-    const std::optional<double> top = highestLatitude(p, n, off);
-    if (!top) return std::nullopt;
     auto at = [&](double lat) -> std::optional<Partial> {
       const Row r{lat, n, off};
       if (!feasible(p, r)) return std::nullopt;
       return child(p, r);
     };
+    if (const std::optional<double> pinned = pinnedLatitude(p)) return at(*pinned);
+    const std::optional<double> top = highestLatitude(p, n, off);
+    if (!top) return std::nullopt;
     auto cost = [](const std::optional<Partial>& c) { return c ? c->score : 1e300; };
     constexpr double kGolden = 0.6180339887498949;
     double a = p.rows.back().lat + 0.55 * (*top - p.rows.back().lat), b = *top;
@@ -621,7 +636,7 @@ class BeamSearch {
   // with the least error.
   void closeWithRest(const Partial& p, std::vector<Partial>& out) const {
     const int64_t rest = (*exact_ - p.codes) / 2;
-    if (rest < 2 || rest > 400) return;
+    if (rest < 2 || rest > 400 || pinnedLatitude(p)) return;
     const double base = p.rows.back().lat;
     std::optional<Partial> best;
     for (bool pole : {true, false}) {

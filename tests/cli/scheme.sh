@@ -9,15 +9,16 @@ contains "^  fs264-seed: max 0.6459[0-9]+ deg \(exact: " "$TMP/out"
 # Row 113, the first north of the equator: 458 codes from code 32768.
 contains "^  113   113    0.4000    0.0000    0.8000        458     32768" "$TMP/out"
 
-# tuned16 (tuned16.h): 238 rows, none on the equator, one coder (nearest, float table). Its
-# exact max with that table is 0.500614 (0.500612 with the trig centres, tuned16.h), mean
-# 0.300764.
+# tuned16 (tuned16.h): 244 rows, none on the equator, one coder (nearest, float table). Its
+# exact max with that table is 0.509852 (0.509850 with the trig centres, tuned16.h), mean
+# 0.300748.
 expect 0 "$POVCODEC" scheme tuned16
-contains "^tuned16: 238 rows, 65536 of 65536 codes defined \(100.0% of the 16-bit code space\)$" "$TMP/out"
-contains "^  tuned16: max 0.500614 deg \(exact: .*mean 0.30076[0-9]+ deg over the sphere$" "$TMP/out"
-# Row 119, the first north of the equator (its mirror, row 118, the last south of it): 440
-# codes from code 32768, its cell from the equator up, its worst case the sphere's.
-contains "^  119   119    0.2885    0.0000    0.6831        440     32768    0.5589[0-9]   0.5006[0-9]   0.2890[0-9]$" "$TMP/out"
+contains "^tuned16: 244 rows, 65536 of 65536 codes defined \(100.0% of the 16-bit code space\)$" "$TMP/out"
+contains "^  tuned16: max 0.509852 deg \(exact: .*mean 0.30074[0-9]+ deg over the sphere$" "$TMP/out"
+# Row 122, the first north of the equator (its mirror, row 121, the last south of it): 440
+# codes from code 32768, its cell from the equator up to twice its latitude (centred in it, as
+# FS264's row 113 is in 0 .. 0.8 above), its worst case the sphere's.
+contains "^  122   122    0.2860    0.0000    0.5721        440     32768    0.4802[0-9]   0.5094[0-9]   0.2698[0-9]$" "$TMP/out"
 # Horizon safety (horizon.h): no direction within 1 degree of the horizon decoded onto it or
 # across it, for tuned16 and both FS264 coders; legacy's theta byte 0 flattens them all.
 contains "^    horizon: 0 of 262144 directions within 1 deg of it lost \(0 decoded onto it, 0 across it\)$" "$TMP/out"
@@ -45,7 +46,7 @@ base_columns = ["row", "row_code", "lat_deg", "lat_lo_deg", "lat_hi_deg", "lng_c
                 "cell_area_deg2"]
 for path, rows_, codes, coders in ((sys.argv[1], 226, 65536, ("fs264-nearest", "fs264-seed")),
                                    (sys.argv[2], 127, 32131, ("legacy-edge", "legacy-centre")),
-                                   (sys.argv[3], 238, 65536, ("tuned16",))):
+                                   (sys.argv[3], 244, 65536, ("tuned16",))):
     header = open(path).readline().strip().split(",")
     assert header == base_columns + [c + s for c in coders for s in ("_max_deg", "_mean_deg")], header
     rows = list(csv.DictReader(open(path)))
@@ -70,7 +71,7 @@ grep -aq "tuned16.error_deg" "$TMP/t16.exr" || fail "no tuned16.error_deg channe
 
 # An unknown scheme is a usage error, one line naming the ones there are.
 expect_error 2 "scheme" "$POVCODEC" scheme octahedral
-expect_error 2 "tuned17 not in \{legacy,fs264,tuned16-v1,oct24,tuned16\}" "$POVCODEC" scheme tuned17
+expect_error 2 "tuned17 not in \{legacy,fs264,oct24,tuned16,tuned16-v1\}" "$POVCODEC" scheme tuned17
 expect_error 3 "cannot create a file in .*no/such/dir: No such file or directory" "$POVCODEC" scheme legacy --exr "$TMP/no/such/dir/x.exr"
 
 finish

@@ -71,8 +71,9 @@ for r in rows:
 PYEOF
 
 # A tuned16 map (converted here from the real mirror map): stats knows tuned16's own floor per
-# band: every band's worst case within 3e-6 of the scheme's 0.500614 (float table) and none
-# above it, band means 0.28 to 0.31 (the polar bands lowest).
+# band: no band's worst case above the scheme's 0.509852 (float table), the bands from 30 degrees
+# up reach it within 3e-6, the others (where the search left room) 0.49 or more; band means 0.28
+# to 0.31 (the polar bands lowest).
 expect 0 "$POVCODEC" convert --to tuned16 "$MIRROR" "$TMP/mirror16.ph"
 expect 0 "$POVCODEC" stats "$TMP/mirror16.ph" --truth "$TRUTH" --format csv
 "$PY" - "$TMP/out" <<'PYEOF' || fail "tuned16 intrinsic figures"
@@ -81,7 +82,9 @@ rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["measure"] == "stored"
 assert len(rows) == 18 and all(r["scheme"] == "tuned16" for r in rows), rows
 for r in rows:
     assert r["intrinsic_max_deg"] and r["intrinsic_mean_deg"], r
-    assert 0.500611 <= float(r["intrinsic_max_deg"]) <= 0.5006145, r
+    assert 0.49 <= float(r["intrinsic_max_deg"]) <= 0.5098525, r
+    if abs(float(r["lat_lo_deg"]) + 5) >= 35:
+        assert float(r["intrinsic_max_deg"]) >= 0.509849, r
     assert 0.28 < float(r["intrinsic_mean_deg"]) < 0.31, r
 PYEOF
 

@@ -9,7 +9,7 @@ source "$SRC/tests/lib.sh"
 source "$SRC/tests/povray/lib/patched_povray.sh"
 
 # The intrinsic means over the sphere (povcodec scheme NAME; README): fs264 0.3019,
-# tuned16 0.3002, oct24 0.0209, legacy with POV-Ray's edge decode 0.9786. The mirror scene's
+# tuned16 0.3007, oct24 0.0209, legacy with POV-Ray's edge decode 0.9786. The mirror scene's
 # 4390 photons sample a small part of the sphere: allow 0.02 degrees (legacy: 0.05, oct24:
 # 0.005) either way.
 declare -A MEAN=([fs264]=0.302 [tuned16]=0.300 [oct24]=0.0209 [legacy]=0.98)

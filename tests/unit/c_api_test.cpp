@@ -207,7 +207,7 @@ TEST(CApi, PerPhotonRoundTripWithinTheSchemesBound) {
   };
   // The exact worst cases (fs264.h, tuned16.h; legacy.h: 2.0044 for the double-width cell),
   // plus the float tables' 5e-8 rad.
-  for (Case c : {Case{POVCODEC_FS264, 0.568875}, Case{POVCODEC_TUNED16, 0.500615},
+  for (Case c : {Case{POVCODEC_FS264, 0.568875}, Case{POVCODEC_TUNED16, 0.509853},
                  Case{POVCODEC_LEGACY, 2.0045}, Case{POVCODEC_OCT24, 0.05939}}) {
     test::Rng rng(17 + c.scheme);
     double worst = 0;

@@ -91,9 +91,9 @@ std::vector<uint8_t> tuned16ChecksumBytes(const Tuned16Table& t) {
 }
 
 TEST(Crc32, Tuned16TableChecksumIsItsRowCountsThenHalfCellOffsets) {
-  ASSERT_EQ(tuned16Table().lngCount.size(), 238u);
+  ASSERT_EQ(tuned16Table().lngCount.size(), 244u);
   const std::vector<uint8_t> b = tuned16ChecksumBytes(tuned16Table());
-  EXPECT_EQ(crcOf(b), 0xe6707043u);
+  EXPECT_EQ(crcOf(b), 0x4758e0f9u);
   EXPECT_EQ(schemeTableChecksum(DirectionScheme::tuned16), crcOf(b));
   ASSERT_EQ(tuned16V1Table().lngCount.size(), 243u);
   const std::vector<uint8_t> v1 = tuned16ChecksumBytes(tuned16V1Table());

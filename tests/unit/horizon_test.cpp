@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "codecs/ring_code_private.h"
 #include "povcodec/codec.h"
@@ -86,18 +87,17 @@ TEST(Horizon, EveryCellStaysOnItsSideOfTheHorizon) {
 
 // Every code of the rows within 2 degrees of the equator, probed at its own longitude and
 // across its cell, at elevations from 1e-12 rad up: every FS264 coder (both encoders, every
-// decoder) keeps the side. (Below about 1e-14 rad the nearest encoder's scores in double cannot
-// tell a code from its mirror image, y c.y being below half an ulp of the score; the tie goes to
-// the lower code, the southern one: see the next test.)
-TEST(Horizon, EveryFs264CodeNearTheEquatorKeepsTheSide) {
-  const RingCode& ring = fs264RingCode();
+// decoder) and tuned16 keep the side. (Below about 1e-14 rad the nearest encoder's scores in
+// double cannot tell a code from its mirror image, y c.y being below half an ulp of the score;
+// the tie goes to the lower code, the southern one: see the next test.)
+int probeCodesNearTheEquator(const RingCode& ring, const std::vector<std::string>& codecs) {
   const double tiny[] = {1e-12,           1e-9, 1e-6, 1e-4, 0.2 / kDegPerRad, 0.39 / kDegPerRad,
                          1.5 / kDegPerRad};
   int codes = 0;
-  for (const std::string name : {"fs264-nearest", "fs264-seed", "fs264-trig", "fs264-table-f64",
-                                 "fs264-table-i16", "fs264-table-i8", "fs264-table-i8n"}) {
+  for (const std::string& name : codecs) {
     const DirectionCodec* codec = findCodec(name);
-    ASSERT_NE(codec, nullptr) << name;
+    EXPECT_NE(codec, nullptr) << name;
+    if (!codec) continue;
     for (int r = 0; r < ring.rowCount(); ++r) {
       if (std::fabs(ring.latitude()[r]) > 2 / kDegPerRad) continue;
       const uint32_t n = ring.lngCount()[r];
@@ -110,14 +110,29 @@ TEST(Horizon, EveryFs264CodeNearTheEquatorKeepsTheSide) {
               // latLng's sin(e) underflows nothing: y is e itself for these e.
               Vec3 d = latLng(sign * e, lng);
               const Vec3 out = codec->decode(codec->encode(d));
-              ASSERT_TRUE(out.y * sign > 0) << name << " row " << r << " code " << j << " t " << t
-                                            << " elevation " << sign * e << " rad: y " << out.y;
+              if (!(out.y * sign > 0)) {
+                ADD_FAILURE() << name << " row " << r << " code " << j << " t " << t
+                              << " elevation " << sign * e << " rad: y " << out.y;
+                return codes;
+              }
             }
         }
       }
     }
   }
-  EXPECT_GT(codes, 7 * 1000);
+  return codes;
+}
+
+TEST(Horizon, EveryFs264CodeNearTheEquatorKeepsTheSide) {
+  EXPECT_GT(probeCodesNearTheEquator(
+                fs264RingCode(), {"fs264-nearest", "fs264-seed", "fs264-trig", "fs264-table-f64",
+                                  "fs264-table-i16", "fs264-table-i8", "fs264-table-i8n"}),
+            7 * 1000);
+}
+
+// tuned16's rows within 2 degrees: 440, 440 astride the equator and 385 in the next four.
+TEST(Horizon, EveryTuned16CodeNearTheEquatorKeepsTheSide) {
+  EXPECT_GT(probeCodesNearTheEquator(tuned16RingCode(), {"tuned16"}), 2000);
 }
 
 // The limit of the previous test, as it is: at 1e-300 rad above the horizon the nearest encoder

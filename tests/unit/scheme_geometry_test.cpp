@@ -46,7 +46,7 @@ TEST(Utilisation, CodesDefined) {
   EXPECT_EQ(coderGeometry("fs264-nearest")->rows.size(), 226u);
   EXPECT_EQ(coderGeometry("fs264-nearest")->utilisation(), 1.0);
   ASSERT_NE(coderGeometry("tuned16"), nullptr);
-  EXPECT_EQ(coderGeometry("tuned16")->rows.size(), 238u);
+  EXPECT_EQ(coderGeometry("tuned16")->rows.size(), 244u);
   EXPECT_EQ(coderGeometry("tuned16")->codesDefined, 65536u);
   EXPECT_EQ(coderGeometry("tuned16")->utilisation(), 1.0);
   EXPECT_EQ(coderGeometry("tuned16")->scheme, DirectionScheme::tuned16);
@@ -381,7 +381,7 @@ ClippedCells clipCells(const RingCode& ring, const DirectionCodec& codec) {
 
 // Every row of the nearest coders' geometry against the clipped cells: worst case, mean, mean
 // cell area; over the sphere, the max against the codec's own exact bound and the figures
-// tuned16.h states (0.500612 with the trig centres, which its float table moves to 0.500614).
+// tuned16.h states (0.509850 with the trig centres, which its float table moves to 0.509852).
 // With 1024 Simpson intervals the clipped row means agreed with scheme_geometry.cpp's to 2e-12
 // (measured once); the 128 used here pass at 1e-9, a real check: it caught scheme_geometry.cpp's
 // former one Gauss block per edge, 4.6e-7 deg off in tuned16's rows 1 and 241.
@@ -417,7 +417,7 @@ TEST(Utilisation, NearestRowsAgreeWithClippedCells) {
       EXPECT_NEAR(c.maxTrigDeg, kTuned16MaxDeg, 5e-7);
       EXPECT_NEAR(g.meanErrorDeg, kTuned16MeanDeg, 5e-7);
       EXPECT_NEAR(c.meanDeg, kTuned16MeanDeg, 5e-7);
-      EXPECT_NEAR(g.maxErrorDeg, 0.500614, 5e-7);  // the float table's, tuned16.h
+      EXPECT_NEAR(g.maxErrorDeg, 0.509852, 5e-7);  // the float table's, tuned16.h
     }
   }
 }
@@ -457,11 +457,13 @@ TEST(Utilisation, RowMaxReachedByDenseSampling) {
   const RingCode& ring = tuned16RingCode();
   const CoderGeometry& g = *coderGeometry("tuned16");
   const ClippedCells c = clipCells(ring, codec);
-  // Rows 118 and 119 astride the equator; 139, the 440-code band's last row, then 396
-  // (tuned16.h).
-  ASSERT_EQ(ring.lngCount()[139], 440u);
-  ASSERT_EQ(ring.lngCount()[140], 396u);
-  for (int r : {1, 2, 118, 119, 139, 140, 236}) {
+  // Rows 121 and 122 astride the equator (440 codes), 123 the first of the 385-code band, 173
+  // its last, then 308 (tuned16.h).
+  ASSERT_EQ(ring.lngCount()[122], 440u);
+  ASSERT_EQ(ring.lngCount()[123], 385u);
+  ASSERT_EQ(ring.lngCount()[173], 385u);
+  ASSERT_EQ(ring.lngCount()[174], 308u);
+  for (int r : {1, 2, 121, 122, 123, 173, 174, 242}) {
     SCOPED_TRACE(r);
     const RowGeometry& row = g.rows[r];
     const Vec3 at = c.rowWorstAt[r];

@@ -72,7 +72,7 @@ TEST(Stability, InvalidInputsAndCellHooksForTheseCodecs) {
 // The ring codes' cell hook reaches each encoder's exact worst case (a cell corner for the
 // rounding encoder, a Voronoi vertex for the nearest ones), so a bound stated even 1e-6 degrees
 // too small fails the matrix; at 2^18 codes and beyond (no Voronoi search) it still runs.
-// Measured: fs264-nearest 0.568874, fs264-seed 0.645916, smith16 0.562227, tuned16 0.500614.
+// Measured: fs264-nearest 0.568874, fs264-seed 0.645916, smith16 0.562227, tuned16 0.509852.
 TEST(Stability, RingCodeCellsReachTheExactWorstCase) {
   const std::vector<std::string> names = {
       "fs264-nearest", "fs264-seed", "fs264-table-i16", "smith16", "tuned16", "fs12", "fs24"};

@@ -44,7 +44,7 @@ std::vector<TableCase> tables() {
 }
 
 TEST(Tuned16, TableFillsTheCodeSpaceAndIsSymmetric) {
-  EXPECT_EQ(kTuned16RowCount, 238);
+  EXPECT_EQ(kTuned16RowCount, 244);
   EXPECT_EQ(kTuned16V1RowCount, 243);
   for (const TableCase& tc : tables()) {
     SCOPED_TRACE(tc.name);
@@ -85,6 +85,23 @@ TEST(Tuned16, TableFillsTheCodeSpaceAndIsSymmetric) {
   }
 }
 
+// The first row north of the equator sits in the middle of its latitude cell, as FS264's does
+// (0.4 degrees in 0 .. 0.8): at a, the next row at 3a, so the cell is [0, 2a]. POV-Ray weighs a
+// photon grazing a floor by about its elevation, so a row below the middle of its cell darkens
+// such light (docs/render-impact.md, the horizon scene); tuned16-v1's equator row is at 0.
+TEST(Tuned16, FirstRowIsCentredInItsCellAsFs264s) {
+  const Tuned16Table& t = tuned16Table();
+  const int north = t.rowCount / 2;
+  const double a = t.latitude[north];
+  EXPECT_GT(a, 0.0);
+  EXPECT_EQ(t.latitude[north - 1], -a);
+  EXPECT_EQ(t.latitude[north + 1], 3 * a);
+  const RingCode& fs = fs264RingCode();
+  const int fsNorth = fs.rowCount() / 2;
+  EXPECT_NEAR(fs.latitude()[fsNorth + 1], 3 * fs.latitude()[fsNorth], 1e-12);
+  EXPECT_EQ(tuned16V1Table().latitude[tuned16V1Table().rowCount / 2], 0.0);
+}
+
 // The table in docs/tuned16.txt (the tool's output) is the committed one, to the last bit; so is
 // tuned16-v1's in docs/tuned16-v1.txt.
 TEST(Tuned16, MatchesTheToolsReport) {
@@ -100,7 +117,7 @@ TEST(Tuned16, MatchesTheToolsReport) {
     int rows = 0;
     while (std::getline(in, line)) {
       if (line.rfind(figuresLine, 0) == 0) {
-        // "  tuned16   65536 codes  max 0.500612  mean 0.300764  ..."
+        // "  tuned16   65536 codes  max 0.509850  mean 0.300748  ..."
         std::istringstream f(line);
         std::string name, codes, maxWord, meanWord;
         double maxDeg = 0, meanDeg = 0;
@@ -148,11 +165,11 @@ TEST(Tuned16, ExactWorstCaseAndMean) {
     EXPECT_NEAR(c.exactMaxError(RingEncoder::nearestReference, RingDecoder::trig).maxDeg,
                 trig.maxDeg, 1e-12);
     EXPECT_NEAR(findCodec(tc.name)->maxError().maxDeg, f32.maxDeg, 1e-12);
-    // The target, and better than FS264 on both counts.
+    // The target, and better than FS264 on both counts: the worst case at least 10%
+    // below FS264's.
     EXPECT_LE(trig.maxDeg, 0.55);
-    EXPECT_LT(
-        trig.maxDeg,
-        fs264RingCode().exactMaxError(RingEncoder::nearest, RingDecoder::trig).maxDeg - 0.065);
+    EXPECT_LT(trig.maxDeg,
+              0.9 * fs264RingCode().exactMaxError(RingEncoder::nearest, RingDecoder::trig).maxDeg);
 
     // The mean over 2^20 spherical Fibonacci directions (a fixed, evenly spread sample) matches
     // the exact integral the tool reports; FS264's mean is 0.301947.

@@ -97,7 +97,7 @@ inline constexpr std::array<SchemeInfo, 5> kSchemes = {{
      "tuned16",
      16,
      CodeLayout::code16,
-     0xe6707043,
+     0x4758e0f9,
      {"tuned16", ""},
      CoderChoice::none},
 }};
