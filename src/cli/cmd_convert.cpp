@@ -27,7 +27,7 @@ struct ConvertFlags {
   std::string exact;
   ReadFlags read;
   LegacyDecode legacyDecode = LegacyDecode::centre;
-  Fs264Encoder encoder = Fs264Encoder::nearest;
+  RingEncoder encoder = RingEncoder::nearest;
   unsigned jobs = 0;
   bool quiet = false;
   bool noSync = false;

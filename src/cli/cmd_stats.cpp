@@ -34,7 +34,7 @@ struct StatsFlags {
   SectionChoice section = SectionChoice::all;
   ReadFlags read;
   LegacyDecode legacyDecode = LegacyDecode::centre;
-  Fs264Encoder encoder = Fs264Encoder::nearest;
+  RingEncoder encoder = RingEncoder::nearest;
   std::string failAbove;
   OutputFlags output;
 };

@@ -120,10 +120,9 @@ std::string plainMessage(const json::exception& e) {
 }  // namespace
 
 Result<json> readJsonFile(const std::string& path, const std::string& what) {
-  auto text = readBounded(path, what);
-  if (!text) return povcodec::unexpected(text.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto text, readBounded(path, what));
   try {
-    return json::parse(*text);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     // "parse error at line 1, column 5: ..." after the prefix.
     return failAt(path, e.byte, "not valid JSON: " + plainMessage(e));
@@ -135,7 +134,7 @@ Result<json> readJsonFile(const std::string& path, const std::string& what) {
     const std::string number =
         open != std::string::npos && close > open ? m.substr(open + 1, close - open - 1) : "";
     NumberLocator where;
-    (void)json::sax_parse(*text, &where);
+    (void)json::sax_parse(text, &where);
     return failAt(path, where.offset,
                   (where.field.empty() ? std::string("the number ") : "\"" + where.field + "\": ") +
                       number + " is out of range (a number's magnitude must be below 1.8e308, " +

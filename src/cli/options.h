@@ -178,13 +178,13 @@ inline void addLegacyDecode(CLI::App* app, LegacyDecode& target) {
       ->default_str("centre");
 }
 
-inline void addEncoder(CLI::App* app, Fs264Encoder& target) {
+inline void addEncoder(CLI::App* app, RingEncoder& target) {
   app->add_option("--encoder", target,
                   "FS264 encoder: nearest (the closest code; default) or seed (FS264's formulas "
                   "to the letter); tuned16 always encodes to the nearest code, oct24 by rounding")
       ->transform(CLI::CheckedTransformer(
-          std::map<std::string, Fs264Encoder>{{"nearest", Fs264Encoder::nearest},
-                                              {"seed", Fs264Encoder::seed}},
+          std::map<std::string, RingEncoder>{{"nearest", RingEncoder::nearest},
+                                             {"seed", RingEncoder::seed}},
           CLI::ignore_case))
       ->default_str("nearest");
 }

@@ -24,33 +24,27 @@ Result<double> numberAt(const std::string& path, const json& j, const std::strin
 }  // namespace
 
 Result<Receiver> readReceiverFile(const std::string& path) {
-  auto parsed = readJsonFile(path, "receiver file");
-  if (!parsed) return povcodec::unexpected(parsed.error());
-  const json& j = *parsed;
+  POVCODEC_ASSIGN_OR_RETURN(auto parsed, readJsonFile(path, "receiver file"));
+  const json& j = parsed;
   if (!j.is_object())
     return fail(path, "a receiver file is a JSON object with \"corner\", \"u\", \"v\", \"normal\"");
-  if (auto ok = jsonOnlyKeys(path, j, "", {"corner", "u", "v", "normal", "bump", "description"});
-      !ok)
-    return povcodec::unexpected(ok.error());
+  POVCODEC_RETURN_IF_ERROR(
+      jsonOnlyKeys(path, j, "", {"corner", "u", "v", "normal", "bump", "description"}));
   Receiver r;
   const std::pair<const char*, Vec3*> vectors[] = {
       {"corner", &r.corner}, {"u", &r.u}, {"v", &r.v}, {"normal", &r.normal}};
   for (const auto& [key, target] : vectors) {
-    auto v = vectorAt(path, j, key);
-    if (!v) return povcodec::unexpected(v.error());
-    *target = *v;
+    POVCODEC_ASSIGN_OR_RETURN(auto v, vectorAt(path, j, key));
+    *target = v;
   }
   if (j.contains("bump")) {
     const json& b = j["bump"];
     if (!b.is_object())
       return fail(path, "\"bump\" must be an object with \"amplitude\" and \"frequency\"");
-    if (auto ok = jsonOnlyKeys(path, b, " in \"bump\"", {"amplitude", "frequency"}); !ok)
-      return povcodec::unexpected(ok.error());
-    auto a = numberAt(path, b, "amplitude");
-    if (!a) return povcodec::unexpected(a.error());
-    auto f = numberAt(path, b, "frequency");
-    if (!f) return povcodec::unexpected(f.error());
-    r.bump = BumpField{*a, *f};
+    POVCODEC_RETURN_IF_ERROR(jsonOnlyKeys(path, b, " in \"bump\"", {"amplitude", "frequency"}));
+    POVCODEC_ASSIGN_OR_RETURN(auto a, numberAt(path, b, "amplitude"));
+    POVCODEC_ASSIGN_OR_RETURN(auto f, numberAt(path, b, "frequency"));
+    r.bump = BumpField{a, f};
   }
   if (j.contains("description") && !j["description"].is_string())
     return fail(path, "\"description\" must be a string");

@@ -83,10 +83,9 @@ template <class Visit>
 povcodec::Result<void> readWholeMap(povcodec::MapReader& reader, Visit visit) {
   std::vector<povcodec::PhotonRecord> buffer(4096);
   for (;;) {
-    auto chunk = reader.next(buffer);
-    if (!chunk) return povcodec::unexpected(chunk.error());
-    if (chunk->count == 0) return {};
-    if (auto ok = visit(*chunk, std::span<const povcodec::PhotonRecord>(buffer)); !ok) return ok;
+    POVCODEC_ASSIGN_OR_RETURN(auto chunk, reader.next(buffer));
+    if (chunk.count == 0) return {};
+    if (auto ok = visit(chunk, std::span<const povcodec::PhotonRecord>(buffer)); !ok) return ok;
   }
 }
 

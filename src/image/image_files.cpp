@@ -19,14 +19,12 @@ Result<void> writeExr(const std::string& path, const ExrImage& image, const Outp
   const size_t n = static_cast<size_t>(image.width) * image.height;
   for (const auto& c : image.channels)
     if (c.pixels.size() != n) return fail(path, "channel " + c.name + " has the wrong size");
-  auto codecs = imageCodecs();
-  if (!codecs) return povcodec::unexpected(codecs.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto codecs, imageCodecs());
   // The output first: a refused OUT (an input, --no-clobber) costs no encoding.
-  auto out = OutputFile::create(path, rules);
-  if (!out) return povcodec::unexpected(out.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto out, OutputFile::create(path, rules));
   std::string bytes, error;
-  if (!(*codecs)->encodeExr(image, bytes, error)) return fail(path, "cannot encode EXR: " + error);
-  return writeBytes(*out, bytes);
+  if (!(codecs)->encodeExr(image, bytes, error)) return fail(path, "cannot encode EXR: " + error);
+  return writeBytes(out, bytes);
 }
 
 Result<void> writePng(const std::string& path, int width, int height,
@@ -34,22 +32,19 @@ Result<void> writePng(const std::string& path, int width, int height,
   if (width <= 0 || height <= 0) return fail(path, "empty image");
   if (rgb.size() != static_cast<size_t>(width) * height * 3)
     return fail(path, "pixel buffer has the wrong size");
-  auto codecs = imageCodecs();
-  if (!codecs) return povcodec::unexpected(codecs.error());
-  auto out = OutputFile::create(path, rules);
-  if (!out) return povcodec::unexpected(out.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto codecs, imageCodecs());
+  POVCODEC_ASSIGN_OR_RETURN(auto out, OutputFile::create(path, rules));
   std::string bytes, error;
-  if (!(*codecs)->encodePng(width, height, rgb.data(), bytes, error))
+  if (!(codecs)->encodePng(width, height, rgb.data(), bytes, error))
     return fail(path, "cannot write PNG: " + error);
-  return writeBytes(*out, bytes);
+  return writeBytes(out, bytes);
 }
 
 Result<PreviewImage> makePreview(const IrradianceImage& image, const std::string& forPath) {
-  auto codecs = imageCodecs();
-  if (!codecs) return povcodec::unexpected(codecs.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto codecs, imageCodecs());
   PreviewImage out;
   std::string error;
-  if (!(*codecs)->drawPreview(image, out, error))
+  if (!(codecs)->drawPreview(image, out, error))
     return fail(forPath, "cannot draw the preview: " + error);
   return out;
 }

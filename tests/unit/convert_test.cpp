@@ -112,29 +112,28 @@ TEST(Convert, TranslationTableIsEncodeOfDecodeForEveryCode) {
   struct Pair {
     DirectionScheme from, to;
     LegacyDecode legacyDecode;
-    Fs264Encoder encoder;
+    RingEncoder encoder;
     const char *source, *target;
   };
   using S = DirectionScheme;
   const Pair pairs[] = {
-      {S::legacy, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest, "legacy-centre",
+      {S::legacy, S::fs264, LegacyDecode::centre, RingEncoder::nearest, "legacy-centre",
        "fs264-nearest"},
-      {S::legacy, S::fs264, LegacyDecode::edge, Fs264Encoder::nearest, "legacy-edge",
+      {S::legacy, S::fs264, LegacyDecode::edge, RingEncoder::nearest, "legacy-edge",
        "fs264-nearest"},
-      {S::legacy, S::fs264, LegacyDecode::centre, Fs264Encoder::seed, "legacy-centre",
-       "fs264-seed"},
-      {S::legacy, S::tuned16, LegacyDecode::centre, Fs264Encoder::nearest, "legacy-centre",
+      {S::legacy, S::fs264, LegacyDecode::centre, RingEncoder::seed, "legacy-centre", "fs264-seed"},
+      {S::legacy, S::tuned16, LegacyDecode::centre, RingEncoder::nearest, "legacy-centre",
        "tuned16"},
-      {S::fs264, S::legacy, LegacyDecode::centre, Fs264Encoder::nearest, "fs264-nearest",
+      {S::fs264, S::legacy, LegacyDecode::centre, RingEncoder::nearest, "fs264-nearest",
        "legacy-centre"},
-      {S::tuned16, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest, "tuned16",
+      {S::tuned16, S::fs264, LegacyDecode::centre, RingEncoder::nearest, "tuned16",
        "fs264-nearest"},
-      {S::fs264, S::tuned16, LegacyDecode::centre, Fs264Encoder::nearest, "fs264-nearest",
+      {S::fs264, S::tuned16, LegacyDecode::centre, RingEncoder::nearest, "fs264-nearest",
        "tuned16"},
-      {S::legacy, S::oct24, LegacyDecode::edge, Fs264Encoder::nearest, "legacy-edge", "oct12-rtn"},
-      {S::fs264, S::oct24, LegacyDecode::centre, Fs264Encoder::nearest, "fs264-nearest",
+      {S::legacy, S::oct24, LegacyDecode::edge, RingEncoder::nearest, "legacy-edge", "oct12-rtn"},
+      {S::fs264, S::oct24, LegacyDecode::centre, RingEncoder::nearest, "fs264-nearest",
        "oct12-rtn"},
-      {S::tuned16, S::oct24, LegacyDecode::centre, Fs264Encoder::nearest, "tuned16", "oct12-rtn"},
+      {S::tuned16, S::oct24, LegacyDecode::centre, RingEncoder::nearest, "tuned16", "oct12-rtn"},
   };
   for (const Pair& p : pairs) {
     const auto table = buildTranslation(p.from, p.to, p.legacyDecode, p.encoder);
@@ -147,12 +146,12 @@ TEST(Convert, TranslationTableIsEncodeOfDecodeForEveryCode) {
           << p.source << " -> " << p.target << ", code " << c;
   }
   const auto same =
-      buildTranslation(S::fs264, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest);
+      buildTranslation(S::fs264, S::fs264, LegacyDecode::centre, RingEncoder::nearest);
   for (uint32_t c = 0; c < same.size(); ++c) ASSERT_EQ(same[c], c);
   // From oct24's 2^24 codes there is no table: translateCodes decodes and encodes each code,
   // the same function (codes above the last direction included, which decode as +X).
   EXPECT_TRUE(
-      buildTranslation(S::oct24, S::fs264, LegacyDecode::centre, Fs264Encoder::nearest).empty());
+      buildTranslation(S::oct24, S::fs264, LegacyDecode::centre, RingEncoder::nearest).empty());
   const DirectionCodec* oct = findCodec("oct12-rtn");
   ASSERT_TRUE(oct);
   SplitMix64 rng(5);
@@ -162,12 +161,12 @@ TEST(Convert, TranslationTableIsEncodeOfDecodeForEveryCode) {
   for (auto [to, name] :
        {std::pair{S::fs264, "fs264-nearest"}, std::pair{S::legacy, "legacy-centre"},
         std::pair{S::tuned16, "tuned16"}}) {
-    translateCodes(S::oct24, to, LegacyDecode::centre, Fs264Encoder::nearest, codes, out);
+    translateCodes(S::oct24, to, LegacyDecode::centre, RingEncoder::nearest, codes, out);
     const DirectionCodec* target = findCodec(name);
     for (size_t i = 0; i < codes.size(); ++i)
       ASSERT_EQ(out[i], target->encode(oct->decode(codes[i]))) << name << ", code " << codes[i];
   }
-  translateCodes(S::oct24, S::oct24, LegacyDecode::centre, Fs264Encoder::nearest, codes, out);
+  translateCodes(S::oct24, S::oct24, LegacyDecode::centre, RingEncoder::nearest, codes, out);
   EXPECT_EQ(out, codes);
 }
 

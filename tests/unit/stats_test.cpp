@@ -211,7 +211,7 @@ TEST(Stats, ComparisonOrderAndLabels) {
   EXPECT_EQ(r->comparisons.size(), 2u);  // stored only: the map is legacy already
   o.truth.reset();
   o.against = {DirectionScheme::legacy, DirectionScheme::fs264, DirectionScheme::legacy};
-  o.encoder = Fs264Encoder::seed;
+  o.encoder = RingEncoder::seed;
   r = mapStats(path, o);
   ASSERT_TRUE(r);
   ASSERT_EQ(r->comparisons.size(), 2u);

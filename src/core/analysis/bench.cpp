@@ -116,9 +116,8 @@ ErrorStats measureErrors(BenchCodec& codec, std::span<const Vec3> directions) {
 }
 
 Result<BenchReport> runBench(const BenchOptions& o) {
-  auto made = makeBenchCodecs(o.codecs);
-  if (!made) return povcodec::unexpected(made.error());
-  std::vector<std::unique_ptr<BenchCodec>> codecs = std::move(*made);
+  POVCODEC_ASSIGN_OR_RETURN(auto made, makeBenchCodecs(o.codecs));
+  std::vector<std::unique_ptr<BenchCodec>> codecs = std::move(made);
   const size_t reported = codecs.size();
   // The baseline is timed even when it is not reported.
   size_t baseline = reported;

@@ -12,7 +12,7 @@ namespace {
 constexpr size_t kChunkRecords = 1 << 15;
 
 const DirectionCodec& decoderFor(DirectionScheme s, LegacyDecode how) {
-  return *findCodec(coderName(s, how, Fs264Encoder::nearest));
+  return *findCodec(coderName(s, how, RingEncoder::nearest));
 }
 
 // A scheme's worst case: its coder's with this legacy decode, the larger of the two encoders'.
@@ -36,30 +36,26 @@ ReencodeTolerance reencodeTolerance(DirectionScheme a, DirectionScheme b,
 
 Result<CompareReport> compareMaps(const std::string& a, const std::string& b,
                                   const CompareOptions& options) {
-  auto ra = MapReader::open(a, options.a);
-  if (!ra) return povcodec::unexpected(ra.error());
-  auto rb = MapReader::open(b, options.b);
-  if (!rb) return povcodec::unexpected(rb.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto ra, MapReader::open(a, options.a));
+  POVCODEC_ASSIGN_OR_RETURN(auto rb, MapReader::open(b, options.b));
   CompareReport report;
-  report.schemeA = ra->layout().scheme;
-  report.schemeB = rb->layout().scheme;
+  report.schemeA = ra.layout().scheme;
+  report.schemeB = rb.layout().scheme;
   report.bands.resize(options.bands.size());
   const DirectionCodec& decA = decoderFor(report.schemeA, options.legacyDecode);
   const DirectionCodec& decB = decoderFor(report.schemeB, options.legacyDecode);
-  const Endian ea = ra->layout().endian, eb = rb->layout().endian;
+  const Endian ea = ra.layout().endian, eb = rb.layout().endian;
 
   std::vector<PhotonRecord> bufA(kChunkRecords), bufB(kChunkRecords);
-  bool aligned = ra->layout().surfaceCount == rb->layout().surfaceCount;
+  bool aligned = ra.layout().surfaceCount == rb.layout().surfaceCount;
   for (;;) {
     // Both maps are read to the end even when they differ: their own faults come first.
-    auto ca = ra->next(bufA);
-    if (!ca) return povcodec::unexpected(ca.error());
-    auto cb = rb->next(bufB);
-    if (!cb) return povcodec::unexpected(cb.error());
-    if (ca->count == 0 && cb->count == 0) break;
-    if (ca->count != cb->count || ca->section != cb->section) aligned = false;
+    POVCODEC_ASSIGN_OR_RETURN(auto ca, ra.next(bufA));
+    POVCODEC_ASSIGN_OR_RETURN(auto cb, rb.next(bufB));
+    if (ca.count == 0 && cb.count == 0) break;
+    if (ca.count != cb.count || ca.section != cb.section) aligned = false;
     if (!aligned) continue;
-    for (size_t i = 0; i < ca->count; ++i) {
+    for (size_t i = 0; i < ca.count; ++i) {
       const PhotonRecord &pa = bufA[i], &pb = bufB[i];
       float la[3], lb[3];
       photonLocation(pa, ea, la);
@@ -76,10 +72,10 @@ Result<CompareReport> compareMaps(const std::string& a, const std::string& b,
       report.overall.add(deg);
     }
   }
-  report.surfaceA = ra->layout().surfaceCount;
-  report.surfaceB = rb->layout().surfaceCount;
-  report.mediaA = ra->layout().mediaCount.value_or(0);
-  report.mediaB = rb->layout().mediaCount.value_or(0);
+  report.surfaceA = ra.layout().surfaceCount;
+  report.surfaceB = rb.layout().surfaceCount;
+  report.mediaA = ra.layout().mediaCount.value_or(0);
+  report.mediaB = rb.layout().mediaCount.value_or(0);
   report.sameCounts =
       aligned && report.surfaceA == report.surfaceB && report.mediaA == report.mediaB;
   if (!report.sameCounts) report.locationsDiffer = report.coloursDiffer = report.infoDiffer = 0;

@@ -133,11 +133,10 @@ void warnSection(const SectionInfo& s, Section which, std::vector<std::string>& 
 }  // namespace
 
 Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
-  auto reader = MapReader::open(path, options);
-  if (!reader) return povcodec::unexpected(reader.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto reader, MapReader::open(path, options));
   MapInfo info;
   info.path = path;
-  const MapLayout& layout = reader->layout();
+  const MapLayout& layout = reader.layout();
   // From a regular file of 2^20 records or more, two threads (MapReader::readAll), split at
   // the surface section's root: worker 0 checks the root's left subtree, worker 1 the root,
   // its right subtree and the media section, each also taking the other figures of its
@@ -146,7 +145,7 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
   // pass on this thread. Each thread's check and figures cost about the same per record, so
   // on two cores info takes about half the time (tools/bench_convert.sh).
   const uint64_t surfaceCount = layout.surfaceCount;
-  const bool split = reader->readsInParallel(2) && surfaceCount >= 3;
+  const bool split = reader.readsInParallel(2) && surfaceCount >= 3;
   const uint64_t root = surfaceCount > 0 ? (surfaceCount - 1) >> 1 : 0;
   struct Worker {
     SectionScan scans[2];
@@ -159,7 +158,7 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
     for (SectionScan& scan : w.scans) scan.codes.assign(codeSpaceSize(layout.scheme) / 64, 0);
   const Endian endian = layout.endian;
   const DirectionScheme scheme = layout.scheme;
-  auto read = reader->readAll(
+  POVCODEC_RETURN_IF_ERROR(reader.readAll(
       split ? 2 : 1, kChunkRecords,
       [&](int w, const Chunk& chunk, std::span<const PhotonRecord> records) {
         Worker& me = workers[w];
@@ -178,8 +177,7 @@ Result<MapInfo> mapInfo(const std::string& path, const ReadOptions& options) {
                                               : surfaceCount - 1 - root);
         me.kd[section]->addMany(tree, endian);
       },
-      split ? root : 0);
-  if (!read) return povcodec::unexpected(read.error());
+      split ? root : 0));
   SectionScan scans[2] = {std::move(workers[0].scans[0]), std::move(workers[0].scans[1])};
   KdTreeReport trees[2];
   auto report = [](std::optional<KdTreeCheck>& kd) {

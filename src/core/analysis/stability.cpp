@@ -382,10 +382,9 @@ std::vector<Vec3> edgeInputs(const BenchCodec& codec, size_t pairs, uint64_t see
 }
 
 Result<StabilityReport> runStability(const std::vector<std::string>& names) {
-  auto codecs = makeBenchCodecs(names);
-  if (!codecs) return povcodec::unexpected(codecs.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto codecs, makeBenchCodecs(names));
   std::vector<const BenchCodec*> list;
-  for (const auto& c : *codecs) list.push_back(c.get());
+  for (const auto& c : codecs) list.push_back(c.get());
   return runStability(list);
 }
 

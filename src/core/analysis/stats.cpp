@@ -80,7 +80,7 @@ struct Plan {
   std::vector<uint32_t> table;
   DirectionScheme from = DirectionScheme::legacy;
   LegacyDecode legacyDecode = LegacyDecode::centre;
-  Fs264Encoder encoder = Fs264Encoder::nearest;
+  RingEncoder encoder = RingEncoder::nearest;
   std::optional<Directions> decoded;
   std::vector<ErrorFigures> bands;
   std::vector<CodeSet> usedInBand;
@@ -95,7 +95,7 @@ struct Plan {
                    std::span(&out, 1));
     return out;
   }
-  void setTranslation(DirectionScheme stored, LegacyDecode how, Fs264Encoder enc) {
+  void setTranslation(DirectionScheme stored, LegacyDecode how, RingEncoder enc) {
     from = stored, legacyDecode = how, encoder = enc;
     table = buildTranslation(stored, measuredScheme, how, enc);
   }
@@ -109,7 +109,7 @@ LegacyDecode decodeOf(std::string_view legacyCoder) {
 
 // The coders a scheme is read with when the truth is known: both legacy decoders (POV-Ray's own
 // and the cell centre, which converters use), and the one FS264 coder.
-std::vector<std::string> truthCoders(DirectionScheme s, Fs264Encoder encoder) {
+std::vector<std::string> truthCoders(DirectionScheme s, RingEncoder encoder) {
   const SchemeInfo& row = schemeInfo(s);
   if (row.choice == CoderChoice::legacyDecode)
     return {std::string(row.coders[0]), std::string(row.coders[1])};
@@ -131,12 +131,11 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
   std::optional<Section> section;  // of the plans being added
   auto add = [&](Measure m, const std::string& scheme, const std::string& source,
                  DirectionScheme measuredScheme) -> Result<Plan*> {
-    auto c = codec(scheme);
-    if (!c) return povcodec::unexpected(c.error());
+    POVCODEC_ASSIGN_OR_RETURN(auto c, codec(scheme));
     Plan& p = plans.emplace_back();
     p.comparison = {m, scheme, source, section ? std::string(sectionName(*section)) : ""};
     p.section = section;
-    p.measured = *c;
+    p.measured = c;
     p.measuredScheme = measuredScheme;
     return &p;
   };
@@ -144,9 +143,9 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
   if (!o.truth && !o.exact) {
     const std::string source = coderName(stored, o.legacyDecode, o.encoder);
     for (DirectionScheme t : against) {
-      auto p = add(Measure::conversion, coderName(t, o.legacyDecode, o.encoder), source, t);
-      if (!p) return povcodec::unexpected(p.error());
-      (*p)->setTranslation(stored, o.legacyDecode, o.encoder);
+      POVCODEC_ASSIGN_OR_RETURN(
+          auto p, add(Measure::conversion, coderName(t, o.legacyDecode, o.encoder), source, t));
+      (p)->setTranslation(stored, o.legacyDecode, o.encoder);
     }
     return plans;
   }
@@ -158,11 +157,10 @@ Result<std::vector<Plan>> makePlans(DirectionScheme stored, const StatsOptions& 
       if (t == stored) continue;
       for (const std::string& src : truthCoders(stored, o.encoder))
         for (const std::string& dst : truthCoders(t, o.encoder)) {
-          auto p = add(Measure::transcoded, dst, src, t);
-          if (!p) return povcodec::unexpected(p.error());
+          POVCODEC_ASSIGN_OR_RETURN(auto p, add(Measure::transcoded, dst, src, t));
           const LegacyDecode how =
               stored == DirectionScheme::legacy ? decodeOf(src) : o.legacyDecode;
-          (*p)->setTranslation(stored, how, o.encoder);
+          (p)->setTranslation(stored, how, o.encoder);
         }
     }
     for (DirectionScheme t : against) {
@@ -217,7 +215,7 @@ double ErrorFigures::rmsDeg() const {
   return photons ? std::sqrt(sumSqDeg / photons) : 0;
 }
 
-std::string coderName(DirectionScheme s, LegacyDecode legacyDecode, Fs264Encoder encoder) {
+std::string coderName(DirectionScheme s, LegacyDecode legacyDecode, RingEncoder encoder) {
   return std::string(schemeCoder(s, legacyDecode, encoder));
 }
 

@@ -38,7 +38,7 @@ constexpr uint32_t kNotYet = 1u << 30;
 constexpr size_t kTranslateBlock = 2048;
 
 void buildLookup(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
-                 Fs264Encoder encoder, std::span<uint32_t> table);
+                 RingEncoder encoder, std::span<uint32_t> table);
 
 // Rewrites the direction code of each record from `from` to `to`, made once per conversion.
 // From a 16-bit scheme by the lookup table above; from oct24 (no table) by the codecs' batch
@@ -131,7 +131,7 @@ class RecordTranslator {
 
   DirectionScheme from_, to_;
   LegacyDecode legacyDecode_;
-  Fs264Encoder encoder_;
+  RingEncoder encoder_;
   WorkingArray<uint32_t> table_;  // empty: from oct24
   const DirectionCodec* exactEncoder_ = nullptr;
 };
@@ -187,7 +187,7 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
 }  // namespace
 
 const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
-                                  Fs264Encoder encoder) {
+                                  RingEncoder encoder) {
   return *findCodec(schemeCoder(s, legacyDecode, encoder));
 }
 
@@ -235,7 +235,7 @@ void translateAll(const DirectionCodec& source, const DirectionCodec& target,
 // the codes POV-Ray writes now and the others on first use (the 65,536 decodes and encodes were
 // 6.7 of the 12.8 million instructions of a convert to fs264 of a small map, callgrind).
 void buildLookup(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
-                 Fs264Encoder encoder, std::span<uint32_t> table) {
+                 RingEncoder encoder, std::span<uint32_t> table) {
   const bool fromLegacy = from == DirectionScheme::legacy;
   const bool deferUndefined = fromLegacy && to != DirectionScheme::legacy;
   auto undefined = [](uint32_t c) { return isUndefinedLegacyCode(static_cast<uint16_t>(c)); };
@@ -252,7 +252,7 @@ void buildLookup(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDe
 }  // namespace
 
 void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
-                    Fs264Encoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out) {
+                    RingEncoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out) {
   if (from == to) {
     std::copy(in.begin(), in.end(), out.begin());
     return;
@@ -269,7 +269,7 @@ void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legac
 }
 
 void buildTranslation(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
-                      Fs264Encoder encoder, std::span<uint32_t> table) {
+                      RingEncoder encoder, std::span<uint32_t> table) {
   if (from == to) {
     for (uint32_t c = 0; c < table.size(); ++c) table[c] = c;
     return;
@@ -279,7 +279,7 @@ void buildTranslation(DirectionScheme from, DirectionScheme to, LegacyDecode leg
 }
 
 std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
-                                       LegacyDecode legacyDecode, Fs264Encoder encoder) {
+                                       LegacyDecode legacyDecode, RingEncoder encoder) {
   if (schemeCodeBits(from) > 16) return {};
   std::vector<uint32_t> table(1 << 16);
   buildTranslation(from, to, legacyDecode, encoder, table);

@@ -133,8 +133,7 @@ Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint
   if (xyz.size() != 3 * n)
     return fail(path, "internal error: " + std::to_string(xyz.size()) + " doubles given for " +
                           std::to_string(n) + " photons (3 each)");
-  auto file = OutputFile::create(path, rules);
-  if (!file) return povcodec::unexpected(file.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto file, OutputFile::create(path, rules));
 
   uint8_t header[kExactHeaderBytes] = {};
   std::memcpy(header, kMagic, sizeof kMagic);
@@ -143,7 +142,7 @@ Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint
   putLe32(header + 16, mediaCount);
   putLe32(header + 20, locationCrc);
   uint32_t crc = crc32Update(0, header, sizeof header);
-  if (auto ok = file->writeAll(header, sizeof header); !ok) return ok;
+  if (auto ok = file.writeAll(header, sizeof header); !ok) return ok;
 
   std::vector<uint8_t> buffer(std::min<uint64_t>(n, kChunkRecords) * kExactRecordBytes);
   for (uint64_t first = 0; first < n; first += kChunkRecords) {
@@ -154,12 +153,12 @@ Result<void> writeExactFile(const std::string& path, uint32_t surfaceCount, uint
                 std::bit_cast<uint64_t>(xyz[3 * (first + i) + k]));
     const size_t bytes = count * kExactRecordBytes;
     crc = crc32Update(crc, buffer.data(), bytes);
-    if (auto ok = file->writeAll(buffer.data(), bytes); !ok) return ok;
+    if (auto ok = file.writeAll(buffer.data(), bytes); !ok) return ok;
   }
   uint8_t tail[kExactCrcBytes];
   putLe32(tail, crc);
-  if (auto ok = file->writeAll(tail, sizeof tail); !ok) return ok;
-  return file->commit();
+  if (auto ok = file.writeAll(tail, sizeof tail); !ok) return ok;
+  return file.commit();
 }
 
 uint32_t locationCrcUpdate(uint32_t crc, std::span<const PhotonRecord> records) {

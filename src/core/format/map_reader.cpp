@@ -100,13 +100,12 @@ Result<Plan> planFile(std::FILE* f, const std::string& path, uint64_t size, Endi
   uint8_t t[kTrailerBytes] = {};
   const size_t got = static_cast<size_t>(std::min<uint64_t>(rest, kTrailerBytes));
   if (!readAt(f, bodyEnd, t, got)) return failAt(path, bodyEnd, "cannot read: " + systemError());
-  auto trailer = parseTrailer(t, rest, path, bodyEnd);
-  if (!trailer) return povcodec::unexpected(trailer.error());
-  if (trailer->endian != e)
+  POVCODEC_ASSIGN_OR_RETURN(auto trailer, parseTrailer(t, rest, path, bodyEnd));
+  if (trailer.endian != e)
     return failAt(path, bodyEnd + 24,
-                  "trailer says the map is " + std::string(endianName(trailer->endian)) +
+                  "trailer says the map is " + std::string(endianName(trailer.endian)) +
                       "-endian but its counts read as " + std::string(endianName(e)) + "-endian");
-  plan.trailer = *trailer;
+  plan.trailer = trailer;
   return plan;
 }
 
@@ -221,9 +220,8 @@ Result<MapReader> MapReader::open(std::FILE* stream, const std::string& name,
     r.layout_.schemeFromTrailer = false;
   }
 
-  auto count = r.readCount(Section::surface);
-  if (!count) return povcodec::unexpected(count.error());
-  r.layout_.surfaceCount = *count;
+  POVCODEC_ASSIGN_OR_RETURN(auto count, r.readCount(Section::surface));
+  r.layout_.surfaceCount = count;
   return r;
 }
 
@@ -441,16 +439,15 @@ Result<void> MapReader::finish() {
               " bytes after the media section are not a povcodec trailer");
     }
     if (got > 0) {
-      auto trailer = parseTrailer(t, got, path_, bodyEnd);
-      if (!trailer) return povcodec::unexpected(trailer.error());
-      layout_.trailer = *trailer;
-      if (!options_.scheme && trailer->scheme != layout_.scheme)
+      POVCODEC_ASSIGN_OR_RETURN(auto trailer, parseTrailer(t, got, path_, bodyEnd));
+      layout_.trailer = trailer;
+      if (!options_.scheme && trailer.scheme != layout_.scheme)
         return failAt(path_, bodyEnd + 12,
-                      "the trailer says this is a " + std::string(schemeName(trailer->scheme)) +
+                      "the trailer says this is a " + std::string(schemeName(trailer.scheme)) +
                           " map, but " + path_ + " was read as " +
                           std::string(schemeName(layout_.scheme)) +
                           " (on a stream the trailer comes last): pass --from " +
-                          std::string(schemeName(trailer->scheme)));
+                          std::string(schemeName(trailer.scheme)));
       // Read to the end, the scheme is now known from the trailer, as for a file.
       if (!options_.scheme) layout_.schemeFromTrailer = true;
     }

@@ -37,9 +37,8 @@ Result<MapWriter> MapWriter::create(const std::string& path, Endian endian, Dura
 
 Result<MapWriter> MapWriter::create(const std::string& path, Endian endian,
                                     const OutputRules& rules) {
-  auto out = OutputFile::create(path, rules);
-  if (!out) return povcodec::unexpected(out.error());
-  MapWriter w(std::move(*out));
+  POVCODEC_ASSIGN_OR_RETURN(auto out, OutputFile::create(path, rules));
+  MapWriter w(std::move(out));
   w.endian_ = endian;
   return w;
 }
@@ -108,11 +107,10 @@ Result<void> MapWriter::beginSection(Section s, uint64_t count) {
   const int expected = s == Section::surface ? 0 : 1;
   if (finished_ || sectionsBegun_ != expected || remaining_ != 0)
     return fail(out_.name(), "internal error: sections written out of order");
-  auto v = countBytes(out_.name(), endian_, s, count);
-  if (!v) return povcodec::unexpected(v.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto v, countBytes(out_.name(), endian_, s, count));
   ++sectionsBegun_;
   remaining_ = count;
-  return put(&*v, 4);
+  return put(&v, 4);
 }
 
 MapWriter::Part MapWriter::part(uint64_t at) const {
@@ -133,9 +131,8 @@ Result<void> MapWriter::Part::put(const void* data, uint64_t n) {
 }
 
 Result<void> MapWriter::Part::putCount(Section s, uint64_t count) {
-  auto v = countBytes(writer_->out_.name(), writer_->endian_, s, count);
-  if (!v) return povcodec::unexpected(v.error());
-  return put(&*v, 4);
+  POVCODEC_ASSIGN_OR_RETURN(auto v, countBytes(writer_->out_.name(), writer_->endian_, s, count));
+  return put(&v, 4);
 }
 
 Result<void> MapWriter::Part::put(std::span<const PhotonRecord> records) {

@@ -191,9 +191,8 @@ Result<OutputFile> OutputFile::create(const std::string& path, const OutputRules
     w.done_ = false;
     return w;
   }
-  auto target = followLinks(path);
-  if (!target) return povcodec::unexpected(target.error());
-  w.target_ = *target;
+  POVCODEC_ASSIGN_OR_RETURN(auto target, followLinks(path));
+  w.target_ = target;
   const std::filesystem::path t(w.target_);
   const std::filesystem::path dir = t.parent_path().empty() ? "." : t.parent_path();
   for (int attempt = 0;; ++attempt) {

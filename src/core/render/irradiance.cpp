@@ -76,29 +76,27 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
                                     const SceneModel* model, const ExactDirections* exact,
                                     const std::vector<const DirectionCodec*>& codecs,
                                     LoadReport* report, int threads, const LayoutCheck& check) {
-  auto reader = MapReader::open(path, read);
-  if (!reader) return povcodec::unexpected(reader.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto reader, MapReader::open(path, read));
   LoadReport r;
-  r.layout = reader->layout();
+  r.layout = reader.layout();
   if (check) POVCODEC_RETURN_IF_ERROR(check(r.layout));
 
   // Read the surface records (media photons are not gathered here) ...
   std::optional<ExactMatch> match;
   if (exact) {
-    match.emplace(*exact, reader->path());
+    match.emplace(*exact, reader.path());
     POVCODEC_RETURN_IF_ERROR(match->start(r.layout));
   }
   std::vector<PhotonRecord> records;
   records.reserve(r.layout.surfaceCount);
   std::vector<PhotonRecord> buffer(4096);
   for (;;) {
-    auto chunk = reader->next(buffer);
-    if (!chunk) return povcodec::unexpected(chunk.error());
-    if (chunk->count == 0) break;
+    POVCODEC_ASSIGN_OR_RETURN(auto chunk, reader.next(buffer));
+    if (chunk.count == 0) break;
     if (match)  // media chunks too: the location CRC covers every record
-      POVCODEC_RETURN_IF_ERROR(match->next(*chunk, buffer));
-    if (chunk->section == Section::surface)
-      records.insert(records.end(), buffer.begin(), buffer.begin() + chunk->count);
+      POVCODEC_RETURN_IF_ERROR(match->next(chunk, buffer));
+    if (chunk.section == Section::surface)
+      records.insert(records.end(), buffer.begin(), buffer.begin() + chunk.count);
   }
   if (match) POVCODEC_RETURN_IF_ERROR(match->finish());
   r.surface = records.size();

@@ -126,7 +126,7 @@ struct StatsOptions {
   LatitudeBands bands = LatitudeBands::uniform(10);
   std::vector<DirectionScheme> against = {DirectionScheme::legacy, DirectionScheme::fs264};
   LegacyDecode legacyDecode = LegacyDecode::centre;  // how legacy codes are read (no truth)
-  Fs264Encoder encoder = Fs264Encoder::nearest;      // how FS264 codes are made
+  RingEncoder encoder = RingEncoder::nearest;        // how FS264 codes are made
   std::optional<SceneModel> truth;
   const ExactDirections* exact = nullptr;  // instead of `truth`: the map's exact-direction file
   bool surface = true;                     // sections to include
@@ -167,7 +167,7 @@ Result<StatsReport> mapStats(const std::string& path, const StatsOptions& option
 
 // The registry name of the coder of scheme s under those options: legacy-centre/legacy-edge,
 // fs264-nearest/fs264-seed.
-std::string coderName(DirectionScheme s, LegacyDecode legacyDecode, Fs264Encoder encoder);
+std::string coderName(DirectionScheme s, LegacyDecode legacyDecode, RingEncoder encoder);
 
 // Shannon entropy in bits per item of a histogram.
 double entropyBits(const std::vector<uint64_t>& histogram);

@@ -21,15 +21,11 @@
 
 namespace povcodec {
 
-// How convert and stats make FS264 codes: RingEncoder::nearest or RingEncoder::seed (the seed's
-// rounding encoder). The ring code's encoder choice under the name the options use.
-using Fs264Encoder = RingEncoder;
-
 struct ConvertOptions {
   DirectionScheme to = DirectionScheme::fs264;
   ReadOptions read;
   LegacyDecode legacyDecode = LegacyDecode::centre;  // how legacy codes are read
-  Fs264Encoder encoder = Fs264Encoder::nearest;      // how FS264 codes are made
+  RingEncoder encoder = RingEncoder::nearest;        // how FS264 codes are made
   Durability durability = Durability::sync;          // wait for the disk (map_writer.h)
   bool noClobber = false;                            // refuse an existing OUT (output_file.h)
   // A legacy OUT ends where POV-Ray's own map ends: no trailer, since a map without one is
@@ -57,20 +53,20 @@ struct ConvertReport {
 
 // The coder convert reads or writes scheme s with: the codec of scheme.h's schemeCoder.
 const DirectionCodec& schemeCodec(DirectionScheme s, LegacyDecode legacyDecode,
-                                  Fs264Encoder encoder);
+                                  RingEncoder encoder);
 
 // table[source code] = target code, for a 16-bit source scheme (65536 entries); empty when the
 // source is oct24 (translateCodes then does the same code by code).
 std::vector<uint32_t> buildTranslation(DirectionScheme from, DirectionScheme to,
-                                       LegacyDecode legacyDecode, Fs264Encoder encoder);
+                                       LegacyDecode legacyDecode, RingEncoder encoder);
 // The same into `table` (its size the source's code count, 65536; from a 16-bit scheme only).
 void buildTranslation(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
-                      Fs264Encoder encoder, std::span<uint32_t> table);
+                      RingEncoder encoder, std::span<uint32_t> table);
 
 // out[i] = target code of in[i] (out.size() >= in.size()), whatever the source: the code itself
 // when from == to, else the target's encode of the source's decode (what the table holds).
 void translateCodes(DirectionScheme from, DirectionScheme to, LegacyDecode legacyDecode,
-                    Fs264Encoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out);
+                    RingEncoder encoder, std::span<const uint32_t> in, std::span<uint32_t> out);
 
 // Converts IN to OUT ("-" for standard input or output). OUT is written atomically
 // (map_writer.h); IN is never modified. OUT naming the same file as IN or as the exact file
