@@ -25,7 +25,11 @@ TEST(CApi, SchemeNamesAndIds) {
   EXPECT_EQ(povcodec_scheme_id("fs264"), POVCODEC_FS264);
   EXPECT_EQ(povcodec_scheme_id("tuned16"), POVCODEC_TUNED16);
   EXPECT_EQ(povcodec_scheme_id("oct24"), POVCODEC_OCT24);
-  EXPECT_EQ(povcodec_scheme_id("FS264"), -1);
+  // In any case: "FS264" as the proposal and the README spell it (issue 26).
+  EXPECT_EQ(povcodec_scheme_id("FS264"), POVCODEC_FS264);
+  EXPECT_EQ(povcodec_scheme_id("Oct24"), POVCODEC_OCT24);
+  EXPECT_EQ(povcodec_scheme_id("fs-264"), -1);
+  EXPECT_EQ(povcodec_scheme_id("fs2640"), -1);
   EXPECT_EQ(povcodec_scheme_id(""), -1);
   EXPECT_EQ(povcodec_scheme_id(nullptr), -1);
   for (int id : {POVCODEC_LEGACY, POVCODEC_FS264, POVCODEC_TUNED16, POVCODEC_OCT24}) {

@@ -31,8 +31,12 @@ TEST(SchemeTable, EveryRowHasItsNameAndIdBothWays) {
     EXPECT_EQ(schemeCodeBits(s.id), s.bits);
   }
   EXPECT_EQ(schemeName(static_cast<DirectionScheme>(kSchemes.size())), "unknown");
-  DirectionScheme unused{};
-  EXPECT_FALSE(parseScheme("FS264", &unused));
+  // Names in any case (the patched POV-Ray's direction_code goes through this lookup too).
+  DirectionScheme parsed{};
+  ASSERT_TRUE(parseScheme("FS264", &parsed));
+  EXPECT_EQ(parsed, DirectionScheme::fs264);
+  EXPECT_FALSE(parseScheme("fs264 ", &parsed));
+  EXPECT_FALSE(parseScheme("fs26", &parsed));
 }
 
 // Each coder the table names is in the codec registry with the scheme's code size, and every

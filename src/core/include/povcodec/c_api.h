@@ -46,8 +46,8 @@ enum {
   POVCODEC_OCT24 = 3    /* octahedral 12:12 in 24 bits, round to nearest */
 };
 
-/* The id of a scheme name (as povcodec_scheme_name spells it), or -1 for any other string or
- * NULL. */
+/* The id of a scheme name (as povcodec_scheme_name spells it, in any case: "FS264" is fs264),
+ * or -1 for any other string or NULL. */
 int povcodec_scheme_id(const char* name);
 
 /* The name of a scheme id, or NULL when the id is unknown. */

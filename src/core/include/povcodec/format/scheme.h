@@ -98,12 +98,8 @@ constexpr const SchemeInfo& schemeInfo(DirectionScheme s) {
   return kSchemes[static_cast<size_t>(s)];
 }
 
-// The row of that name, or nullptr.
-constexpr const SchemeInfo* findScheme(std::string_view name) {
-  for (const SchemeInfo& s : kSchemes)
-    if (s.name == name) return &s;
-  return nullptr;
-}
+// The row of that name in any case ("FS264", as the proposal spells it, is fs264), or nullptr.
+const SchemeInfo* findScheme(std::string_view name);
 
 std::string_view schemeName(DirectionScheme s);  // "unknown" for an id no row has
 bool parseScheme(std::string_view name, DirectionScheme* out);
