@@ -21,13 +21,16 @@ set -euo pipefail
 build=$1 maps=$2 out=$3 what=${4:-deterministic}
 src=$(cd "$(dirname "$0")/.." && pwd)
 povcodec=$build/povcodec
+povcodec_abs=$(cd "$build" && pwd)/povcodec
 py=/usr/bin/python3  # Debian's python, for which python3-matplotlib is installed
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
 
+# From the maps' folder: the CSV's path column reads mirror.ph wherever the checkout is.
 stats_csv() {
-  "$povcodec" stats "$maps/mirror.ph" --truth "$src/scenes/mirror.truth.json" --bands 5 --format csv
+  (cd "$maps" && "$povcodec_abs" stats mirror.ph --truth "$src/scenes/mirror.truth.json" --bands 5 \
+    --format csv)
 }
 
 if [[ $what == stats.csv ]]; then  # the test's part: stats.csv on stdout only

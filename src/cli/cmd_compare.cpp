@@ -142,13 +142,7 @@ void printCsv(const CompareReport& r, const CompareFlags& f, const LatitudeBands
               std::ostream& out) {
   out << "a,b,scope,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg\n";
   if (!r.samePhotons()) return;
-  auto field = [](const std::string& v) {
-    if (v.find_first_of(",\"\n\r") == std::string::npos) return v;
-    std::string q = "\"";
-    for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
-  const std::string paths = field(f.a) + "," + field(f.b) + ",";
+  const std::string paths = csvField(f.a) + "," + csvField(f.b) + ",";
   auto row = [&](const char* scope, double lo, double hi, const ErrorFigures& e) {
     out << paths << scope << "," << lo << "," << hi << "," << e.photons << ",";
     if (e.photons)

@@ -18,14 +18,6 @@ struct InfoFlags {
   Format format = Format::table;
 };
 
-// A CSV field: quoted when it holds a comma, a quote or a line break.
-std::string csvField(const std::string& v) {
-  if (v.find_first_of(",\"\n\r") == std::string::npos) return v;
-  std::string q = "\"";
-  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 // One CSV row per map, in the order given; a map that could not be read has its path, its
 // error and exit code, and every other field empty (no data is empty, never 0).
 constexpr const char* kCsvHeader =

@@ -235,12 +235,14 @@ std::string sectionOf(const Comparison& c, const StatsFlags& f) {
 }
 
 void printCsv(const StatsReport& r, const StatsFlags& f, std::ostream& out) {
-  out << "scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,"
+  // The map's path first, as in info's and compare's CSVs: several maps' rows can be joined.
+  out << "path,scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,"
          "codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg,section\n";
+  const std::string path = csvField(r.path);
   for (const ComparisonStats& c : r.comparisons)
     for (size_t b = 0; b < c.bands.size(); ++b) {
       const BandStats& s = c.bands[b];
-      out << c.comparison.scheme << "," << measureName(c.comparison.measure) << ","
+      out << path << "," << c.comparison.scheme << "," << measureName(c.comparison.measure) << ","
           << c.comparison.source << "," << fmt("%.6f", r.bands[b].loDeg) << ","
           << fmt("%.6f", r.bands[b].hiDeg) << "," << s.error.photons << ",";
       // No photons: no error figures (empty fields, not zeros that would read as perfect).

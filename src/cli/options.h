@@ -20,6 +20,14 @@
 
 namespace povcodec::cli {
 
+// A CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break, as a path may.
+inline std::string csvField(const std::string& v) {
+  if (v.find_first_of(",\"\n\r") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 inline const std::map<std::string, DirectionScheme> kSchemeNames = [] {
   std::map<std::string, DirectionScheme> m;
   for (const SchemeInfo& s : kSchemes) m.emplace(s.name, s.id);

@@ -83,7 +83,7 @@ contains "^surface stored legacy-edge$" "$TMP/out"
 contains "^  surface fresh fs264-nearest +mean 0\.30[0-9]+  rms [0-9.]+  max 0\.5[0-9]+ deg" "$TMP/out"
 expect 0 "$POVCODEC" stats "$MIRROR" --exact "$TMP/mirror.synthetic.exact" --format csv
 [[ $(head -n 1 "$TMP/out") == *",intrinsic_max_deg,section" ]] || fail "CSV header: $(head -n 1 "$TMP/out")"
-contains "^legacy-edge,stored,,-90\.000000,.*,surface$" "$TMP/out"
+contains "^[^,]*mirror[^,]*\.ph,legacy-edge,stored,,-90\.000000,.*,surface$" "$TMP/out"
 
 # Both sections of the media map, measured apart and labelled.
 expect 0 "$POVCODEC" stats "$MEDIA" --exact "$TMP/media.synthetic.exact"

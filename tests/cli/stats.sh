@@ -41,13 +41,13 @@ for r in j["rows"]:
 PYEOF
 
 # CSV: the header, long format in a fixed order, nothing but data, the same bytes every run.
-HEADER="scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg,section"
+HEADER="path,scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg,section"
 expect 0 "$POVCODEC" stats "$MIRROR" --truth "$TRUTH" --format csv
 cp "$TMP/out" "$TMP/a.csv"
 [[ $(head -n 1 "$TMP/a.csv") == "$HEADER" ]] || fail "CSV header: $(head -n 1 "$TMP/a.csv")"
 expect 0 "$POVCODEC" stats "$MIRROR" --truth "$TRUTH" --format csv
 cmp -s "$TMP/out" "$TMP/a.csv" || fail "two runs gave different CSV"
-"$PY" - "$TMP/a.csv" <<'PYEOF' || fail "CSV layout"
+"$PY" - "$TMP/a.csv" "$MIRROR" <<'PYEOF' || fail "CSV layout"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 5 * 18, len(rows)
@@ -63,6 +63,7 @@ assert order == [("stored", "legacy-edge", ""), ("stored", "legacy-centre", ""),
 for i in range(0, len(rows), 18):  # bands south to north within each comparison
     lo = [float(r["lat_lo_deg"]) for r in rows[i:i + 18]]
     assert lo == sorted(lo) and lo[0] == -90, lo
+assert {r["path"] for r in rows} == {sys.argv[2]}, {r["path"] for r in rows}
 for r in rows:
     if r["photons"] == "0":
         assert r["mean_deg"] == "" and r["max_deg"] == "", r

@@ -71,8 +71,8 @@ check "povcodec convert" povcodec convert "$tmp/render/mirror.ph" "$tmp/render/l
 check "povcodec render (the image module)" povcodec render "$tmp/render/legacy.ph" \
   --truth "$scenes/mirror.truth.json" --receiver "$scenes/mirror.receiver.json" --size 32x32 \
   --exr "$tmp/render/m.exr" --png "$tmp/render/m.png"
-(HOME=$tmp/home povray-povcodec --version 2>&1 || true) | grep -q "Patched for povcodec" ||
-  fail "povray-povcodec --version does not say Patched for povcodec"
+(HOME=$tmp/home povray-povcodec --version 2>&1 || true) | grep -v '^povray: cannot open' | head -n 1 |
+  grep -q ", patched for povcodec$" || fail "povray-povcodec --version's first line does not name the patch"
 checks=$((checks + 1))
 
 # Man pages, through man's own search path.

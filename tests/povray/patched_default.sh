@@ -6,6 +6,10 @@ source "$SRC/tests/povray/lib/patched_povray.sh"
 
 run "$PATCHED_POVRAY" --version
 contains 'Patched for povcodec' "$TMP/err"
+# The first line, the one scripts and package tools read, names the patch too.
+checks=$((checks + 1))
+head -n 1 "$TMP/err" | grep -qE '^POV-Ray 3\.7\.[0-9.]+.*, patched for povcodec$' ||
+  fail "--version's first line does not name the patch: $(head -n 1 "$TMP/err")"
 run "$STOCK_POVRAY" --version
 checks=$((checks + 1))
 grep -q 'Patched for povcodec' "$TMP/err" && fail "the stock povray's banner says patched: wrong binary?"

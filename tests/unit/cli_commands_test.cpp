@@ -168,12 +168,14 @@ TEST_F(CommandOnASmallMap, StatsTakesFormatSectionAndBandsAsWords) {
   const Ran r =
       run(setupStats, {"stats", path, "--format", "csv", "--section", "surface", "--bands", "5"});
   EXPECT_EQ(firstLines(r.out, 3),
-            "scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,"
-            "codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg,section\n"
-            "fs264-nearest,conversion,legacy-centre,-90.000000,-85.000000,0,,,,135,0,0.301486,"
-            "0.568874,surface\n"
-            "fs264-nearest,conversion,legacy-centre,-85.000000,-80.000000,0,,,,363,0,0.301839,"
-            "0.562163,surface\n");
+            "path,scheme,measure,source,lat_lo_deg,lat_hi_deg,photons,mean_deg,rms_deg,max_deg,"
+            "codes_available,codes_used,intrinsic_mean_deg,intrinsic_max_deg,section\n" +
+                path +
+                ",fs264-nearest,conversion,legacy-centre,-90.000000,-85.000000,0,,,,135,0,0.301486,"
+                "0.568874,surface\n" +
+                path +
+                ",fs264-nearest,conversion,legacy-centre,-85.000000,-80.000000,0,,,,363,0,0.301839,"
+                "0.562163,surface\n");
   EXPECT_EQ(r.code, kOk);
 }
 
