@@ -6,10 +6,12 @@ source "$SRC/tests/povray/lib/patched_povray.sh"
 
 run "$PATCHED_POVRAY" --version
 contains 'Patched for povcodec' "$TMP/err"
-# The first line, the one scripts and package tools read, names the patch too.
+# The banner's first line, the one scripts and package tools read, names the patch too (before
+# it POV-Ray may complain of a missing user povray.conf, a line starting "povray: ").
 checks=$((checks + 1))
-head -n 1 "$TMP/err" | grep -qE '^POV-Ray 3\.7\.[0-9.]+.*, patched for povcodec$' ||
-  fail "--version's first line does not name the patch: $(head -n 1 "$TMP/err")"
+first=$(grep -v '^povray: ' "$TMP/err" | head -n 1)
+[[ $first =~ ^POV-Ray\ 3\.7\.[0-9.]+[a-z.]*,\ patched\ for\ povcodec$ ]] ||
+  fail "--version's first line does not name the patch: $first"
 run "$STOCK_POVRAY" --version
 checks=$((checks + 1))
 grep -q 'Patched for povcodec' "$TMP/err" && fail "the stock povray's banner says patched: wrong binary?"
