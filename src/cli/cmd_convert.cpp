@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "options.h"
 #include "povcodec/format/convert.h"
+#include "progress.h"
 #include "truth_file.h"
 
 namespace povcodec::cli {
@@ -137,7 +138,7 @@ BatchResult convertAll(const Work& work, const ConvertOptions& options, const Co
                        std::ostream& err) {
   const unsigned threads = std::max(
       1u, std::min<unsigned>(f.jobs ? f.jobs : std::thread::hardware_concurrency(), work.size()));
-  const bool progress = work.size() > 1 && !f.quiet && ::isatty(STDERR_FILENO);
+  ProgressBar bar(err, work.size() > 1 && !f.quiet);
   std::atomic<size_t> nextJob{0};
   size_t done = 0;
   BatchResult result;
@@ -157,15 +158,10 @@ BatchResult convertAll(const Work& work, const ConvertOptions& options, const Co
         lines[j] = "povcodec: " + r.error().describe() + "\n";  // printed even with -q
       }
       ++done;
-      if (progress && printed < work.size() && lines[printed]) err << "\r\033[K";
+      if (printed < work.size() && lines[printed]) bar.clear();
       for (; printed < work.size() && lines[printed]; ++printed) err << *lines[printed];
       err << std::flush;
-      if (progress) {
-        const int width = 40;
-        const int filled = static_cast<int>(width * done / work.size());
-        err << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done
-            << "/" << work.size() << std::flush;
-      }
+      bar.show(done, work.size());
     }
   };
   std::vector<std::thread> pool;
@@ -177,7 +173,7 @@ BatchResult convertAll(const Work& work, const ConvertOptions& options, const Co
   }
   worker();
   for (auto& t : pool) t.join();
-  if (progress) err << "\r\033[K";
+  bar.clear();
   return result;
 }
 

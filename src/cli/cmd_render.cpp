@@ -21,6 +21,7 @@
 #include "png_image.h"
 #include "povcodec/render/irradiance.h"
 #include "preview.h"
+#include "progress.h"
 #include "receiver_file.h"
 #include "truth_file.h"
 
@@ -380,11 +381,15 @@ int run(const RenderFlags& f, std::ostream& out, std::ostream& err) {
   auto fits = [&](const MapLayout& layout) {
     return fitsInMemory(f, layout, codecs.size(), exact ? &*exact : nullptr, pixels);
   };
+  // On a terminal: what it is doing while it reads, then a bar over the image's rows.
+  ProgressBar bar(err, true);
+  bar.status("povcodec: reading " + f.map);
   LoadReport load;
   auto photons =
       truth ? loadRenderPhotons(f.map, f.read.options(), *truth, codecs, &load, f.threads, fits)
             : loadRenderPhotons(f.map, f.read.options(), *exact, codecs, &load, f.threads, fits);
   exact.reset();  // copied into the photons' truth: not held through the render
+  bar.clear();
   if (!photons) {
     err << "povcodec: " << photons.error().describe() << "\n";
     return kBadInput;
@@ -394,7 +399,10 @@ int run(const RenderFlags& f, std::ostream& out, std::ostream& err) {
   o.gather.minCount = f.gather[0];
   o.gather.maxCount = f.gather[1];
   o.exactTree = f.gatherTree == GatherTree::exact;
+  if (bar.on()) o.rowsDone = [&bar](int done, int rows) { bar.show(done, rows, "rows"); };
+  bar.status("povcodec: building the photon tree");
   const IrradianceImage image = renderIrradiance(*photons, *receiver, o);
+  bar.clear();
   if (!writeImages(f, image, err)) return kBadInput;
   const Context c{f, load, image, !(f.radius > 0)};
   switch (f.format) {

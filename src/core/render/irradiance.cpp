@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -225,6 +226,8 @@ IrradianceImage renderIrradiance(const RenderPhotons& photons, const Receiver& r
   // Rows are handed out one at a time; each pixel is computed by one thread from shared
   // read-only data into its own slots, so neither the order nor the thread count matters.
   std::atomic<int> nextRow{0};
+  int finishedRows = 0;
+  std::mutex progress;
   auto work = [&] {
     Gathered g, scratch;
     for (int row; (row = nextRow.fetch_add(1)) < img.height;) {
@@ -246,6 +249,10 @@ IrradianceImage renderIrradiance(const RenderPhotons& photons, const Receiver& r
             sum += photons.flux[i] * surfacePhotonWeight(frame.normal, layer, d[i]);
           img.estimates[k][pixel] = sum / area;
         }
+      }
+      if (options.rowsDone) {
+        std::lock_guard lock(progress);
+        options.rowsDone(++finishedRows, img.height);
       }
     }
   };

@@ -128,6 +128,9 @@ struct RenderOptions {
   // Gather from an exact tree even where the photons are the map's own tree (render
   // --gather-tree exact): the gather POV-Ray means to do, not the one it does.
   bool exactTree = false;
+  // Called as rows finish (rows done, rows in all), one call at a time, from whichever thread
+  // finished the row: render's progress bar.
+  std::function<void(int, int)> rowsDone;
 };
 
 // A codec's estimate against the truth's, over the lit pixels (at least one photon gathered),
