@@ -30,7 +30,7 @@ for sub in $commands; do
   [[ -s "$TMP/err" ]] && fail "$sub --help wrote to stderr"
   wide=$(awk 'length > 80' "$TMP/out")
   [[ -z $wide ]] || fail "$sub --help is wider than 80 columns: $(head -c 300 <<<"$wide")"
-  if grep -nE 'ENUM|TEXT:|->|OR \{|REQUIRED|\{[a-z0-9]+,|Excludes:|Needs:' "$TMP/out" >"$TMP/internal"; then
+  if grep -nE 'ENUM|TEXT|NUMBER|UINT|FLOAT|->|OR \{|REQUIRED|\{[a-z0-9]+,|Excludes:|Needs:' "$TMP/out" >"$TMP/internal"; then
     fail "$sub --help shows CLI11's text: $(head -c 300 "$TMP/internal")"
   fi
   cp "$TMP/out" "$TMP/sub.txt"
