@@ -346,16 +346,23 @@ Result<void> fitsInMemory(const RenderFlags& f, const MapLayout& layout, size_t 
 // The EXR, and the PNG preview when asked for; false (with the line on err) when one fails.
 bool writeImages(const RenderFlags& f, const IrradianceImage& image, std::ostream& err) {
   const OutputRules rules = f.output.rules({f.map, f.truth, f.exact, f.receiver});
+  // The preview is drawn before either file is written, so a preview that cannot be made leaves
+  // no EXR behind; what is left is a PNG that cannot be written after the EXR was (each file is
+  // still whole or not there).
+  std::optional<PreviewImage> preview;
+  if (!f.png.empty()) {
+    auto made = makePreview(image, f.png);
+    if (!made) {
+      err << "povcodec: " << made.error().describe() << "\n";
+      return false;
+    }
+    preview = std::move(*made);
+  }
   if (auto ok = writeExr(f.exr, toExr(image, f), rules); !ok) {
     err << "povcodec: " << ok.error().describe() << "\n";
     return false;
   }
-  if (f.png.empty()) return true;
-  const auto preview = makePreview(image, f.png);
-  if (!preview) {
-    err << "povcodec: " << preview.error().describe() << "\n";
-    return false;
-  }
+  if (!preview) return true;
   if (auto ok = writePng(f.png, preview->width, preview->height, preview->rgb, rules); !ok) {
     err << "povcodec: " << ok.error().describe() << "\n";
     return false;
