@@ -20,6 +20,14 @@
 
 namespace povcodec::cli {
 
+// A CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break, as a path may.
+inline std::string csvField(const std::string& v) {
+  if (v.find_first_of(",\"\n\r") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 inline const std::map<std::string, DirectionScheme> kSchemeNames = [] {
   std::map<std::string, DirectionScheme> m;
   for (const SchemeInfo& s : kSchemes) m.emplace(s.name, s.id);
@@ -178,13 +186,13 @@ inline void addLegacyDecode(CLI::App* app, LegacyDecode& target) {
       ->default_str("centre");
 }
 
-inline void addEncoder(CLI::App* app, Fs264Encoder& target) {
+inline void addEncoder(CLI::App* app, RingEncoder& target) {
   app->add_option("--encoder", target,
                   "FS264 encoder: nearest (the closest code; default) or seed (FS264's formulas "
                   "to the letter); tuned16 always encodes to the nearest code, oct24 by rounding")
       ->transform(CLI::CheckedTransformer(
-          std::map<std::string, Fs264Encoder>{{"nearest", Fs264Encoder::nearest},
-                                              {"seed", Fs264Encoder::seed}},
+          std::map<std::string, RingEncoder>{{"nearest", RingEncoder::nearest},
+                                             {"seed", RingEncoder::seed}},
           CLI::ignore_case))
       ->default_str("nearest");
 }

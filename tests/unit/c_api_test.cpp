@@ -27,8 +27,13 @@ TEST(CApi, SchemeNamesAndIds) {
   EXPECT_EQ(povcodec_scheme_id("oct24"), POVCODEC_OCT24);
   // The first tuned16 table: its maps load and decode, a renderer is not offered it.
   EXPECT_EQ(povcodec_scheme_id("tuned16-v1"), -1);
+  EXPECT_EQ(povcodec_scheme_id("Tuned16-V1"), -1);
   EXPECT_STREQ(povcodec_scheme_name(POVCODEC_TUNED16_V1), "tuned16-v1");
-  EXPECT_EQ(povcodec_scheme_id("FS264"), -1);
+  // In any case: "FS264" as the proposal and the README spell it (issue 26).
+  EXPECT_EQ(povcodec_scheme_id("FS264"), POVCODEC_FS264);
+  EXPECT_EQ(povcodec_scheme_id("Oct24"), POVCODEC_OCT24);
+  EXPECT_EQ(povcodec_scheme_id("fs-264"), -1);
+  EXPECT_EQ(povcodec_scheme_id("fs2640"), -1);
   EXPECT_EQ(povcodec_scheme_id(""), -1);
   EXPECT_EQ(povcodec_scheme_id(nullptr), -1);
   for (int id : {POVCODEC_LEGACY, POVCODEC_FS264, POVCODEC_TUNED16, POVCODEC_OCT24}) {

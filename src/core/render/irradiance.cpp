@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -76,29 +77,27 @@ Result<RenderPhotons> loadWithTruth(const std::string& path, const ReadOptions& 
                                     const SceneModel* model, const ExactDirections* exact,
                                     const std::vector<const DirectionCodec*>& codecs,
                                     LoadReport* report, int threads, const LayoutCheck& check) {
-  auto reader = MapReader::open(path, read);
-  if (!reader) return povcodec::unexpected(reader.error());
+  POVCODEC_ASSIGN_OR_RETURN(auto reader, MapReader::open(path, read));
   LoadReport r;
-  r.layout = reader->layout();
+  r.layout = reader.layout();
   if (check) POVCODEC_RETURN_IF_ERROR(check(r.layout));
 
   // Read the surface records (media photons are not gathered here) ...
   std::optional<ExactMatch> match;
   if (exact) {
-    match.emplace(*exact, reader->path());
+    match.emplace(*exact, reader.path());
     POVCODEC_RETURN_IF_ERROR(match->start(r.layout));
   }
   std::vector<PhotonRecord> records;
   records.reserve(r.layout.surfaceCount);
   std::vector<PhotonRecord> buffer(4096);
   for (;;) {
-    auto chunk = reader->next(buffer);
-    if (!chunk) return povcodec::unexpected(chunk.error());
-    if (chunk->count == 0) break;
+    POVCODEC_ASSIGN_OR_RETURN(auto chunk, reader.next(buffer));
+    if (chunk.count == 0) break;
     if (match)  // media chunks too: the location CRC covers every record
-      POVCODEC_RETURN_IF_ERROR(match->next(*chunk, buffer));
-    if (chunk->section == Section::surface)
-      records.insert(records.end(), buffer.begin(), buffer.begin() + chunk->count);
+      POVCODEC_RETURN_IF_ERROR(match->next(chunk, buffer));
+    if (chunk.section == Section::surface)
+      records.insert(records.end(), buffer.begin(), buffer.begin() + chunk.count);
   }
   if (match) POVCODEC_RETURN_IF_ERROR(match->finish());
   r.surface = records.size();
@@ -227,6 +226,8 @@ IrradianceImage renderIrradiance(const RenderPhotons& photons, const Receiver& r
   // Rows are handed out one at a time; each pixel is computed by one thread from shared
   // read-only data into its own slots, so neither the order nor the thread count matters.
   std::atomic<int> nextRow{0};
+  int finishedRows = 0;
+  std::mutex progress;
   auto work = [&] {
     Gathered g, scratch;
     for (int row; (row = nextRow.fetch_add(1)) < img.height;) {
@@ -248,6 +249,10 @@ IrradianceImage renderIrradiance(const RenderPhotons& photons, const Receiver& r
             sum += photons.flux[i] * surfacePhotonWeight(frame.normal, layer, d[i]);
           img.estimates[k][pixel] = sum / area;
         }
+      }
+      if (options.rowsDone) {
+        std::lock_guard lock(progress);
+        options.rowsDone(++finishedRows, img.height);
       }
     }
   };

@@ -47,9 +47,10 @@ enum {
   POVCODEC_TUNED16 = 4     /* povcodec's tuned 16-bit ring table, nearest encoder */
 };
 
-/* The id of a scheme name (as povcodec_scheme_name spells it), or -1 for any other string or
- * NULL: what a renderer's direction code setting accepts. tuned16-v1, kept so that maps written
- * with it load and decode, is not offered (-1): a renderer writes tuned16. */
+/* The id of a scheme name (as povcodec_scheme_name spells it, in any case: "FS264" is fs264),
+ * or -1 for any other string or NULL: what a renderer's direction code setting accepts.
+ * tuned16-v1, kept so that maps written with it load and decode, is not offered (-1): a renderer
+ * writes tuned16. */
 int povcodec_scheme_id(const char* name);
 
 /* The name of a scheme id, or NULL when the id is unknown. */
