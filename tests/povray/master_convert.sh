@@ -1,7 +1,8 @@
 # Maps that `povcodec convert` wrote, loaded by POV-Ray master with the upstream series
 # (tools/povray/master/): a legacy map converted to fs264 or oct24 renders like the original
-# (directions moved by at most about a legacy cell), tuned16 (not in the series) is refused by
-# name, and patched master's own fs264 map converted back to legacy loads in unpatched and
+# (directions moved by at most about a legacy cell), tuned16 (not in the series) is refused:
+# tuned16-v1's maps (scheme id 2, the id the series knows as povcodec's tuned16) by that name,
+# today's tuned16 (id 4, after the series was written) as an unknown scheme id; and patched master's own fs264 map converted back to legacy loads in unpatched and
 # patched master alike. The hazard the cover letter states is checked too: unpatched master
 # loads the fs264 map without complaint and renders it wrongly.
 source "$SRC/tests/lib.sh"
@@ -24,7 +25,7 @@ for name in mirror glass_caustic; do
   check_rendered "$name unpatched shoot" "$TMP/$name.orig" || continue
   orig=$TMP/$name.orig/$name.ph
   load "$name" "$orig" "$POVRAY_MASTER_PATCHED" "$TMP/$name.legacy"
-  for code in fs264 oct24 tuned16; do
+  for code in fs264 oct24 tuned16 tuned16-v1; do
     expect 0 "$POVCODEC" convert "$orig" "$TMP/$name.$code.ph" --to "$code" -q
     load "$name" "$TMP/$name.$code.ph" "$POVRAY_MASTER_PATCHED" "$TMP/$name.$code"
   done
@@ -40,11 +41,15 @@ for name in mirror glass_caustic; do
     [[ $maxdiff -le $MAX_TRANSCODE_LEVELS ]] ||
       fail "$name: the converted $code map renders up to $maxdiff levels off (limit $MAX_TRANSCODE_LEVELS)"
   done
-  # tuned16: one error that names it, no image.
+  # tuned16-v1 and tuned16: one error each, no image.
+  flat_log "$TMP/$name.tuned16-v1"
+  contains "Cannot load photon map: $name\\.ph: byte [0-9]+: direction scheme \"tuned16\"" "$TMP/$name.tuned16-v1/log.flat"
   flat_log "$TMP/$name.tuned16"
-  contains "Cannot load photon map: $name\\.ph: byte [0-9]+: direction scheme \"tuned16\"" "$TMP/$name.tuned16/log.flat"
-  checks=$((checks + 1))
-  [[ ! -s $TMP/$name.tuned16/image.ppm ]] || fail "$name: an image from the tuned16 map"
+  contains "Cannot load photon map: $name\\.ph: byte [0-9]+: unknown direction scheme id 4" "$TMP/$name.tuned16/log.flat"
+  for code in tuned16 tuned16-v1; do
+    checks=$((checks + 1))
+    [[ ! -s $TMP/$name.$code/image.ppm ]] || fail "$name: an image from the $code map"
+  done
   if check_rendered "$name fs264 map in unpatched master" "$TMP/$name.fs264-unpatched"; then
     # the equator hazard: unpatched master reads fs264 codes as legacy ones
     control_render "$name: unpatched master on the fs264 map" "$TMP/$name.legacy" "$TMP/$name.fs264-unpatched" \

@@ -132,7 +132,7 @@ if povray_run "$PATCHED_POVRAY" "$TMP/bogus" "$(scene mirror fs265)"; then
   fail "direction_code \"fs265\" was accepted"
 fi
 flat_log "$TMP/bogus"
-contains 'Parse Error: Unknown direction_code "fs265": the choices are "legacy", "fs264", "tuned16" or "oct24"\.' "$TMP/bogus/log.flat"
+contains 'Parse Error: Unknown direction_code "fs265": the choices are "legacy", "fs264", "oct24" or "tuned16"\.' "$TMP/bogus/log.flat"
 checks=$((checks + 1))
 [[ ! -e $TMP/bogus/mirror.ph ]] || fail "direction_code \"fs265\": a map was saved"
 
