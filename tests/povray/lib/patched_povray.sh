@@ -104,3 +104,17 @@ PYEOF
 flat_log() {
   awk '{ if (length($0) == 80) printf "%s", $0; else print }' "$1/log" | tr -s ' \n' '  ' >"$1/log.flat"
 }
+
+# povray_refuses WHAT BINARY DIR SCENE.pov [ARGS...]: povray_run that must fail: a non-zero
+# exit (a check, its code in $code), the log flattened (flat_log DIR).
+povray_refuses() {
+  local what=$1
+  shift
+  set +e
+  povray_run "$@"
+  code=$?
+  set -e
+  checks=$((checks + 1))
+  [[ $code -ne 0 ]] || fail "$what: exit 0"
+  flat_log "$2"
+}
