@@ -86,25 +86,14 @@ cp "$old" "$d/mirror.ph"
 ln -s mirror.ph "$d/link.ph"
 ln "$d/mirror.ph" "$d/hard.ph"
 for exact in mirror.ph ./mirror.ph link.ph hard.ph; do
-  set +e
-  povray_run "$PATCHED_POVRAY" "$d" "$(exact "$exact")"
-  code=$?
-  set -e
-  checks=$((checks + 1))
-  [[ $code -ne 0 ]] || fail "save_file mirror.ph with save_exact $exact: exit 0"
-  flat_log "$d"
+  povray_refuses "save_file mirror.ph with save_exact $exact" "$PATCHED_POVRAY" "$d" "$(exact "$exact")"
   contains "save_file \"mirror.ph\" and save_exact \"$exact\" name the same file" "$d/log.flat"
   checks=$((checks + 1))
   cmp -s "$d/mirror.ph" "$old" || fail "save_exact $exact: the map was changed"
 done
 # ... and in the scene itself (mirror.pov's ExactFile hook), before any photon is shot.
-set +e
-povray_run "$PATCHED_POVRAY" "$d" "$(scene mirror '' '#declare ExactFile = "mirror.ph";')"
-code=$?
-set -e
-checks=$((checks + 1))
-[[ $code -ne 0 ]] || fail "save_file and save_exact \"mirror.ph\" in the scene: exit 0"
-flat_log "$d"
+povray_refuses "save_file and save_exact \"mirror.ph\" in the scene" "$PATCHED_POVRAY" "$d" \
+  "$(scene mirror '' '#declare ExactFile = "mirror.ph";')"
 contains 'Parse Error: save_file "mirror.ph" and save_exact "mirror.ph" name the same file' "$d/log.flat"
 
 # --- load: pipes and FIFOs ------------------------------------------------------------------
@@ -199,13 +188,7 @@ for kind in info nan; do
   d=$TMP/bad.$kind
   mkdir -p "$d"
   bad "$ref" "$d/bad.ph" "$kind"
-  set +e
-  povray_run "$PATCHED_POVRAY" "$d" "$(load bad.ph)"
-  code=$?
-  set -e
-  checks=$((checks + 1))
-  [[ $code -ne 0 ]] || fail "$kind: a bad map loaded with exit 0"
-  flat_log "$d"
+  povray_refuses "$kind: a bad map loaded" "$PATCHED_POVRAY" "$d" "$(load bad.ph)"
   contains "Cannot load photon map: bad.ph: ${SAYS[$kind]}" "$d/log.flat"
   checks=$((checks + 1))
   [[ -s $d/image.ppm ]] && fail "$kind: an image was rendered from the bad map"
