@@ -8,145 +8,22 @@
 # tuned16: see docs/upstream.md.)
 source "$SRC/tests/lib.sh"
 source "$SRC/tools/povray/master/test_lib.sh"
-PATCHED_POVRAY=$POVRAY_MASTER_PATCHED
+source "$SRC/tests/povray/lib/schemes.sh"
 
-# The intrinsic means over the sphere (povcodec scheme NAME): fs264 0.3019, oct24 0.0209,
-# legacy with POV-Ray's edge decode 0.9786. The mirror scene's photons sample a small part of
-# the sphere: allow 0.02 degrees (legacy: 0.05, oct24: 0.005) either way.
-declare -A MEAN=([fs264]=0.302 [oct24]=0.0209 [legacy]=0.98)
-declare -A TOLERANCE=([fs264]=0.02 [oct24]=0.005 [legacy]=0.05)
-declare -A STORED=([fs264]=fs264-nearest [oct24]=oct12-rtn [legacy]=legacy-edge)
-# media.pov with anisotropic scattering (murky Mie, type 3), so media photons' directions count.
-MEDIA_DECLARE='#declare ScatteringType = 3;'
-
-for code in legacy fs264 oct24; do
-  povray_run "$PATCHED_POVRAY" "$TMP/mirror.$code.shoot" "$(scene mirror "$code")" &
-  povray_run "$PATCHED_POVRAY" "$TMP/media.$code.shoot" "$(scene media "$code" "$MEDIA_DECLARE")" &
-  wait
-done
-
-for code in legacy fs264 oct24; do
-  for name in mirror media; do
-    d=$TMP/$name.$code.shoot
-    check_rendered "$name $code shoot" "$d" || continue
-    map=$d/$name.ph
-    checks=$((checks + 1))
-    if ! counts=$(map_counts "$map"); then
-      fail "$name $code: the saved map is not 8 + 20 bytes a photon (+ a 32-byte trailer): $counts"
-      continue
-    fi
-    read -r surface media trailer <<<"$counts"
-    echo "$name $code: $surface surface, $media media photons, $trailer trailer bytes"
-    checks=$((checks + 1))
-    want_trailer=32
-    [[ $code == legacy ]] && want_trailer=0
-    [[ $trailer -eq $want_trailer ]] || fail "$name $code: $trailer trailer bytes, expected $want_trailer"
-    checks=$((checks + 1))
-    [[ $name == mirror || $media -gt 0 ]] || fail "media $code: no media photons"
-    expect 0 "$POVCODEC" info "$map"
-    if [[ $code == legacy ]]; then
-      contains '^  scheme: legacy \(no trailer' "$TMP/out"
-    else
-      contains "^  scheme: $code \\(from povcodec trailer\\)" "$TMP/out"
-    fi
-    # load_file: the same picture from the saved map.
-    l=$TMP/$name.$code.load
-    mkdir -p "$l"
-    cp "$map" "$l/"
-    extra=
-    [[ $name == media ]] && extra=$MEDIA_DECLARE
-    povray_run "$PATCHED_POVRAY" "$l" "$(scene "$name" "$code" "$extra")" Declare=LoadMap=1 || true
-    check_rendered "$name $code load_file" "$l" && same_pixels "$name $code: load_file render" "$d" "$l"
-  done
-
-  # The stored directions against the mirror scene's exact truth.
-  expect 0 "$POVCODEC" stats "$TMP/mirror.$code.shoot/mirror.ph" --truth "$SRC/scenes/mirror.truth.json"
-  line=$(grep -E "^  stored ${STORED[$code]} +mean" "$TMP/out" || true)
-  checks=$((checks + 1))
-  if [[ -z $line ]]; then
-    fail "mirror $code: stats printed no 'stored ${STORED[$code]}' line: $(head -c 600 "$TMP/out")"
-  else
-    mean=$(awk '{print $4}' <<<"$line")
-    echo "mirror $code: stored error mean $mean deg (intrinsic ${MEAN[$code]}): $line"
-    awk -v m="$mean" -v w="${MEAN[$code]}" -v t="${TOLERANCE[$code]}" \
-      'BEGIN { exit !(m >= w - t && m <= w + t) }' ||
-      fail "mirror $code: stored mean error $mean deg is not within ${TOLERANCE[$code]} of ${MEAN[$code]}"
-  fi
-done
-
-# The gathers decode with the map's scheme: the same photons shot with fs264 or oct24 render
-# within a few levels of legacy (only the direction precision differs), while the fs264 map
-# with every direction of one section set to code 0 (the south pole; trailer CRCs made to
-# match) renders clearly differently: the surface gather (mirror) and the media gather (media)
-# use the decoded directions.
-MAX_SCHEME_LEVELS=8
-# zero_directions IN OUT SECTION: IN (an fs264 map with trailer) with the codes of one section
-# set to 0 and the trailer's CRCs recomputed.
-zero_directions() {
-  "$PY" - "$@" <<'PYEOF'
-import struct, sys, zlib
-src, dst, section = sys.argv[1:4]
-b = bytearray(open(src, "rb").read())
-s = struct.unpack_from("<i", b, 0)[0]
-m = struct.unpack_from("<i", b, 4 + 20 * s)[0]
-first, n = (4, s) if section == "surface" else (8 + 20 * s, m)
-for i in range(n):
-    r = first + 20 * i
-    b[r + 17:r + 20] = b"\0\0\0"
-t = len(b) - 32
-struct.pack_into("<I", b, t + 20, zlib.crc32(bytes(b[:t])))
-struct.pack_into("<I", b, t + 28, zlib.crc32(bytes(b[t:t + 28])))
-open(dst, "wb").write(b)
-PYEOF
-}
-for pair in mirror:surface media:media; do
-  name=${pair%%:*} section=${pair#*:}
-  extra=
-  [[ $name == media ]] && extra=$MEDIA_DECLARE
-  for code in fs264 oct24; do
-    [[ -s $TMP/$name.$code.shoot/image.ppm && -s $TMP/$name.legacy.shoot/image.ppm ]] || continue
-    read -r n maxdiff <<<"$(pixel_diff "$TMP/$name.legacy.shoot" "$TMP/$name.$code.shoot")"
-    echo "$name: $code vs legacy: $n of $PIXEL_BYTES channel bytes differ, max $maxdiff levels"
-    checks=$((checks + 1))
-    [[ $maxdiff -le $MAX_SCHEME_LEVELS ]] ||
-      fail "$name: the $code render is up to $maxdiff levels from legacy's (limit $MAX_SCHEME_LEVELS)"
-  done
-  z=$TMP/$name.zero
-  mkdir -p "$z"
-  zero_directions "$TMP/$name.fs264.shoot/$name.ph" "$z/$name.ph" "$section"
-  povray_run "$PATCHED_POVRAY" "$z" "$(scene "$name" fs264 "$extra")" Declare=LoadMap=1 || true
-  if check_rendered "$name: $section directions zeroed" "$z"; then
-    control_render "$name: control with the $section codes zeroed" "$TMP/$name.fs264.shoot" "$z" \
-      $((MAX_SCHEME_LEVELS + 1))
-  fi
-done
+scheme_checks "$POVRAY_MASTER_PATCHED" \
+  'Parse Error: Unknown photons direction_code "fs265": the choices are "legacy", "fs264" and "oct24"\.' \
+  fs264 oct24
 
 # A scene that asks for another direction_code than the map holds renders by the map's (a
 # warning says so): the fs264 map loaded by the mirror scene with direction_code "oct24".
 w=$TMP/mirror.other
 mkdir -p "$w"
 cp "$TMP/mirror.fs264.shoot/mirror.ph" "$w/"
-povray_run "$PATCHED_POVRAY" "$w" "$(scene mirror oct24)" Declare=LoadMap=1 || true
+povray_run "$POVRAY_MASTER_PATCHED" "$w" "$(scene mirror oct24)" Declare=LoadMap=1 || true
 if check_rendered "mirror: fs264 map, scene says oct24" "$w"; then
   same_pixels "mirror: fs264 map loaded by an oct24 scene vs its fs264 shoot" "$TMP/mirror.fs264.shoot" "$w"
   flat_log "$w"
   contains 'holds direction_code "fs264", not the scene.s "oct24": using the map.s' "$w/log.flat"
 fi
-
-# direction_code "legacy" written out is the default: the same map as a scene without it.
-povray_run "$PATCHED_POVRAY" "$TMP/mirror.default" "$SRC/scenes/mirror.pov" || true
-checks=$((checks + 1))
-cmp -s "$TMP/mirror.default/mirror.ph" "$TMP/mirror.legacy.shoot/mirror.ph" ||
-  fail "direction_code \"legacy\" saves another map than the default"
-
-# An unknown name stops the parse with the choices.
-checks=$((checks + 1))
-if povray_run "$PATCHED_POVRAY" "$TMP/bogus" "$(scene mirror fs265)"; then
-  fail "direction_code \"fs265\" was accepted"
-fi
-flat_log "$TMP/bogus"
-contains 'Parse Error: Unknown photons direction_code "fs265": the choices are "legacy", "fs264" and "oct24"\.' "$TMP/bogus/log.flat"
-checks=$((checks + 1))
-[[ ! -e $TMP/bogus/mirror.ph ]] || fail "direction_code \"fs265\": a map was saved"
 
 finish
