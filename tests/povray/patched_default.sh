@@ -3,6 +3,7 @@
 # banner says it is patched; the stock one's does not.
 source "$SRC/tests/lib.sh"
 source "$SRC/tests/povray/lib/patched_povray.sh"
+source "$SRC/tests/povray/lib/default.sh"
 
 run "$PATCHED_POVRAY" --version
 contains 'Patched for povcodec' "$TMP/err"
@@ -10,29 +11,6 @@ run "$STOCK_POVRAY" --version
 checks=$((checks + 1))
 grep -q 'Patched for povcodec' "$TMP/err" && fail "the stock povray's banner says patched: wrong binary?"
 
-names=()
-for pov in "$SRC"/scenes/*.pov; do
-  name=$(basename "$pov" .pov)
-  names+=("$name")
-  povray_run "$STOCK_POVRAY" "$TMP/$name.stock" "$pov" >/dev/null 2>&1 &
-  povray_run "$PATCHED_POVRAY" "$TMP/$name.patched" "$pov" >/dev/null 2>&1 &
-  wait  # two renders at a time: each mostly waits
-done
-[[ ${#names[@]} -ge 7 ]] || fail "expected the seven bundled scenes, found ${#names[@]}"
-
-for name in "${names[@]}"; do
-  check_rendered "$name (stock)" "$TMP/$name.stock" || continue
-  check_rendered "$name (patched)" "$TMP/$name.patched" || continue
-  stock_map=$TMP/$name.stock/$name.ph patched_map=$TMP/$name.patched/$name.ph
-  checks=$((checks + 1))
-  if [[ ! -s $stock_map || ! -s $patched_map ]]; then
-    fail "$name: a map is missing ($(ls "$TMP/$name.stock" "$TMP/$name.patched" | tr '\n' ' '))"
-  elif cmp -s "$stock_map" "$patched_map"; then
-    echo "$name: map byte-identical ($(stat -c %s "$patched_map") bytes: $(map_counts "$patched_map" | cut -d' ' -f1,2) photons)"
-  else
-    fail "$name: maps differ: $(cmp "$stock_map" "$patched_map" 2>&1 | head -n 1)"
-  fi
-  same_pixels "$name" "$TMP/$name.stock" "$TMP/$name.patched"
-done
+default_checks "$STOCK_POVRAY" stock "$PATCHED_POVRAY"
 
 finish
