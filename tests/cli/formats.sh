@@ -22,6 +22,14 @@ expect 3 "$POVCODEC" info --format csv "$TMP/bad.ph" "$M"
 [[ $(grep -c . "$TMP/out") -eq 3 ]] || fail "info csv: a row per map: $(cat "$TMP/out")"
 grep -q "^$TMP/bad.ph,,,,,,,,,,,.*,3$" "$TMP/out" || fail "info csv: the failed map's row: $(cat "$TMP/out")"
 grep -q "^$M,legacy,.*,0$" "$TMP/out" || fail "info csv: the good map's row: $(cat "$TMP/out")"
+# compare and stats: a map that fails still gives JSON on stdout, naming it, with its error and
+# exit code (a script reading the JSON sees the failure, not an empty document).
+expect 3 "$POVCODEC" compare "$TMP/bad.ph" "$M" --format json
+"$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["a"] == sys.argv[2] and j["b"] == sys.argv[3] and j["exit_code"] == 3 and sys.argv[2] in j["error"], j' \
+  "$TMP/out" "$TMP/bad.ph" "$M" || fail "compare --format json of a bad map: $(head -c 300 "$TMP/out")"
+expect 3 "$POVCODEC" stats "$TMP/bad.ph" --format json
+"$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["map"] == sys.argv[2] and j["exit_code"] == 3 and sys.argv[2] in j["error"], j' \
+  "$TMP/out" "$TMP/bad.ph" || fail "stats --format json of a bad map: $(head -c 300 "$TMP/out")"
 # The old spellings, hidden but working.
 expect 0 "$POVCODEC" info --json "$M"
 "$PY" -c 'import json,sys; assert json.load(open(sys.argv[1]))[0]["scheme"] == "legacy"' "$TMP/out" || fail "info --json"
