@@ -21,6 +21,7 @@
 #include "png_image.h"
 #include "povcodec/render/irradiance.h"
 #include "preview.h"
+#include "progress.h"
 #include "receiver_file.h"
 #include "truth_file.h"
 
@@ -345,16 +346,23 @@ Result<void> fitsInMemory(const RenderFlags& f, const MapLayout& layout, size_t 
 // The EXR, and the PNG preview when asked for; false (with the line on err) when one fails.
 bool writeImages(const RenderFlags& f, const IrradianceImage& image, std::ostream& err) {
   const OutputRules rules = f.output.rules({f.map, f.truth, f.exact, f.receiver});
+  // The preview is drawn before either file is written, so a preview that cannot be made leaves
+  // no EXR behind; what is left is a PNG that cannot be written after the EXR was (each file is
+  // still whole or not there).
+  std::optional<PreviewImage> preview;
+  if (!f.png.empty()) {
+    auto made = makePreview(image, f.png);
+    if (!made) {
+      err << "povcodec: " << made.error().describe() << "\n";
+      return false;
+    }
+    preview = std::move(*made);
+  }
   if (auto ok = writeExr(f.exr, toExr(image, f), rules); !ok) {
     err << "povcodec: " << ok.error().describe() << "\n";
     return false;
   }
-  if (f.png.empty()) return true;
-  const auto preview = makePreview(image, f.png);
-  if (!preview) {
-    err << "povcodec: " << preview.error().describe() << "\n";
-    return false;
-  }
+  if (!preview) return true;
   if (auto ok = writePng(f.png, preview->width, preview->height, preview->rgb, rules); !ok) {
     err << "povcodec: " << ok.error().describe() << "\n";
     return false;
@@ -380,11 +388,15 @@ int run(const RenderFlags& f, std::ostream& out, std::ostream& err) {
   auto fits = [&](const MapLayout& layout) {
     return fitsInMemory(f, layout, codecs.size(), exact ? &*exact : nullptr, pixels);
   };
+  // On a terminal: what it is doing while it reads, then a bar over the image's rows.
+  ProgressBar bar(err, true);
+  bar.status("povcodec: reading " + f.map);
   LoadReport load;
   auto photons =
       truth ? loadRenderPhotons(f.map, f.read.options(), *truth, codecs, &load, f.threads, fits)
             : loadRenderPhotons(f.map, f.read.options(), *exact, codecs, &load, f.threads, fits);
   exact.reset();  // copied into the photons' truth: not held through the render
+  bar.clear();
   if (!photons) {
     err << "povcodec: " << photons.error().describe() << "\n";
     return kBadInput;
@@ -394,7 +406,10 @@ int run(const RenderFlags& f, std::ostream& out, std::ostream& err) {
   o.gather.minCount = f.gather[0];
   o.gather.maxCount = f.gather[1];
   o.exactTree = f.gatherTree == GatherTree::exact;
+  if (bar.on()) o.rowsDone = [&bar](int done, int rows) { bar.show(done, rows, "rows"); };
+  bar.status("povcodec: building the photon tree");
   const IrradianceImage image = renderIrradiance(*photons, *receiver, o);
+  bar.clear();
   if (!writeImages(f, image, err)) return kBadInput;
   const Context c{f, load, image, !(f.radius > 0)};
   switch (f.format) {
