@@ -293,28 +293,35 @@ Vec3 tuned16DecodeTrig(uint16_t code) {
   return tuned16RingCode().decodeTrig(code);
 }
 
-std::unique_ptr<DirectionCodec> makeTuned16Codec() {
+namespace {
+
+// Both tables' coders: the nearest encoder and the float hemisphere table.
+std::unique_ptr<DirectionCodec> makeTableCodec(std::shared_ptr<const RingCode> code,
+                                               std::string name, std::string summary) {
   RingCodecSpec s;
-  s.name = "tuned16";
-  s.summary = "16-bit ring code tuned for the smallest worst case (tools/tune_ring_table.cpp: " +
-              std::to_string(kTuned16RowCount) +
-              " rows, staggered bands, none on the equator), nearest code, float hemisphere table";
+  s.name = std::move(name);
+  s.summary = std::move(summary);
   s.bits = 16;
   s.encoder = RingEncoder::nearest;
   s.decoder = RingDecoder::tableF32;
-  return makeRingCodec(tuned16Shared(), std::move(s));
+  return makeRingCodec(std::move(code), std::move(s));
+}
+
+}  // namespace
+
+std::unique_ptr<DirectionCodec> makeTuned16Codec() {
+  return makeTableCodec(
+      tuned16Shared(), "tuned16",
+      "16-bit ring code tuned for the smallest worst case (tools/tune_ring_table.cpp: " +
+          std::to_string(kTuned16RowCount) +
+          " rows, staggered bands, none on the equator), nearest code, float hemisphere table");
 }
 
 std::unique_ptr<DirectionCodec> makeTuned16V1Codec() {
-  RingCodecSpec s;
-  s.name = "tuned16-v1";
-  s.summary =
+  return makeTableCodec(
+      tuned16V1Shared(), "tuned16-v1",
       "the first tuned16 table (243 rows, row 121 on the equator: not horizon-safe), kept to read "
-      "maps written with it; nearest code, float hemisphere table";
-  s.bits = 16;
-  s.encoder = RingEncoder::nearest;
-  s.decoder = RingDecoder::tableF32;
-  return makeRingCodec(tuned16V1Shared(), std::move(s));
+      "maps written with it; nearest code, float hemisphere table");
 }
 
 }  // namespace povcodec
