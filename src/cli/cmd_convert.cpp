@@ -139,6 +139,13 @@ BatchResult convertAll(const Work& work, const ConvertOptions& options, const Co
   const unsigned threads = std::max(
       1u, std::min<unsigned>(f.jobs ? f.jobs : std::thread::hardware_concurrency(), work.size()));
   ProgressBar bar(err, work.size() > 1 && !f.quiet);
+  // One map: a bar over its photons instead (a 100M-photon map takes seconds).
+  ProgressBar single(err, work.size() == 1 && !f.quiet);
+  ConvertOptions withProgress = options;
+  if (single.on())
+    withProgress.progress = [&single](uint64_t done, uint64_t total) {
+      single.show(done, total, "photons");
+    };
   std::atomic<size_t> nextJob{0};
   size_t done = 0;
   BatchResult result;
@@ -148,8 +155,9 @@ BatchResult convertAll(const Work& work, const ConvertOptions& options, const Co
   auto worker = [&] {
     for (size_t j; (j = nextJob++) < work.size();) {
       const auto& [in, out] = work[j];
-      const Result<ConvertReport> r = convertOne(in, out, options, f.keepPaths);
+      const Result<ConvertReport> r = convertOne(in, out, withProgress, f.keepPaths);
       std::lock_guard lock(io);
+      single.clear();
       if (r) {
         lines[j] = f.quiet ? std::string() : "povcodec: " + describe(in, out, *r, f.exact) + "\n";
         if (!r->fromExact) result.sources.insert(r->from);  // exact directions: no note

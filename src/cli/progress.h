@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <ostream>
 #include <string>
 
@@ -22,9 +23,13 @@ class ProgressBar {
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   bool on() const { return on_; }
-  // "[#####     ] done/total what"; not thread-safe: the caller serialises.
-  void show(size_t done, size_t total, const std::string& what = "") {
+  // "[#####     ] done/total what", redrawn when a thousandth more is done (a map's chunks
+  // come thousands a second); not thread-safe: the caller serialises.
+  void show(uint64_t done, uint64_t total, const std::string& what = "") {
     if (!on_ || total == 0) return;
+    const uint64_t permille = 1000 * std::min(done, total) / total;
+    if (shown_ && permille == lastPermille_ && done != total) return;
+    lastPermille_ = permille;
     const int width = 40;
     const int filled = static_cast<int>(width * std::min(done, total) / total);
     err_ << "\r\033[K[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
@@ -47,6 +52,7 @@ class ProgressBar {
   std::ostream& err_;
   bool on_;
   bool shown_ = false;
+  uint64_t lastPermille_ = 0;
 };
 
 }  // namespace povcodec::cli

@@ -1,7 +1,8 @@
 # Progress on a terminal, nothing when piped (issue 26, item 5): render shows what it reads and a
 # bar over the image's rows on standard error when that is a terminal (a pty here), erased at the
 # end, and its standard output is the same table either way; with standard error a pipe or a
-# file, no bar and no escape code reach it. A convert batch draws the same bar.
+# file, no bar and no escape code reach it. A convert batch draws the same bar over its maps, a
+# single convert over its photons.
 source "$SRC/tests/lib.sh"
 MAP=$SCENE_MAPS/mirror.ph
 TRUTH=$SRC/scenes/mirror.truth.json
@@ -63,4 +64,17 @@ checks=$((checks + 1))
 expect 0 "$POVCODEC" convert --to fs264 -o "$TMP/o2" "$TMP"/in/m*.ph
 checks=$((checks + 1))
 grep -qa $'\033' "$TMP/err" && fail "convert batch with stderr a file: escape codes in it"
+
+# One map: a bar over its photons, erased before the report line; piped, none.
+on_tty "$TMP/s.out" "$TMP/s.err" "$POVCODEC" convert "$MAP" "$TMP/s.ph" --to fs264 ||
+  fail "convert on a terminal exited $?"
+checks=$((checks + 1))
+grep -qaE '\] ([0-9]+)/\1 photons' "$TMP/s.err" || fail "convert on a tty: no bar reaching all photons: $(tr '\r\033' '|~' <"$TMP/s.err" | head -c 300)"
+checks=$((checks + 1))
+grep -qa "mirror.ph -> $TMP/s.ph" "$TMP/s.err" || fail "convert on a tty: no report line"
+expect 0 "$POVCODEC" convert "$MAP" "$TMP/s2.ph" --to fs264
+checks=$((checks + 1))
+grep -qa $'\033' "$TMP/err" && fail "convert with stderr a file: escape codes in it"
+checks=$((checks + 1))
+cmp -s "$TMP/s.ph" "$TMP/s2.ph" || fail "convert on a terminal wrote another map than piped"
 finish

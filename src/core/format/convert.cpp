@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -136,6 +137,27 @@ class RecordTranslator {
   const DirectionCodec* exactEncoder_ = nullptr;
 };
 
+// Hands the records translated so far to ConvertOptions::progress, one call at a time (the
+// parallel path's two workers both report).
+class Progress {
+ public:
+  Progress(const ConvertOptions& options, const MapLayout& layout)
+      : report_(options.progress),
+        total_(layout.mediaCount ? layout.surfaceCount + *layout.mediaCount : 0) {}
+  void add(uint64_t records) {
+    if (!report_ || total_ == 0) return;
+    std::lock_guard lock(mutex_);
+    done_ += records;
+    report_(done_, total_);
+  }
+
+ private:
+  const std::function<void(uint64_t, uint64_t)>& report_;
+  const uint64_t total_;
+  uint64_t done_ = 0;
+  std::mutex mutex_;
+};
+
 // A regular input of 2^20 records or more into OUT's temporary file: both halves at once. Each
 // of two threads reads its run of records with pread(2) (MapReader::readAll), translates it in
 // its own buffer and writes it with pwrite(2) at the same offset in OUT (records keep their
@@ -146,7 +168,7 @@ class RecordTranslator {
 // where the media section starts (with no media photon, at the end of the last).
 Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
                                      const RecordTranslator& translator, bool trailer,
-                                     ConvertReport report) {
+                                     Progress& progress, ConvertReport report) {
   constexpr int kWorkers = 2;
   const MapLayout& layout = reader.layout();
   const uint64_t s = layout.surfaceCount, m = *layout.mediaCount, split = (s + m) / 2;
@@ -170,6 +192,7 @@ Result<ConvertReport> convertInParts(MapReader& reader, MapWriter& writer,
         t.undefined += translator.translate(records, {});
         (c.section == Section::surface ? t.surface : t.media) += records.size();
         if (auto ok = part.put(records); !ok) error = ok.error();
+        progress.add(records.size());
       },
       split));
   for (const auto& e : errors)
@@ -340,7 +363,7 @@ class ChunkBuffers {
 // chunk is read into another buffer. `out` names OUT in a task's internal error.
 Result<ConvertReport> convertInOrder(MapReader& reader, MapWriter& writer,
                                      const RecordTranslator& translator, bool trailer,
-                                     ExactMatch* match, const std::string& out,
+                                     ExactMatch* match, const std::string& out, Progress& progress,
                                      ConvertReport report) {
   const MapLayout& layout = reader.layout();
   ChunkBuffers buffers;
@@ -373,6 +396,7 @@ Result<ConvertReport> convertInOrder(MapReader& reader, MapWriter& writer,
     report.undefinedSourceCodes += translator.translate(records, exact);
     (chunk.section == Section::surface ? report.surface : report.media) += chunk.count;
     held.hold([&writer, records] { return writer.write(records); }, b);
+    progress.add(chunk.count);
   }
   if (!behind.failed()) {
     // An empty media section produced no chunk: its count still has to be written.
@@ -421,10 +445,11 @@ Result<ConvertReport> convertMap(const std::string& in, const std::string& out,
                             MapWriter::create(out, layout.endian, outputRules(in, options)));
   // A legacy OUT goes without the trailer unless asked (ConvertOptions::legacyTrailer).
   const bool trailer = report.to != DirectionScheme::legacy || options.legacyTrailer;
+  Progress progress(options, layout);
   if (!match && translator.byTable() && reader.readsInParallel(2) && writer.writesInParts())
-    return convertInParts(reader, writer, translator, trailer, report);
+    return convertInParts(reader, writer, translator, trailer, progress, report);
   return convertInOrder(reader, writer, translator, trailer, match ? &*match : nullptr, out,
-                        report);
+                        progress, report);
 }
 
 }  // namespace povcodec

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -32,6 +33,10 @@ struct ConvertOptions {
   // read as legacy, so legacy -> fs264 -> legacy can give back POV-Ray's bytes. True keeps the
   // trailer (and its body CRC) on a legacy OUT too; every other scheme always has it.
   bool legacyTrailer = false;
+  // Called as records are translated (records done, records in the map), one call at a time,
+  // from the thread that did them; not called where the count is not known in advance (a map
+  // on a stream). The command's progress bar.
+  std::function<void(uint64_t, uint64_t)> progress;
   // Set: every direction is a fresh encode of the photon's exact direction from this file
   // (what a POV-Ray with `to` would have stored), not a transcode of the stored code. The file
   // must belong to IN (counts, location CRC: exact_file.h), else OUT is not written.
