@@ -10,6 +10,11 @@
 # the goal of issue 27 is default within 2% of stock, shoot and render, by the same measure.
 #
 #   tools/bench_povray.sh [POVRAY] [ROUNDS] [SCENE] [COUNT] [SIZE] [THREADS]
+#   BENCH_CALLGRIND=1 tools/bench_povray.sh [POVRAY] 1 [SCENE] [COUNT] [SIZE]
+#
+# The second form counts instructions instead (valgrind --tool=callgrind, the whole process:
+# parse, shoot, sort and save at 8x6; parse, load and render at SIZE), once per entry, which
+# other work on the machine cannot change, and judges the same goals on their ratios.
 #
 #   POVRAY   the patched binary (default: $PATCHED_POVRAY, else what tools/dev.sh povray prints)
 #   ROUNDS   rounds (default 5)
@@ -57,7 +62,9 @@ run_pov() {
       "$count" "$code" "$PWD/scenes/$scene.pov"
   } >"$pov"
   [[ $code == stock ]] && bin=$stock
-  if ! (cd "$work" && HOME="$work" POVINI="$work/render.ini" "$bin" "+I$pov" +O"$code.png" \
+  local pre=()
+  [[ -n ${BENCH_CALLGRIND:-} ]] && pre=(valgrind --tool=callgrind --callgrind-out-file=/dev/null)
+  if ! (cd "$work" && HOME="$work" POVINI="$work/render.ini" "${pre[@]}" "$bin" "+I$pov" +O"$code.png" \
           +W"$w" +H"$h" +Q9 -A -D +FN +WT"$threads" Declare=LoadMap="$load" \
           >"$work/log" 2>&1); then
     echo "bench_povray: $scene $code failed: $(grep -i error "$work/log" | head -n 3)" >&2
@@ -67,7 +74,29 @@ run_pov() {
 
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores," \
   "load $(cut -d' ' -f1-3 /proc/loadavg) at the start, $(date -u +%Y-%m-%dT%H:%MZ)"
-echo "command: tools/bench_povray.sh $povray $rounds $scene $count $size $threads"
+echo "command: ${BENCH_CALLGRIND:+BENCH_CALLGRIND=1 }tools/bench_povray.sh $povray $rounds $scene $count $size $threads"
+if [[ -n ${BENCH_CALLGRIND:-} ]]; then
+  instructions() { sed -n 's/^==[0-9]*== Collected : *//p' "$work/log" | tail -n 1; }
+  for code in "${codes[@]}"; do
+    run_pov "$code" 0 8 6
+    instructions >"$work/$code.shoot"
+    run_pov "$code" 1 "$width" "$height"
+    instructions >"$work/$code.render"
+    echo "$code done" >&2
+  done
+  ir() { tr -d , <"$work/$1.$2"; }
+  echo "instructions (callgrind Ir, whole process); ratio = entry / legacy, default / stock"
+  printf '%-8s | %15s %7s | %15s %7s\n' entry shoot ratio render ratio
+  for code in "${codes[@]}"; do
+    base=legacy
+    [[ $code == default || $code == stock ]] && base=stock
+    printf '%-8s | %15s %7s | %15s %7s\n' "$code" "$(ir "$code" shoot)" \
+      "$(awk -v a="$(ir "$code" shoot)" -v b="$(ir "$base" shoot)" 'BEGIN { printf "%.4f", a / b }')" \
+      "$(ir "$code" render)" \
+      "$(awk -v a="$(ir "$code" render)" -v b="$(ir "$base" render)" 'BEGIN { printf "%.4f", a / b }')"
+  done
+  exit 0
+fi
 for ((r = 0; r < rounds; r++)); do
   for ((i = 0; i < ${#codes[@]}; i++)); do
     code=${codes[$(((i + r) % ${#codes[@]}))]}
