@@ -215,15 +215,8 @@ int run(const CompareFlags& f, std::ostream& out, std::ostream& err) {
   auto r = compareMaps(f.a, f.b, o);
   if (!r) {
     err << "povcodec: " << r.error().describe() << "\n";
-    // JSON carries its inputs even when they fail, as info's does: the error and exit code.
     if (f.format == Format::json)
-      out << nlohmann::ordered_json{{"format_version", 1},
-                                    {"a", f.a},
-                                    {"b", f.b},
-                                    {"error", r.error().describe()},
-                                    {"exit_code", static_cast<int>(kBadInput)}}
-                 .dump(2)
-          << "\n";
+      out << failedInputJson({{"a", f.a}, {"b", f.b}}, r.error(), kBadInput).dump(2) << "\n";
     return kBadInput;
   }
   const Tolerance tolerance = toleranceOf(*r, f);

@@ -156,10 +156,7 @@ int run(const InfoFlags& f, std::ostream& out, std::ostream& err) {
       exit = kBadInput;
       // The machine formats carry every input: a failed one with its error and exit code.
       if (f.format == Format::json)
-        all.push_back({{"format_version", 1},
-                       {"path", path},
-                       {"error", info.error().describe()},
-                       {"exit_code", static_cast<int>(kBadInput)}});
+        all.push_back(failedInputJson({{"path", path}}, info.error(), kBadInput));
       if (f.format == Format::csv)
         out << csvField(path) << ",,,,,,,,,,," << csvField(info.error().describe()) << ","
             << kBadInput << "\n";

@@ -432,14 +432,8 @@ int run(const StatsFlags& f, std::ostream& out, std::ostream& err) {
   auto report = mapStats(f.map, o);
   if (!report) {
     err << "povcodec: " << report.error().describe() << "\n";
-    // JSON carries its input even when it fails, as info's does: the error and exit code.
     if (f.format == Format::json)
-      out << nlohmann::ordered_json{{"format_version", 1},
-                                    {"map", f.map},
-                                    {"error", report.error().describe()},
-                                    {"exit_code", static_cast<int>(kBadInput)}}
-                 .dump(2)
-          << "\n";
+      out << failedInputJson({{"map", f.map}}, report.error(), kBadInput).dump(2) << "\n";
     return kBadInput;
   }
   switch (f.format) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -26,6 +27,19 @@ inline std::string csvField(const std::string& v) {
   std::string q = "\"";
   for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
+}
+
+// The JSON of an input a command could not read: what names it ({"path": ...}, or "a" and "b"),
+// then its error and exit code, so a script reading the JSON sees the failure, not nothing.
+inline nlohmann::ordered_json failedInputJson(
+    std::initializer_list<std::pair<const char*, std::string>> names, const Error& error,
+    int exitCode) {
+  nlohmann::ordered_json j;
+  j["format_version"] = 1;
+  for (const auto& [key, value] : names) j[key] = value;
+  j["error"] = error.describe();
+  j["exit_code"] = exitCode;
+  return j;
 }
 
 inline const std::map<std::string, DirectionScheme> kSchemeNames = [] {

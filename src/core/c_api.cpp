@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "c_api_message.h"
 #include "codecs/ring_code_private.h"
 #include "povcodec/c_api_exact.h"
 #include "povcodec/codec.h"
@@ -73,12 +74,8 @@ void setPlusX(double out[3]) {
 std::atomic<uint64_t> exactCount{0};
 std::atomic<const double*> exactTable{nullptr};
 
-void copyMessage(const std::string& text, char* message, size_t size) {
-  if (message == nullptr || size == 0) return;
-  const size_t n = std::min(text.size(), size - 1);
-  std::memcpy(message, text.data(), n);
-  message[n] = '\0';
-}
+using povcodec::capi::copyMessage;
+using povcodec::capi::guarded;
 
 // Reads the whole map, handing each chunk and the buffer that holds it to visit (returning
 // Result<void>); the first error, the reader's or visit's, stops it.
@@ -90,6 +87,30 @@ povcodec::Result<void> readWholeMap(povcodec::MapReader& reader, Visit visit) {
     if (chunk.count == 0) return {};
     if (auto ok = visit(chunk, std::span<const povcodec::PhotonRecord>(buffer)); !ok) return ok;
   }
+}
+
+// Every 16-bit code's direction as povcodec_decode gives it, as floats (the float table
+// decoder's doubles are floats converted), by the batch decode: a renderer pays this on its first
+// photon.
+std::vector<float> decodeTableOf(const povcodec::DirectionCodec& codec) {
+  constexpr uint32_t kCodes = 65536;
+  std::vector<uint32_t> codes(kCodes);
+  for (uint32_t code = 0; code < kCodes; ++code) codes[code] = code;
+  std::vector<povcodec::Vec3> d(kCodes);
+  codec.decodeMany(codes, d);
+  std::vector<float> t(3 * size_t{kCodes});
+  for (uint32_t code = 0; code < kCodes; ++code) {
+    t[3 * code] = static_cast<float>(d[code].x);
+    t[3 * code + 1] = static_cast<float>(d[code].y);
+    t[3 * code + 2] = static_cast<float>(d[code].z);
+  }
+  return t;
+}
+
+// The ring code behind a scheme's coder (FS264, tuned16), or nullptr (legacy, oct24, unknown).
+const povcodec::RingCode* ringOf(int scheme) {
+  const SchemeInfo* s = schemeOf(scheme);
+  return s ? povcodec::ringCodeOf(*codecOf(*s)) : nullptr;
 }
 
 }  // namespace
@@ -168,36 +189,6 @@ int povcodec_encode_direction(int scheme, double x, double y, double z, unsigned
   return 0;
 }
 
-namespace {
-
-// Every 16-bit code's direction as povcodec_decode gives it, as floats (the float table
-// decoder's doubles are floats converted), by the batch decode: a renderer pays this on its first
-// photon.
-std::vector<float> decodeTableOf(const povcodec::DirectionCodec& codec) {
-  constexpr uint32_t kCodes = 65536;
-  std::vector<uint32_t> codes(kCodes);
-  for (uint32_t code = 0; code < kCodes; ++code) codes[code] = code;
-  std::vector<povcodec::Vec3> d(kCodes);
-  codec.decodeMany(codes, d);
-  std::vector<float> t(3 * size_t{kCodes});
-  for (uint32_t code = 0; code < kCodes; ++code) {
-    t[3 * code] = static_cast<float>(d[code].x);
-    t[3 * code + 1] = static_cast<float>(d[code].y);
-    t[3 * code + 2] = static_cast<float>(d[code].z);
-  }
-  return t;
-}
-
-}  // namespace
-
-// The ring code behind a scheme's coder (FS264, tuned16), or nullptr (legacy, oct24, unknown).
-namespace {
-const povcodec::RingCode* ringOf(int scheme) {
-  const SchemeInfo* s = schemeOf(scheme);
-  return s ? povcodec::ringCodeOf(*codecOf(*s)) : nullptr;
-}
-}  // namespace
-
 const float* povcodec_decode_table(int scheme) {
   try {
     const povcodec::RingCode* ring = ringOf(scheme);
@@ -272,7 +263,7 @@ int povcodec_trailer(int scheme, uint32_t body_crc, int big_endian,
 
 int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char* message,
                        size_t message_size) {
-  try {
+  return guarded(path, message, message_size, [&] {
     if (path == nullptr || facts == nullptr) {
       copyMessage("povcodec_check_map: no path or no facts to fill", message, message_size);
       return -1;
@@ -298,20 +289,14 @@ int povcodec_check_map(const char* path, struct povcodec_map_facts* facts, char*
     facts->surface_count = records[0];
     facts->media_count = records[1];
     return 0;
-  } catch (const std::exception& e) {
-    copyMessage(std::string(path ? path : "(no path)") + ": " + e.what(), message, message_size);
-  } catch (...) {
-    copyMessage(std::string(path ? path : "(no path)") + ": unexpected failure", message,
-                message_size);
-  }
-  return -1;
+  });
 }
 
 int povcodec_read_exact(const char* exact_path, const char* map_path, double** xyz,
                         uint64_t* surface_count, uint64_t* media_count, char* message,
                         size_t message_size) {
   if (xyz != nullptr) *xyz = nullptr;
-  try {
+  return guarded(exact_path, message, message_size, [&] {
     if (exact_path == nullptr || map_path == nullptr || xyz == nullptr ||
         surface_count == nullptr || media_count == nullptr) {
       copyMessage("povcodec_read_exact: a NULL argument", message, message_size);
@@ -363,14 +348,7 @@ int povcodec_read_exact(const char* exact_path, const char* map_path, double** x
     *surface_count = exact->surfaceCount;
     *media_count = exact->mediaCount;
     return 0;
-  } catch (const std::exception& e) {
-    copyMessage(std::string(exact_path ? exact_path : "(no path)") + ": " + e.what(), message,
-                message_size);
-  } catch (...) {
-    copyMessage(std::string(exact_path ? exact_path : "(no path)") + ": unexpected failure",
-                message, message_size);
-  }
-  return -1;
+  });
 }
 
 void povcodec_free(void* p) {

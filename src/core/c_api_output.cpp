@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "c_api_message.h"
 #include "povcodec/c_api.h"
 #include "povcodec/c_api_exact.h"
 #include "povcodec/format/exact_file.h"
@@ -35,26 +36,8 @@ struct povcodec_output {
 
 namespace {
 
-void copyMessage(const std::string& text, char* message, size_t size) {
-  if (message == nullptr || size == 0) return;
-  const size_t n = std::min(text.size(), size - 1);
-  std::memcpy(message, text.data(), n);
-  message[n] = '\0';
-}
-
-// Runs f, turning an exception into -1 with a message about `path`.
-template <class F>
-int guarded(const char* path, char* message, size_t message_size, F f) {
-  try {
-    return f();
-  } catch (const std::exception& e) {
-    copyMessage(std::string(path ? path : "(no path)") + ": " + e.what(), message, message_size);
-  } catch (...) {
-    copyMessage(std::string(path ? path : "(no path)") + ": unexpected failure", message,
-                message_size);
-  }
-  return -1;
-}
+using povcodec::capi::copyMessage;
+using povcodec::capi::guarded;
 
 struct FileCloser {
   void operator()(std::FILE* f) const {

@@ -4,27 +4,16 @@
 // are not finite. The bytes are handed over as a file in memory (memfd_create), read through its
 // path as the commands read theirs.
 // Run longer than CTest does with: build-asan/tests/json_reader_fuzz -max_total_time=600 DIR
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "memory_file.h"
 #include "receiver_file.h"
 #include "truth_file.h"
 
 namespace {
-
-int memoryFile() {
-  static const int fd = [] {
-    const int f = ::memfd_create("json-fuzz", MFD_CLOEXEC);
-    if (f < 0) std::abort();
-    return f;
-  }();
-  return fd;
-}
 
 bool finite(povcodec::Vec3 a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
@@ -34,14 +23,7 @@ bool finite(povcodec::Vec3 a) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace povcodec;
-  const int fd = memoryFile();
-  if (::ftruncate(fd, 0) != 0) std::abort();
-  for (size_t done = 0; done < size;) {
-    const ssize_t k = ::pwrite(fd, data + done, size - done, static_cast<off_t>(done));
-    if (k <= 0) std::abort();
-    done += static_cast<size_t>(k);
-  }
-  const std::string path = "/proc/self/fd/" + std::to_string(fd);
+  const std::string path = povcodec::fuzz::asFile(data, size);
 
   if (auto truth = cli::readTruthFile(path); truth) {
     // A model of finite numbers gives each photon a unit direction or a reason.
