@@ -181,11 +181,15 @@ TEST(Horizon, LegacyFlattensTheWholeBand) {
   }
 }
 
-// oct24 (oct12-rtn): levels on the fold |u| + |v| = 1 decode to y = 0, and rounding each axis
-// can cross the fold; both only within a few hundredths of a degree of the horizon.
-TEST(Horizon, Oct24FailsOnlyInAThinBand) {
+// oct24 (oct12-rtn): the levels on the fold |k_u| + |k_v| = M decode to y = 0 exactly, so
+// directions within a few hundredths of a degree of the horizon land on it. None lands across:
+// above the horizon |u| + |v| < 1, and rounding each axis half up adds less than 1/2 to each of
+// |u| M and |v| M, so |k_u| + |k_v| <= M; below it the folded point has |u| + |v| > 1 and the
+// same argument gives |k_u| + |k_v| >= M.
+TEST(Horizon, Oct24FlattensOnlyAThinBandAndNeverCrosses) {
   const HorizonSafety s = sampled("oct12-rtn");
-  EXPECT_GT(s.failures(), 0u);
+  EXPECT_GT(s.zeroY, 0u);
+  EXPECT_EQ(s.wrongSide, 0u);
   EXPECT_LT(s.share(), 0.1);
   EXPECT_LT(s.reachDeg, 0.1);
 }

@@ -175,6 +175,30 @@ TEST(Oct24, EveryCodeRoundTripsAndBoundHolds) {
   for (size_t i = 0; i < dirs.size(); ++i) ASSERT_LE(angleDeg(dirs[i], dec[i]), bound.maxDeg);
 }
 
+// The decode works in integers up to the length (octahedralGridDirection): for every code it is
+// the double inverse's direction to rounding, its y is exactly 0 on the fold and has the sign of
+// the grid point's m - |k_u| - |k_v| elsewhere, and it is of unit length to a few ulp.
+TEST(Oct24, DecodeIsTheInverseOfItsGridPoint) {
+  const OctahedralCodec& c = oct24Codec();
+  const int m = 2047;
+  size_t onFold = 0;
+  for (int i = 0; i < 4095; ++i)
+    for (int j = 0; j < 4095; ++j) {
+      const int ku = i - m, kv = j - m, y = m - std::abs(ku) - std::abs(kv);
+      const Vec3 d = c.decode(uint32_t(i * 4095 + j));
+      const Vec3 ref = octahedralUnproject({double(ku) / m, double(kv) / m});
+      ASSERT_LT(dot(d - ref, d - ref), 1e-30) << i << " " << j;
+      ASSERT_NEAR(length(d), 1, 1e-15) << i << " " << j;
+      if (y == 0) {
+        ASSERT_EQ(d.y, 0.0) << i << " " << j;
+        ++onFold;
+      } else {
+        ASSERT_EQ(d.y > 0, y > 0) << i << " " << j;
+      }
+    }
+  EXPECT_EQ(onFold, 4u * 2047);  // the square's inscribed diamond, |k_u| + |k_v| = 2047
+}
+
 // The worst case from below: per 1-degree strip, random directions never exceed the strip's
 // stated max; just inside the corners of every cell in the worst strip, the largest error found
 // comes within 1e-6 deg of the stated max (and never above it).

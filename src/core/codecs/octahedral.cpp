@@ -32,7 +32,7 @@ void visitRoundedCells(int bitsPerAxis, Visit visit) {
     const double u0 = std::max(-1.0, (ku - 0.5) * invM), u1 = std::min(1.0, (ku + 0.5) * invM);
     for (int kv = 0; kv <= m; ++kv) {
       const double v0 = std::max(-1.0, (kv - 0.5) * invM), v1 = std::min(1.0, (kv + 0.5) * invM);
-      const Vec3 centre = octahedralUnproject({ku * invM, kv * invM});
+      const Vec3 centre = octahedralGridDirection(ku, kv, m);
       size_t n = 0;
       pts[n++] = {u0, v0}, pts[n++] = {u0, v1}, pts[n++] = {u1, v0}, pts[n++] = {u1, v1};
       // Where the cell's edges cross the lines between the map's projective pieces.
@@ -115,7 +115,7 @@ OctahedralCodec::OctahedralCodec(int bitsPerAxis, OctahedralEncode how)
   const uint32_t m = (1u << (bitsPerAxis - 1)) - 1;
   levels_ = 2 * m + 1;
   m_ = m;
-  invM_ = 1.0 / m;
+  mInt_ = int32_t(m);
   // floor(code * magic / 2^40) = floor(code / L) for code < 2^24: magic = 2^40 / L + e, e < 1,
   // adds less than 2^24 / 2^40 = 2^-16 to code / L, whose fraction is at most 1 - 1/L and
   // 1/L >= 1/8191 > 2^-16.
@@ -132,7 +132,7 @@ uint32_t OctahedralCodec::encodePrecise(Vec3 d, OctPoint p) const {
   // d need not be unit length: cosines times |d| rank the same (encodeOne scaled it safely).
   for (uint32_t i = i0; i <= std::min(i0 + 1, last); ++i)
     for (uint32_t j = j0; j <= std::min(j0 + 1, last); ++j) {
-      const Vec3 e = octahedralUnproject({(double(i) - m_) * invM_, (double(j) - m_) * invM_});
+      const Vec3 e = octahedralGridDirection(int32_t(i) - mInt_, int32_t(j) - mInt_, mInt_);
       const double c = dot(e, d);
       if (c > bestCos) bestCos = c, best = i * levels_ + j;
     }

@@ -9,6 +9,8 @@
 //       lower half over the diagonals, so the whole sphere fills the square [-1, 1]^2
 // with signNotZero(a) = a >= 0 ? +1 : -1 (so -0.0 counts as positive, as in the paper).
 // Inverse: v = (p.x, 1 - |p.x| - |p.y|, p.y), unfolded the same way when v.y < 0, normalised.
+// A code's point is on the grid, so its decode does the inverse in integers up to the length
+// (octahedralGridDirection): the same direction, with fewer roundings.
 //
 // Quantisation, the paper's snorm convention with B bits per axis: M = 2^(B-1) - 1 levels on each
 // side of 0, so 2^B - 1 levels per axis (255 for B = 8; the bit pattern -2^(B-1) is never
@@ -109,6 +111,21 @@ inline Vec3 octahedralUnproject(OctPoint p) {
   return {x * inv, y * inv, z * inv};
 }
 
+// The unit direction of the grid point (a / m, b / m), a and b integers in [-m, m], m < 2^15:
+// octahedralUnproject of that point, computed so that only the length is rounded. Unfolded, the
+// point's vector is (a, m - |a| - |b|, b) / m, every coordinate an integer over m, so the sum of
+// squares is exact as an integer; one square root and one division give the reciprocal length,
+// and each coordinate is one product. A decoder that has to give these vectors bit for bit
+// (POV-Ray's, built with -ffast-math) has no floating-point sum or difference it could reorder.
+inline Vec3 octahedralGridDirection(int32_t a, int32_t b, int32_t m) {
+  const int32_t y = m - std::abs(a) - std::abs(b);
+  // The fold of the lower half, signNotZero as in octahedral_detail::folded.
+  const int32_t x = y < 0 ? (a >= 0 ? m - std::abs(b) : std::abs(b) - m) : a;
+  const int32_t z = y < 0 ? (b >= 0 ? m - std::abs(a) : std::abs(a) - m) : b;
+  const double inv = 1.0 / std::sqrt(double(x * x + y * y + z * z));
+  return {x * inv, y * inv, z * inv};
+}
+
 class OctahedralCodec final : public CodecBase<OctahedralCodec> {
  public:
   // bitsPerAxis 2 .. 12 (codes below 2^24).
@@ -136,7 +153,7 @@ class OctahedralCodec final : public CodecBase<OctahedralCodec> {
     if (code >= codeCount()) code = invalidCode_;
     // code / levels_ by multiplication: exact for every code below 2^24 (see the constructor).
     const uint32_t i = uint32_t((uint64_t(code) * divMagic_) >> 40), j = code - i * levels_;
-    return octahedralUnproject({(double(i) - m_) * invM_, (double(j) - m_) * invM_});
+    return octahedralGridDirection(int32_t(i) - mInt_, int32_t(j) - mInt_, mInt_);
   }
 
  private:
@@ -152,7 +169,7 @@ class OctahedralCodec final : public CodecBase<OctahedralCodec> {
   OctahedralEncode how_;
   uint32_t levels_;  // 2M + 1
   double m_;         // M = 2^(bits-1) - 1
-  double invM_;
+  int32_t mInt_;     // the same M, for octahedralGridDirection
   uint32_t invalidCode_;
   uint64_t divMagic_;  // ceil(2^40 / levels_)
   mutable std::once_flag boundOnce_;
