@@ -5,10 +5,10 @@
 #
 #   tools/povray/master/build_aligned.sh    prints the unpatched binary, then the patched one
 #
-# Why: the series does not change the photon gather's kd-tree search
-# (PhotonGatherer::gatherPhotonsRec, about 70% of a render's instructions), but it changes the
-# size of code linked before it, so the search lands at another offset within a cache line. With
-# the default 16-byte alignment that alone moves the render's CPU time by 2 to 3% either way
+# Why: the series changes the size of code linked before the renderer's hot functions, so they
+# land at other offsets within cache lines, and with the default 16-byte alignment that moves
+# the render's CPU time by 1 to 3% for every scheme, legacy too: two builds whose render code is
+# the same instructions rendered legacy at 1.006 and 1.020 of unpatched master
 # (docs/upstream.md, "Speed"). Aligned alike in both builds, the comparison measures the
 # series' own cost:
 #
