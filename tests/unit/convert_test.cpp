@@ -1,5 +1,5 @@
 // convert: every byte but the direction code kept, the translation table and loop against
-// the codecs, oct24, many chunks, the parallel path at every split.
+// the codecs, oct24, many chunks.
 #include "povcodec/format/convert.h"
 
 #include <gtest/gtest.h>
@@ -246,7 +246,7 @@ void expectConvertedInBothDurabilities(const std::vector<PhotonRecord>& s,
     EXPECT_EQ(rep->surface, s.size());
     EXPECT_EQ(rep->media, m.size());
     // Random bytes: about half the codes are ones POV-Ray never writes, whose table entries
-    // convert computes on first use (on either thread of the parallel path); all are counted.
+    // convert computes on first use; all are counted.
     uint64_t undefined = 0;
     for (const auto* records : {&s, &m})
       for (const PhotonRecord& r : *records)

@@ -227,7 +227,7 @@ TEST(MapReader, ReadAllOnTwoWorkersMatchesNext) {
       ASSERT_TRUE(r) << r.error().describe();
       std::vector<PhotonRecord> got[2][2];  // worker, section
       std::array<std::vector<uint64_t>, 2> firsts;
-      auto done = r->readAll(2, 1000, [&](int w, const Chunk& k, std::span<PhotonRecord> x) {
+      auto done = r->readAll(2, 1000, [&](int w, const Chunk& k, std::span<const PhotonRecord> x) {
         const int sec = k.section == Section::surface ? 0 : 1;
         firsts[w].push_back(k.first);
         got[w][sec].insert(got[w][sec].end(), x.begin(), x.end());

@@ -111,7 +111,9 @@ inline Vec3 octahedralUnproject(OctPoint p) {
   return {x * inv, y * inv, z * inv};
 }
 
-// The unit direction of the grid point (a / m, b / m), a and b integers in [-m, m], m < 2^15:
+// The unit direction of the grid point (a / m, b / m), a and b integers in [-m, m], m <= 46340
+// (the unfolded vector has |x| + |y| + |z| = m, so its squared length is at most m^2, which
+// then fits an int32; the codecs' 12 bits give m = 2047):
 // octahedralUnproject of that point, computed so that only the length is rounded. Unfolded, the
 // point's vector is (a, m - |a| - |b|, b) / m, every coordinate an integer over m, so the sum of
 // squares is exact as an integer; one square root and one division give the reciprocal length,

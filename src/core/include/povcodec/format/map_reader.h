@@ -76,10 +76,9 @@ class MapReader {
   // the copy from the page cache is most of a single pass over a map (a mapping of the file
   // instead measured 3x slower than read(2) on this VM). Anything else: on this thread, in
   // order, as worker 0. Call on a fresh reader, instead of next().
-  // The records are in the worker's own buffer: visit may change them (convert translates
-  // them in place), until it returns.
+  // The records are in the worker's own buffer, valid until visit returns.
   using Visit =
-      std::function<void(int worker, const Chunk& chunk, std::span<PhotonRecord> records)>;
+      std::function<void(int worker, const Chunk& chunk, std::span<const PhotonRecord> records)>;
   // With two workers, worker 1 starts at record `splitAt` in file order (0: half way).
   Result<void> readAll(int workers, size_t chunkRecords, const Visit& visit, uint64_t splitAt = 0);
   // Whether readAll(workers, ...) would read on that many threads.
